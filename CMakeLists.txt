@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(swimbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SWIMBENCH_WERROR "Treat compiler warnings as errors" OFF)
+option(SWIMBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SWIMBENCH_BUILD_TESTS "Build the tests" ON)
+option(SWIMBENCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# One interface target carries the project's warning and sanitizer flags, so every
+# library and test gets the same ones.
+add_library(swimbench_flags INTERFACE)
+target_compile_options(swimbench_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                 -Wno-sign-conversion)
+if(SWIMBENCH_WERROR)
+  target_compile_options(swimbench_flags INTERFACE -Werror)
+endif()
+if(SWIMBENCH_SANITIZE)
+  target_compile_options(swimbench_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(swimbench_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+set(SWIMBENCH_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples")
+
+add_subdirectory(optimizer)
+# drivers/ and vision/ are added here once they hold code (see their README files).
+add_subdirectory(bench)
+
+if(SWIMBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

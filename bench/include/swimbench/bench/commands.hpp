@@ -1,0 +1,11 @@
+#pragma once
+// Subcommands of the swimbench binary. Each registers its options on the app and returns the
+// exit status through the callback's `status`: 0 success, 2 bad input (formats.md), 1 failure.
+#include <CLI/CLI.hpp>
+
+namespace swimbench::bench {
+
+void add_evaluate_command(CLI::App& app, int& status);
+void add_examples_command(CLI::App& app, int& status);
+
+}  // namespace swimbench::bench

@@ -1,0 +1,16 @@
+# The geometric swimming model (paper sections II-III) and, later, its co-optimisation.
+add_library(swimbench_optimizer
+  src/cubic_spline.cpp
+  src/shape_mode.cpp
+  src/gait.cpp
+  src/swimmer_model.cpp
+  src/displacement.cpp
+  src/cost.cpp
+  src/evaluation.cpp
+  src/gait_file.cpp
+)
+add_library(swimbench::optimizer ALIAS swimbench_optimizer)
+target_include_directories(swimbench_optimizer PUBLIC include)
+target_link_libraries(swimbench_optimizer
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE swimbench_flags)

@@ -1,0 +1,55 @@
+#pragma once
+// One-cycle performance of a design and gait: exact displacement (integrated on SE(2)), the
+// paper's total-Lie-bracket estimate, the cost S of conventions.md and the efficiency.
+#include <string>
+
+#include "swimbench/optimizer/gait.hpp"
+#include "swimbench/optimizer/se2.hpp"
+#include "swimbench/optimizer/swimmer_model.hpp"
+
+namespace swimbench::optimizer {
+
+enum class Direction { X, Y, Theta };
+std::string to_string(Direction d);
+double component(const SE2& g, Direction d);
+
+struct EvaluationOptions {
+  int time_samples = 100;    // cost and Lie-bracket estimate (periodic rule in t)
+  double tolerance = 1e-9;   // relative and absolute error per step of the SE(2) integration
+  int radial_points = 4;     // Gauss points across the surface spanning the gait (Lie bracket)
+  Direction direction = Direction::X;
+};
+
+struct DisplacementIntegration {
+  SE2 displacement;  // g_c(0)^-1 g_c(1) as (x, y, theta)
+  int steps = 0, rejected_steps = 0, evaluations = 0;
+};
+
+// Integrates d/dt g = g xi^, xi = A(b) bdot, from the identity over one period with an embedded
+// Dormand-Prince 5(4) pair in the global chart (x, y, theta) of SE(2).
+DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
+                                           double tolerance = 1e-9);
+
+// First order: the line integral of the connection (Stokes for dA); second order: the local
+// Lie bracket [A db, A db] over the cone from the mean shape to the gait curve. Returns the
+// estimate of log(g) as a twist.
+Twist lie_bracket_estimate(const SwimmerModel& model, const Gait& gait, int time_samples = 100,
+                           int radial_points = 4);
+
+// S of conventions.md: low Re, integral of sqrt(bdot' M bdot); high Re, (integral of a' M a)^1/4
+// with the covariant acceleration a = bddot + M^-1 C.
+double gait_cost(const SwimmerModel& model, const Gait& gait, int time_samples = 100);
+
+struct Evaluation {
+  SE2 displacement;
+  SE2 lie_bracket_estimate;  // exp of the estimated twist, comparable with displacement
+  Twist lie_bracket_twist;
+  double cost = 0.0;
+  double efficiency = 0.0;
+  Direction direction = Direction::X;
+  int segments = 0, time_samples = 0, integration_steps = 0, connection_evaluations = 0;
+};
+
+Evaluation evaluate(const SwimmerModel& model, const Gait& gait, const EvaluationOptions& options = {});
+
+}  // namespace swimbench::optimizer

@@ -1,0 +1,89 @@
+#pragma once
+// The geometric model of a continuum swimmer (paper sections II-III): backbone frames from the
+// product integral, local body velocities, the pulled-back metric, the local connection that
+// maps shape velocity to body velocity, and the reduced shape metric with its derivatives.
+//
+// Discretisation: N uniform segments plus a node at every joint (so joints sit exactly).
+// Positions follow the trapezoidal rule on the tangent; integrals along the body interpolate
+// the local velocity field linearly between nodes and integrate it exactly, which is exact for
+// straight links (joint swimmers) and second order for curved bodies.
+#include <Eigen/Core>
+#include <vector>
+
+#include "swimbench/optimizer/fluid.hpp"
+#include "swimbench/optimizer/se2.hpp"
+#include "swimbench/optimizer/shape_mode.hpp"
+
+namespace swimbench::optimizer {
+
+using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
+
+// The body at one shape, in the tail frame.
+struct BodyShape {
+  std::vector<double> s;               // node arclengths, tail (0) to head (1)
+  std::vector<Eigen::Vector2d> point;  // backbone positions
+  std::vector<double> theta_before;    // tangent angle just tail-side of the node
+  std::vector<double> theta_after;     // just head-side (differs only at a joint)
+  SE2 reported_frame;                  // geometric centre, mean tangent angle
+};
+
+enum class Need { Connection, Metric, MetricDerivative };
+
+struct LocalQuantities {
+  Matrix3X connection;       // reported frame: xi = connection * bdot
+  Matrix3X tail_connection;  // the same in the tail frame
+  SE2 reported_frame;        // in the tail frame
+  Eigen::MatrixXd pulled_back_metric;  // on [xi_tail; bdot], (3+m) square
+  Eigen::MatrixXd metric;              // reduced shape metric M(b), m x m
+  std::vector<Eigen::MatrixXd> metric_derivative;  // dM/db_k, k = 0..m-1
+};
+
+class SwimmerModel {
+ public:
+  SwimmerModel(Design design, FluidModel fluid, int segments = 100);
+
+  int mode_count() const { return m_; }
+  int segments() const { return segments_; }
+  int node_count() const { return static_cast<int>(s_.size()); }
+  const std::vector<double>& nodes() const { return s_; }
+  const Design& design() const { return design_; }
+  const FluidModel& fluid() const { return fluid_; }
+
+  // Scratch buffers for one thread; evaluate() allocates nothing once it has one.
+  struct Workspace {
+    std::vector<double> th_m, th_p;  // tangent angles at nodes
+    std::vector<double> px, py;      // positions
+    std::vector<double> dpx, dpy;    // d position / d b_i, node-major
+    std::vector<double> ddpx, ddpy;  // d2 position / d b_i d b_k
+    std::vector<double> g_prev, g_cur, g_mid, dg_prev, dg_cur, dg_mid;
+    Eigen::MatrixXd full;
+    std::vector<Eigen::MatrixXd> dfull;
+  };
+  Workspace make_workspace() const;
+
+  void evaluate(const double* b, Need need, LocalQuantities& out, Workspace& ws) const;
+  LocalQuantities evaluate(const Eigen::VectorXd& b, Need need = Need::Metric) const;
+
+  BodyShape shape(const Eigen::VectorXd& b) const;
+  // The paper's local connection field A(s): xi = integral A(s) dkappa/dt(s) ds, one column per
+  // node (reported frame). A joint mode's column of the reduced connection is A at the joint.
+  Matrix3X connection_field(const Eigen::VectorXd& b) const;
+
+ private:
+  void kinematics(const double* b, bool second_order, Workspace& ws) const;
+  void node_row_block(int node, bool after, const Workspace& ws, double* g) const;
+  void node_row_block_derivative(int node, bool after, int k, const Workspace& ws, const double* g,
+                                 double* dg) const;
+
+  Design design_;
+  FluidModel fluid_;
+  Eigen::Vector3d mu_;
+  int segments_;
+  int m_;
+  std::vector<double> s_, h_;      // nodes and piece lengths
+  std::vector<double> Th_m, Th_p;  // d theta / d b at nodes, node-major (n * m + i)
+  std::vector<bool> jump_;         // node carries a joint
+  Eigen::RowVectorXd mean_theta_rate_;  // d(mean theta)/db
+};
+
+}  // namespace swimbench::optimizer

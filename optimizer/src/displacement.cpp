@@ -1,0 +1,149 @@
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "swimbench/optimizer/evaluation.hpp"
+
+namespace swimbench::optimizer {
+
+namespace {
+// Dormand-Prince 5(4) tableau.
+constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+constexpr double a21 = 1.0 / 5;
+constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
+constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                 e6 = 22.0 / 525, e7 = -1.0 / 40;
+
+using State = Eigen::Vector3d;
+
+// Evaluates the body velocity of the reported frame at time t.
+struct BodyVelocity {
+  const SwimmerModel& model;
+  const Gait& gait;
+  SwimmerModel::Workspace ws;
+  LocalQuantities lq;
+  Eigen::VectorXd b, bdot;
+  int calls = 0;
+
+  BodyVelocity(const SwimmerModel& m, const Gait& g)
+      : model(m), gait(g), ws(m.make_workspace()), b(m.mode_count()), bdot(m.mode_count()) {}
+
+  Twist operator()(double t) {
+    gait.sample(t, b.data(), bdot.data());
+    model.evaluate(b.data(), Need::Connection, lq, ws);
+    ++calls;
+    return lq.connection * bdot;
+  }
+};
+
+State rate(const State& y, const Twist& xi) {
+  const double c = std::cos(y.z()), s = std::sin(y.z());
+  return {c * xi.x() - s * xi.y(), s * xi.x() + c * xi.y(), xi.z()};
+}
+}  // namespace
+
+DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait, double tol) {
+  if (gait.size() != model.mode_count())
+    throw std::invalid_argument("the gait has a different number of shape variables than modes");
+  if (!(tol > 0.0)) throw std::invalid_argument("the integration tolerance must be positive");
+  BodyVelocity xi(model, gait);
+  DisplacementIntegration out;
+  State y = State::Zero();
+  double t = 0.0, h = 0.02;
+  State k1 = rate(y, xi(0.0));
+  // Step between the gait's knots: inside each piece the body velocity is smooth, so the
+  // fifth-order pair keeps its order and its error estimate stays honest. xi is continuous at
+  // a knot, so the last stage still serves as the next first one.
+  const std::vector<double> knots = gait.breakpoints();
+  std::size_t next = 1;
+  while (t < 1.0) {
+    while (next + 1 < knots.size() && knots[next] <= t + 1e-14) ++next;
+    const double stop = knots[next];
+    const double proposed = h;
+    bool last_in_piece = false;
+    if (t + h >= stop - 1e-14) {
+      h = stop - t;
+      last_in_piece = true;
+    }
+    const State k2 = rate(y + h * a21 * k1, xi(t + c2 * h));
+    const State k3 = rate(y + h * (a31 * k1 + a32 * k2), xi(t + c3 * h));
+    const State k4 = rate(y + h * (a41 * k1 + a42 * k2 + a43 * k3), xi(t + c4 * h));
+    const State k5 = rate(y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), xi(t + c5 * h));
+    const State k6 = rate(y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), xi(t + h));
+    const State y5 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+    const State k7 = rate(y5, xi(t + h));
+    const State err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+    double norm = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double sc = tol + tol * std::max(std::abs(y(i)), std::abs(y5(i)));
+      norm += (err(i) / sc) * (err(i) / sc);
+    }
+    norm = std::sqrt(norm / 3.0);
+    if (norm <= 1.0) {
+      t = last_in_piece ? stop : t + h;
+      y = y5;
+      k1 = k7;  // first same as last
+      ++out.steps;
+    } else {
+      ++out.rejected_steps;
+    }
+    const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(norm, -0.2), 0.2, 5.0);
+    if (norm <= 1.0)
+      h = last_in_piece ? std::max(proposed, h * factor) : h * factor;  // a clipped step says little
+    else
+      h *= std::min(1.0, factor);
+    if (h < 1e-12) throw std::runtime_error("SE(2) integration step size underflow");
+  }
+  out.displacement = SE2(y.x(), y.y(), y.z());
+  out.evaluations = xi.calls;
+  return out;
+}
+
+Twist lie_bracket_estimate(const SwimmerModel& model, const Gait& gait, int samples, int radial) {
+  if (gait.size() != model.mode_count())
+    throw std::invalid_argument("the gait has a different number of shape variables than modes");
+  if (samples < 4 || radial < 1) throw std::invalid_argument("too few quadrature points");
+  const int m = model.mode_count();
+  std::vector<Eigen::VectorXd> b(samples, Eigen::VectorXd(m)), bdot(samples, Eigen::VectorXd(m));
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(m);
+  for (int j = 0; j < samples; ++j) {
+    gait.sample(static_cast<double>(j) / samples, b[j].data(), bdot[j].data());
+    mean += b[j] / samples;
+  }
+  // Gauss-Legendre nodes on [0, 1].
+  Eigen::VectorXd r(radial), w(radial);
+  {
+    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(radial, radial);
+    for (int i = 1; i < radial; ++i) jac(i, i - 1) = jac(i - 1, i) = i / std::sqrt(4.0 * i * i - 1.0);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(jac);
+    for (int i = 0; i < radial; ++i) {
+      r(i) = 0.5 * (es.eigenvalues()(i) + 1.0);
+      w(i) = es.eigenvectors()(0, i) * es.eigenvectors()(0, i);  // sums to 1 on [0, 1]
+    }
+  }
+  auto ws = model.make_workspace();
+  LocalQuantities lq;
+  Twist first = Twist::Zero(), second = Twist::Zero();
+  Eigen::VectorXd point(m);
+  for (int j = 0; j < samples; ++j) {
+    model.evaluate(b[j].data(), Need::Connection, lq, ws);
+    first += lq.connection * bdot[j] / samples;
+    const Eigen::VectorXd radial_dir = b[j] - mean;
+    for (int q = 0; q < radial; ++q) {
+      point = mean + r(q) * radial_dir;
+      model.evaluate(point.data(), Need::Connection, lq, ws);
+      // Surface element of the cone: d/dr = b - mean, d/dt = r bdot.
+      second += w(q) * r(q) * lie_bracket(lq.connection * radial_dir, lq.connection * bdot[j]) / samples;
+    }
+  }
+  return first + second;
+}
+
+}  // namespace swimbench::optimizer

@@ -1,0 +1,47 @@
+#include "swimbench/optimizer/evaluation.hpp"
+
+#include <cmath>
+
+namespace swimbench::optimizer {
+
+std::string to_string(Direction d) {
+  switch (d) {
+    case Direction::X:
+      return "x";
+    case Direction::Y:
+      return "y";
+    case Direction::Theta:
+      return "theta";
+  }
+  return "x";
+}
+
+double component(const SE2& g, Direction d) {
+  switch (d) {
+    case Direction::X:
+      return g.x();
+    case Direction::Y:
+      return g.y();
+    case Direction::Theta:
+      return g.theta();
+  }
+  return g.x();
+}
+
+Evaluation evaluate(const SwimmerModel& model, const Gait& gait, const EvaluationOptions& options) {
+  Evaluation e;
+  const auto integration = exact_displacement(model, gait, options.tolerance);
+  e.displacement = integration.displacement;
+  e.lie_bracket_twist = lie_bracket_estimate(model, gait, options.time_samples, options.radial_points);
+  e.lie_bracket_estimate = SE2::exp(e.lie_bracket_twist);
+  e.cost = gait_cost(model, gait, options.time_samples);
+  e.direction = options.direction;
+  e.efficiency = e.cost > 0.0 ? std::abs(component(e.displacement, options.direction)) / e.cost : 0.0;
+  e.segments = model.segments();
+  e.time_samples = options.time_samples;
+  e.integration_steps = integration.steps;
+  e.connection_evaluations = integration.evaluations + options.time_samples * (1 + options.radial_points);
+  return e;
+}
+
+}  // namespace swimbench::optimizer

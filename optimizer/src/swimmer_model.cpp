@@ -1,0 +1,333 @@
+#include "swimbench/optimizer/swimmer_model.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace swimbench::optimizer {
+
+namespace {
+constexpr double kSnap = 1e-12;
+
+// Adds w * sum_r mu_r g_r^T g_r to the upper triangle of `full` (g is 3 x D, row-major).
+void add_outer(const double* g, int d, const Eigen::Vector3d& mu, double w, Eigen::MatrixXd& full) {
+  for (int r = 0; r < 3; ++r) {
+    const double c = w * mu[r];
+    if (c == 0.0) continue;
+    const double* row = g + r * d;
+    for (int a = 0; a < d; ++a) {
+      const double ca = c * row[a];
+      for (int b = a; b < d; ++b) full(a, b) += ca * row[b];
+    }
+  }
+}
+
+// d/db of the above: w * sum_r mu_r (dg_r^T g_r + g_r^T dg_r), upper triangle.
+void add_outer_derivative(const double* g, const double* dg, int d, const Eigen::Vector3d& mu,
+                          double w, Eigen::MatrixXd& full) {
+  for (int r = 0; r < 3; ++r) {
+    const double c = w * mu[r];
+    if (c == 0.0) continue;
+    const double* row = g + r * d;
+    const double* drow = dg + r * d;
+    for (int a = 0; a < d; ++a)
+      for (int b = a; b < d; ++b) full(a, b) += c * (drow[a] * row[b] + row[a] * drow[b]);
+  }
+}
+
+void symmetrise(Eigen::MatrixXd& m) {
+  m.triangularView<Eigen::StrictlyLower>() = m.transpose().triangularView<Eigen::StrictlyLower>();
+}
+}  // namespace
+
+SwimmerModel::SwimmerModel(Design design, FluidModel fluid, int segments)
+    : design_(std::move(design)), fluid_(fluid), mu_(fluid.local_metric()), segments_(segments) {
+  if (segments < 2) throw std::invalid_argument("a swimmer needs at least 2 segments");
+  if (design_.empty()) throw std::invalid_argument("a swimmer needs at least one shape mode");
+  m_ = static_cast<int>(design_.size());
+  for (int j = 0; j <= segments; ++j) s_.push_back(static_cast<double>(j) / segments);
+  for (const auto& mode : design_) {
+    const auto js = mode.joint_position();
+    if (!js) continue;
+    auto it = std::lower_bound(s_.begin(), s_.end(), *js - kSnap);
+    if (it != s_.end() && std::abs(*it - *js) <= kSnap)
+      *it = *js;  // a grid node already there: put it exactly on the joint
+    else
+      s_.insert(it, *js);
+  }
+  const int nodes = node_count();
+  for (int n = 0; n + 1 < nodes; ++n) h_.push_back(s_[n + 1] - s_[n]);
+  Th_m.resize(nodes * m_);
+  Th_p.resize(nodes * m_);
+  jump_.assign(nodes, false);
+  for (int n = 0; n < nodes; ++n)
+    for (int i = 0; i < m_; ++i) {
+      Th_m[n * m_ + i] = design_[i].tangent_angle(s_[n], false);
+      Th_p[n * m_ + i] = design_[i].tangent_angle(s_[n], true);
+      if (Th_m[n * m_ + i] != Th_p[n * m_ + i]) jump_[n] = true;
+    }
+  mean_theta_rate_ = Eigen::RowVectorXd::Zero(m_);
+  for (int n = 0; n + 1 < nodes; ++n)
+    for (int i = 0; i < m_; ++i)
+      mean_theta_rate_(i) += h_[n] / 2.0 * (Th_p[n * m_ + i] + Th_m[(n + 1) * m_ + i]);
+}
+
+SwimmerModel::Workspace SwimmerModel::make_workspace() const {
+  Workspace ws;
+  const int nodes = node_count(), d = 3 + m_;
+  ws.th_m.resize(nodes);
+  ws.th_p.resize(nodes);
+  ws.px.resize(nodes);
+  ws.py.resize(nodes);
+  ws.dpx.resize(nodes * m_);
+  ws.dpy.resize(nodes * m_);
+  for (auto* v : {&ws.g_prev, &ws.g_cur, &ws.g_mid}) v->resize(3 * d);
+  for (auto* v : {&ws.dg_prev, &ws.dg_cur, &ws.dg_mid}) v->resize(3 * d * m_);
+  ws.full.resize(d, d);
+  return ws;
+}
+
+void SwimmerModel::kinematics(const double* b, bool second_order, Workspace& ws) const {
+  const int nodes = node_count();
+  for (int n = 0; n < nodes; ++n) {
+    double tm = 0.0, tp = 0.0;
+    for (int i = 0; i < m_; ++i) {
+      tm += Th_m[n * m_ + i] * b[i];
+      tp += Th_p[n * m_ + i] * b[i];
+    }
+    ws.th_m[n] = tm;
+    ws.th_p[n] = tp;
+  }
+  if (second_order) {
+    ws.ddpx.assign(nodes * m_ * m_, 0.0);
+    ws.ddpy.assign(nodes * m_ * m_, 0.0);
+  }
+  ws.px[0] = ws.py[0] = 0.0;
+  for (int i = 0; i < m_; ++i) ws.dpx[i] = ws.dpy[i] = 0.0;
+  for (int n = 0; n + 1 < nodes; ++n) {
+    const double half = h_[n] / 2.0;
+    const double ca = std::cos(ws.th_p[n]), sa = std::sin(ws.th_p[n]);
+    const double cb = std::cos(ws.th_m[n + 1]), sb = std::sin(ws.th_m[n + 1]);
+    ws.px[n + 1] = ws.px[n] + half * (ca + cb);
+    ws.py[n + 1] = ws.py[n] + half * (sa + sb);
+    const double* ta = &Th_p[n * m_];
+    const double* tb = &Th_m[(n + 1) * m_];
+    for (int i = 0; i < m_; ++i) {
+      // d/db of (cos, sin)(theta) is (-sin, cos)(theta) dtheta/db.
+      ws.dpx[(n + 1) * m_ + i] = ws.dpx[n * m_ + i] + half * (-sa * ta[i] - sb * tb[i]);
+      ws.dpy[(n + 1) * m_ + i] = ws.dpy[n * m_ + i] + half * (ca * ta[i] + cb * tb[i]);
+    }
+    if (second_order) {
+      const int m2 = m_ * m_;
+      for (int i = 0; i < m_; ++i)
+        for (int k = 0; k < m_; ++k) {
+          const int o = i * m_ + k;
+          const double wa = ta[i] * ta[k], wb = tb[i] * tb[k];
+          ws.ddpx[(n + 1) * m2 + o] = ws.ddpx[n * m2 + o] - half * (ca * wa + cb * wb);
+          ws.ddpy[(n + 1) * m2 + o] = ws.ddpy[n * m2 + o] - half * (sa * wa + sb * wb);
+        }
+    }
+  }
+}
+
+// The 3 x (3+m) map from [xi_tail; bdot] to the local body velocity [v_t, v_n, omega] of the
+// frame at a node: [Ad_{g^-1}, shape part]. `after` picks the head side of a joint.
+void SwimmerModel::node_row_block(int n, bool after, const Workspace& ws, double* g) const {
+  const int d = 3 + m_;
+  const double th = after ? ws.th_p[n] : ws.th_m[n];
+  const double* tr = after ? &Th_p[n * m_] : &Th_m[n * m_];
+  const double c = std::cos(th), s = std::sin(th);
+  const double px = ws.px[n], py = ws.py[n];
+  double* r0 = g;
+  double* r1 = g + d;
+  double* r2 = g + 2 * d;
+  r0[0] = c, r1[0] = -s, r2[0] = 0.0;
+  r0[1] = s, r1[1] = c, r2[1] = 0.0;
+  r0[2] = s * px - c * py, r1[2] = c * px + s * py, r2[2] = 1.0;
+  for (int i = 0; i < m_; ++i) {
+    const double vx = ws.dpx[n * m_ + i], vy = ws.dpy[n * m_ + i];
+    r0[3 + i] = c * vx + s * vy;
+    r1[3 + i] = -s * vx + c * vy;
+    r2[3 + i] = tr[i];
+  }
+}
+
+void SwimmerModel::node_row_block_derivative(int n, bool after, int k, const Workspace& ws,
+                                             const double* g, double* dg) const {
+  const int d = 3 + m_;
+  const double th = after ? ws.th_p[n] : ws.th_m[n];
+  const double dth = after ? Th_p[n * m_ + k] : Th_m[n * m_ + k];
+  const double c = std::cos(th), s = std::sin(th);
+  // Rotating the frame: d(R^T w)/dtheta = (l_y, -l_x) for l = R^T w.
+  for (int col = 0; col < d; ++col) {
+    dg[col] = g[d + col] * dth;
+    dg[d + col] = -g[col] * dth;
+    dg[2 * d + col] = 0.0;
+  }
+  // Moving the point: column 2 holds R^T perp(p), perp(p) = (-p_y, p_x).
+  const double qx = -ws.dpy[n * m_ + k], qy = ws.dpx[n * m_ + k];
+  dg[2] += c * qx + s * qy;
+  dg[d + 2] += -s * qx + c * qy;
+  const int m2 = m_ * m_;
+  for (int i = 0; i < m_; ++i) {
+    const double vx = ws.ddpx[n * m2 + i * m_ + k], vy = ws.ddpy[n * m2 + i * m_ + k];
+    dg[3 + i] += c * vx + s * vy;
+    dg[d + 3 + i] += -s * vx + c * vy;
+  }
+}
+
+void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Workspace& ws) const {
+  const bool deriv = need == Need::MetricDerivative;
+  kinematics(b, deriv, ws);
+  const int nodes = node_count(), d = 3 + m_, blk = 3 * d;
+  ws.full.setZero();
+  if (deriv) {
+    ws.dfull.resize(m_);
+    for (auto& f : ws.dfull) f.setZero(d, d);
+  }
+  auto add = [&](const double* g, const double* dg, double w) {
+    add_outer(g, d, mu_, w, ws.full);
+    if (deriv)
+      for (int k = 0; k < m_; ++k) add_outer_derivative(g, dg + k * blk, d, mu_, w, ws.dfull[k]);
+  };
+  auto block = [&](int n, bool after, std::vector<double>& g, std::vector<double>& dg) {
+    node_row_block(n, after, ws, g.data());
+    if (deriv)
+      for (int k = 0; k < m_; ++k) node_row_block_derivative(n, after, k, ws, g.data(), dg.data() + k * blk);
+  };
+  // Piecewise-linear local velocity, integrated exactly: Simpson's weights on the ends and the
+  // mean of the ends; a continuous node's two end weights merge.
+  for (int n = 0; n < nodes; ++n) {
+    const double left = n > 0 ? h_[n - 1] : 0.0, right = n + 1 < nodes ? h_[n] : 0.0;
+    block(n, false, ws.g_cur, ws.dg_cur);
+    if (n > 0) {
+      for (int q = 0; q < blk; ++q) ws.g_mid[q] = 0.5 * (ws.g_prev[q] + ws.g_cur[q]);
+      if (deriv)
+        for (int q = 0; q < blk * m_; ++q) ws.dg_mid[q] = 0.5 * (ws.dg_prev[q] + ws.dg_cur[q]);
+      add(ws.g_mid.data(), ws.dg_mid.data(), 4.0 * left / 6.0);
+    }
+    if (!jump_[n]) {
+      add(ws.g_cur.data(), ws.dg_cur.data(), (left + right) / 6.0);
+      std::swap(ws.g_prev, ws.g_cur);
+      std::swap(ws.dg_prev, ws.dg_cur);
+    } else {
+      add(ws.g_cur.data(), ws.dg_cur.data(), left / 6.0);
+      block(n, true, ws.g_prev, ws.dg_prev);
+      add(ws.g_prev.data(), ws.dg_prev.data(), right / 6.0);
+    }
+  }
+  symmetrise(ws.full);
+
+  const Eigen::Matrix3d mff = ws.full.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d mff_inv = mff.inverse();
+  const Matrix3X x = mff_inv * ws.full.topRightCorner(3, m_);  // = -tail connection
+  out.tail_connection = -x;
+
+  // Reported frame: centroid and mean tangent angle (trapezoid, exact on straight links).
+  double cx = 0.0, cy = 0.0, mt = 0.0;
+  Eigen::Matrix<double, 2, Eigen::Dynamic> dc = Eigen::Matrix<double, 2, Eigen::Dynamic>::Zero(2, m_);
+  for (int n = 0; n + 1 < nodes; ++n) {
+    const double half = h_[n] / 2.0;
+    cx += half * (ws.px[n] + ws.px[n + 1]);
+    cy += half * (ws.py[n] + ws.py[n + 1]);
+    mt += half * (ws.th_p[n] + ws.th_m[n + 1]);
+    for (int i = 0; i < m_; ++i) {
+      dc(0, i) += half * (ws.dpx[n * m_ + i] + ws.dpx[(n + 1) * m_ + i]);
+      dc(1, i) += half * (ws.dpy[n * m_ + i] + ws.dpy[(n + 1) * m_ + i]);
+    }
+  }
+  out.reported_frame = SE2(cx, cy, mt);
+  const Eigen::Matrix3d ad_inv = out.reported_frame.inverse().adjoint();
+  const double c = std::cos(mt), s = std::sin(mt);
+  Eigen::Matrix2d rt;
+  rt << c, s, -s, c;
+  out.connection = ad_inv * out.tail_connection;
+  out.connection.topRows<2>() += rt * dc;
+  out.connection.row(2) += mean_theta_rate_;
+
+  if (need == Need::Connection) return;
+  out.pulled_back_metric = ws.full;
+  const auto mfb = ws.full.topRightCorner(3, m_);
+  out.metric = ws.full.bottomRightCorner(m_, m_) - mfb.transpose() * x;
+  if (!deriv) return;
+  out.metric_derivative.resize(m_);
+  for (int k = 0; k < m_; ++k) {
+    symmetrise(ws.dfull[k]);
+    const Eigen::Matrix3d dff = ws.dfull[k].topLeftCorner<3, 3>();
+    const Eigen::MatrixXd dfb = ws.dfull[k].topRightCorner(3, m_);
+    const Eigen::MatrixXd t = dfb.transpose() * x;
+    // Derivative of the Schur complement Mbb - Mfb^T Mff^-1 Mfb.
+    out.metric_derivative[k] = ws.dfull[k].bottomRightCorner(m_, m_) - t - t.transpose() +
+                               x.transpose() * dff * x;
+  }
+}
+
+LocalQuantities SwimmerModel::evaluate(const Eigen::VectorXd& b, Need need) const {
+  if (b.size() != m_) throw std::invalid_argument("shape vector size does not match the mode count");
+  auto ws = make_workspace();
+  LocalQuantities out;
+  evaluate(b.data(), need, out, ws);
+  return out;
+}
+
+BodyShape SwimmerModel::shape(const Eigen::VectorXd& b) const {
+  if (b.size() != m_) throw std::invalid_argument("shape vector size does not match the mode count");
+  auto ws = make_workspace();
+  LocalQuantities lq;
+  evaluate(b.data(), Need::Connection, lq, ws);
+  BodyShape out;
+  out.s = s_;
+  for (int n = 0; n < node_count(); ++n) out.point.emplace_back(ws.px[n], ws.py[n]);
+  out.theta_before = ws.th_m;
+  out.theta_after = ws.th_p;
+  out.reported_frame = lq.reported_frame;
+  return out;
+}
+
+Matrix3X SwimmerModel::connection_field(const Eigen::VectorXd& b) const {
+  auto ws = make_workspace();
+  LocalQuantities lq;
+  evaluate(b.data(), Need::Connection, lq, ws);
+  const int nodes = node_count();
+  // J^T mu J per piece (same quadrature as evaluate), then suffix sums from the head.
+  auto jmat = [&](double th, double px, double py) {
+    const double c = std::cos(th), s = std::sin(th);
+    Eigen::Matrix3d j;
+    j << c, s, s * px - c * py, -s, c, c * px + s * py, 0, 0, 1;
+    return j;
+  };
+  std::vector<Eigen::Matrix3d> suffix(nodes, Eigen::Matrix3d::Zero());
+  std::vector<Eigen::Vector2d> csuffix(nodes, Eigen::Vector2d::Zero());  // integral of p from s to 1
+  for (int n = nodes - 2; n >= 0; --n) {
+    const Eigen::Matrix3d ja = jmat(ws.th_p[n], ws.px[n], ws.py[n]);
+    const Eigen::Matrix3d jb = jmat(ws.th_m[n + 1], ws.px[n + 1], ws.py[n + 1]);
+    const Eigen::Matrix3d jm = 0.5 * (ja + jb);
+    const auto mu = mu_.asDiagonal();
+    suffix[n] = suffix[n + 1] + h_[n] / 6.0 * (ja.transpose() * mu * ja + jb.transpose() * mu * jb +
+                                               4.0 * jm.transpose() * mu * jm);
+    csuffix[n] = csuffix[n + 1] + h_[n] / 2.0 * Eigen::Vector2d(ws.px[n] + ws.px[n + 1], ws.py[n] + ws.py[n + 1]);
+  }
+  // The suffix sum from the tail is the whole body's Mff.
+  const Eigen::Matrix3d mff_inv = suffix[0].inverse();
+  const Eigen::Matrix3d ad_inv = lq.reported_frame.inverse().adjoint();
+  const double c = std::cos(lq.reported_frame.theta()), s = std::sin(lq.reported_frame.theta());
+  Eigen::Matrix2d rt;
+  rt << c, s, -s, c;
+  Matrix3X field(3, nodes);
+  for (int n = 0; n < nodes; ++n) {
+    // A unit curvature rate at s_n turns everything head-side about the point p(s_n).
+    const Eigen::Vector3d pivot(ws.py[n], -ws.px[n], 1.0);  // Ad_{g(s)} e_3 in the tail frame
+    const Eigen::Vector3d tail = -mff_inv * suffix[n] * pivot;
+    const double len = 1.0 - s_[n];
+    // Centroid rate: integral over s' > s of perp(p(s') - p(s)).
+    const Eigen::Vector2d rel = csuffix[n] - len * Eigen::Vector2d(ws.px[n], ws.py[n]);
+    const Eigen::Vector2d dc(-rel.y(), rel.x());
+    field.col(n) = ad_inv * tail;
+    field.col(n).head<2>() += rt * dc;
+    field(2, n) += len;
+  }
+  return field;
+}
+
+}  // namespace swimbench::optimizer

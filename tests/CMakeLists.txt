@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+set(SWIMBENCH_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Labels: unit (fast, per library), integration (several parts or the CLI), kernel (needs a
+# booted Linux kernel under qemu), slow (long-running: fuzzing, long soaks).
+function(swimbench_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main swimbench_flags ${SWIMBENCH_TEST_LIBS})
+  target_compile_definitions(${name} PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
+                                             SWIMBENCH_BINARY="$<TARGET_FILE:swimbench>"
+                                             SWIMBENCH_TEST_DATA="${SWIMBENCH_TEST_DATA_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(optimizer)
+add_subdirectory(bench)
+if(SWIMBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,113 @@
+// The swimbench binary as users and lab scripts call it: exit status, JSON contract, errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Run {
+  int status;
+  std::string out, err;
+};
+
+Run run(const std::string& args) {
+  static int counter = 0;
+  const fs::path base = fs::temp_directory_path() / ("swimbench-cli-" + std::to_string(::getpid()) + "-" +
+                                                     std::to_string(counter++));
+  const std::string cmd = std::string(SWIMBENCH_BINARY) + " " + args + " >" + base.string() + ".out 2>" +
+                          base.string() + ".err </dev/null";
+  const int raw = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    fs::remove(p);
+    return ss.str();
+  };
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(base.string() + ".out"), slurp(base.string() + ".err")};
+}
+
+const std::string kExamples = SWIMBENCH_EXAMPLES_DIR;
+
+TEST(Cli, EvaluateJsonFollowsTheContract) {
+  const auto r = run("evaluate " + kExamples + "/serpenoid_low_re_a6.5.json --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"displacement", "lie_bracket_estimate"})
+    for (const char* c : {"x", "y", "theta"}) EXPECT_TRUE(j[key][c].is_number()) << key << "." << c;
+  EXPECT_EQ(j["re"], "low");
+  EXPECT_EQ(j["segments"], 100);
+  // conventions.md anchor (N >= 1000) within 0.5 % already at the default N = 100.
+  EXPECT_NEAR(j["efficiency"].get<double>(), 0.253, 0.005 * 0.253);
+  EXPECT_NEAR(j["efficiency"].get<double>(),
+              std::abs(j["displacement"]["x"].get<double>()) / j["cost"].get<double>(), 1e-12);
+}
+
+TEST(Cli, EvaluateDirectionAndSegmentsAreHonoured) {
+  const auto r = run("evaluate " + kExamples + "/three_link_low_re.json --json --direction y --segments 37");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["segments"], 37);
+  EXPECT_EQ(j["direction"], "y");
+  EXPECT_NEAR(j["efficiency"].get<double>(),
+              std::abs(j["displacement"]["y"].get<double>()) / j["cost"].get<double>(), 1e-12);
+}
+
+TEST(Cli, EvaluatePrintsAReadableTable) {
+  const auto r = run("evaluate " + kExamples + "/serpenoid_low_re_a4.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("displacement"), std::string::npos);
+  EXPECT_NE(r.out.find("efficiency"), std::string::npos);
+  EXPECT_NE(r.out.find("lie bracket"), std::string::npos);
+}
+
+TEST(Cli, MalformedFilesExitWithStatusTwoAndNameTheField) {
+  std::ifstream in(std::string(SWIMBENCH_TEST_DATA) + "/malformed/expected_fields.txt");
+  std::string line;
+  int count = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string file, field;
+    ls >> file >> field;
+    const auto r = run("evaluate " + std::string(SWIMBENCH_TEST_DATA) + "/malformed/" + file + " --json");
+    EXPECT_EQ(r.status, 2) << file;
+    EXPECT_TRUE(r.out.empty()) << file << ": " << r.out;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    if (!field.empty()) {
+      EXPECT_NE(r.err.find("'" + field + "'"), std::string::npos) << r.err;
+    }
+    ++count;
+  }
+  EXPECT_GE(count, 15);
+}
+
+TEST(Cli, BadArgumentsAndMissingFilesExitWithStatusTwo) {
+  EXPECT_EQ(run("evaluate /nonexistent/gait.json").status, 2);
+  EXPECT_EQ(run("evaluate " + kExamples + "/serpenoid_low_re_a4.json --segments 1").status, 2);
+  EXPECT_EQ(run("evaluate " + kExamples + "/serpenoid_low_re_a4.json --direction z").status, 2);
+  EXPECT_EQ(run("evaluate").status, 2);
+  EXPECT_EQ(run("no-such-command").status, 2);
+  EXPECT_EQ(run("evaluate " + kExamples).status, 2);  // a directory
+}
+
+TEST(Cli, ExamplesTableCoversEveryShippedSwimmer) {
+  const auto r = run("examples --segments 200 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = nlohmann::json::parse(r.out);
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(kExamples)) files += e.path().extension() == ".json";
+  EXPECT_EQ(rows.size(), files);
+  for (const auto& row : rows)
+    if (row.contains("max_relative_deviation")) {
+      EXPECT_LT(row["max_relative_deviation"].get<double>(), 0.005) << row["name"];
+    }
+}
+
+}  // namespace
