@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gait_sweep.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
 
 namespace swimbench::optimizer {
@@ -106,44 +107,10 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
   return out;
 }
 
-Twist lie_bracket_estimate(const SwimmerModel& model, const Gait& gait, int samples, int radial) {
-  if (gait.size() != model.mode_count())
-    throw std::invalid_argument("the gait has a different number of shape variables than modes");
-  if (samples < 4 || radial < 1) throw std::invalid_argument("too few quadrature points");
-  const int m = model.mode_count();
-  std::vector<Eigen::VectorXd> b(samples, Eigen::VectorXd(m)), bdot(samples, Eigen::VectorXd(m));
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(m);
-  for (int j = 0; j < samples; ++j) {
-    gait.sample(static_cast<double>(j) / samples, b[j].data(), bdot[j].data());
-    mean += b[j] / samples;
-  }
-  // Gauss-Legendre nodes on [0, 1].
-  Eigen::VectorXd r(radial), w(radial);
-  {
-    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(radial, radial);
-    for (int i = 1; i < radial; ++i) jac(i, i - 1) = jac(i - 1, i) = i / std::sqrt(4.0 * i * i - 1.0);
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(jac);
-    for (int i = 0; i < radial; ++i) {
-      r(i) = 0.5 * (es.eigenvalues()(i) + 1.0);
-      w(i) = es.eigenvectors()(0, i) * es.eigenvectors()(0, i);  // sums to 1 on [0, 1]
-    }
-  }
-  auto ws = model.make_workspace();
-  LocalQuantities lq;
-  Twist first = Twist::Zero(), second = Twist::Zero();
-  Eigen::VectorXd point(m);
-  for (int j = 0; j < samples; ++j) {
-    model.evaluate(b[j].data(), Need::Connection, lq, ws);
-    first += lq.connection * bdot[j] / samples;
-    const Eigen::VectorXd radial_dir = b[j] - mean;
-    for (int q = 0; q < radial; ++q) {
-      point = mean + r(q) * radial_dir;
-      model.evaluate(point.data(), Need::Connection, lq, ws);
-      // Surface element of the cone: d/dr = b - mean, d/dt = r bdot.
-      second += w(q) * r(q) * lie_bracket(lq.connection * radial_dir, lq.connection * bdot[j]) / samples;
-    }
-  }
-  return first + second;
+Twist lie_bracket_estimate(const SwimmerModel& model, const Gait& gait, int samples, int radial,
+                           int bracket_samples) {
+  const auto sweep = detail::sweep_gait(model, gait, samples, false);
+  return sweep.first_order + detail::cone_bracket(model, gait, bracket_samples, radial);
 }
 
 }  // namespace swimbench::optimizer

@@ -10,34 +10,63 @@ namespace swimbench::optimizer {
 namespace {
 constexpr double kSnap = 1e-12;
 
-// Adds w * sum_r mu_r g_r^T g_r to the upper triangle of `full` (g is 3 x D, row-major).
-void add_outer(const double* g, int d, const Eigen::Vector3d& mu, double w, Eigen::MatrixXd& full) {
+// Adds w * sum_r mu_r g_r^T g_r to the upper triangle of the column-major d x d array `full`
+// (g is 3 x d, row-major), rows 0..rows-1 of the result only (the connection needs the top
+// three). One fused pass: this is the model's innermost loop, so small sizes are compiled
+// with D and the row count known.
+template <int D, bool kRotational>
+void add_outer_fixed(const double* __restrict g, int d, const double* c, int rows, double* __restrict full) {
+  const int n = D > 0 ? D : d;
+  const double* __restrict r0 = g;
+  const double* __restrict r1 = g + n;
+  const double* __restrict r2 = g + 2 * n;
+  for (int b = 0; b < n; ++b) {
+    const double x0 = c[0] * r0[b], x1 = c[1] * r1[b], x2 = kRotational ? c[2] * r2[b] : 0.0;
+    double* __restrict col = full + b * n;
+    const int top = b < rows ? b : rows - 1;
+    for (int a = 0; a <= top; ++a) col[a] += x0 * r0[a] + x1 * r1[a] + (kRotational ? x2 * r2[a] : 0.0);
+  }
+}
+
+template <bool kRotational>
+void add_outer_dispatch(const double* g, int d, const double* c, int rows, double* full) {
+  switch (d) {
+    case 4: return add_outer_fixed<4, kRotational>(g, d, c, rows, full);
+    case 5: return add_outer_fixed<5, kRotational>(g, d, c, rows, full);
+    case 6: return add_outer_fixed<6, kRotational>(g, d, c, rows, full);
+    case 7: return add_outer_fixed<7, kRotational>(g, d, c, rows, full);
+    default: return add_outer_fixed<0, kRotational>(g, d, c, rows, full);
+  }
+}
+
+void add_outer(const double* g, int d, const Eigen::Vector3d& mu, double w, int rows, double* full) {
+  const double c[3] = {w * mu[0], w * mu[1], w * mu[2]};
+  // Low Re has no rotational drag: skip the third row's products altogether.
+  if (mu[2] == 0.0)
+    add_outer_dispatch<false>(g, d, c, rows, full);
+  else
+    add_outer_dispatch<true>(g, d, c, rows, full);
+}
+
+// d/db of the above: w * sum_r mu_r (dg_r^T g_r + g_r^T dg_r), upper triangle.
+void add_outer_derivative(const double* __restrict g, const double* __restrict dg, int d,
+                          const Eigen::Vector3d& mu, double w, double* __restrict full) {
   for (int r = 0; r < 3; ++r) {
     const double c = w * mu[r];
     if (c == 0.0) continue;
-    const double* row = g + r * d;
-    for (int a = 0; a < d; ++a) {
-      const double ca = c * row[a];
-      for (int b = a; b < d; ++b) full(a, b) += ca * row[b];
+    const double* __restrict row = g + r * d;
+    const double* __restrict drow = dg + r * d;
+    for (int b = 0; b < d; ++b) {
+      double* __restrict col = full + b * d;
+      for (int a = 0; a <= b; ++a) col[a] += c * (drow[a] * row[b] + row[a] * drow[b]);
     }
   }
 }
 
-// d/db of the above: w * sum_r mu_r (dg_r^T g_r + g_r^T dg_r), upper triangle.
-void add_outer_derivative(const double* g, const double* dg, int d, const Eigen::Vector3d& mu,
-                          double w, Eigen::MatrixXd& full) {
-  for (int r = 0; r < 3; ++r) {
-    const double c = w * mu[r];
-    if (c == 0.0) continue;
-    const double* row = g + r * d;
-    const double* drow = dg + r * d;
-    for (int a = 0; a < d; ++a)
-      for (int b = a; b < d; ++b) full(a, b) += c * (drow[a] * row[b] + row[a] * drow[b]);
-  }
-}
-
+// Mirrors the upper triangle into the lower one.
 void symmetrise(Eigen::MatrixXd& m) {
-  m.triangularView<Eigen::StrictlyLower>() = m.transpose().triangularView<Eigen::StrictlyLower>();
+  for (int b = 0; b < m.cols(); ++b)
+    for (int a = 0; a < b; ++a) m(b, a) = m(a, b);
 }
 }  // namespace
 
@@ -76,8 +105,7 @@ SwimmerModel::SwimmerModel(Design design, FluidModel fluid, int segments)
 SwimmerModel::Workspace SwimmerModel::make_workspace() const {
   Workspace ws;
   const int nodes = node_count(), d = 3 + m_;
-  ws.th_m.resize(nodes);
-  ws.th_p.resize(nodes);
+  for (auto* v : {&ws.th_m, &ws.th_p, &ws.cos_m, &ws.sin_m, &ws.cos_p, &ws.sin_p}) v->resize(nodes);
   ws.px.resize(nodes);
   ws.py.resize(nodes);
   ws.dpx.resize(nodes * m_);
@@ -98,6 +126,15 @@ void SwimmerModel::kinematics(const double* b, bool second_order, Workspace& ws)
     }
     ws.th_m[n] = tm;
     ws.th_p[n] = tp;
+    ws.cos_m[n] = std::cos(tm);
+    ws.sin_m[n] = std::sin(tm);
+    if (jump_[n]) {
+      ws.cos_p[n] = std::cos(tp);
+      ws.sin_p[n] = std::sin(tp);
+    } else {
+      ws.cos_p[n] = ws.cos_m[n];
+      ws.sin_p[n] = ws.sin_m[n];
+    }
   }
   if (second_order) {
     ws.ddpx.assign(nodes * m_ * m_, 0.0);
@@ -107,8 +144,8 @@ void SwimmerModel::kinematics(const double* b, bool second_order, Workspace& ws)
   for (int i = 0; i < m_; ++i) ws.dpx[i] = ws.dpy[i] = 0.0;
   for (int n = 0; n + 1 < nodes; ++n) {
     const double half = h_[n] / 2.0;
-    const double ca = std::cos(ws.th_p[n]), sa = std::sin(ws.th_p[n]);
-    const double cb = std::cos(ws.th_m[n + 1]), sb = std::sin(ws.th_m[n + 1]);
+    const double ca = ws.cos_p[n], sa = ws.sin_p[n];
+    const double cb = ws.cos_m[n + 1], sb = ws.sin_m[n + 1];
     ws.px[n + 1] = ws.px[n] + half * (ca + cb);
     ws.py[n + 1] = ws.py[n] + half * (sa + sb);
     const double* ta = &Th_p[n * m_];
@@ -135,9 +172,8 @@ void SwimmerModel::kinematics(const double* b, bool second_order, Workspace& ws)
 // frame at a node: [Ad_{g^-1}, shape part]. `after` picks the head side of a joint.
 void SwimmerModel::node_row_block(int n, bool after, const Workspace& ws, double* g) const {
   const int d = 3 + m_;
-  const double th = after ? ws.th_p[n] : ws.th_m[n];
   const double* tr = after ? &Th_p[n * m_] : &Th_m[n * m_];
-  const double c = std::cos(th), s = std::sin(th);
+  const double c = after ? ws.cos_p[n] : ws.cos_m[n], s = after ? ws.sin_p[n] : ws.sin_m[n];
   const double px = ws.px[n], py = ws.py[n];
   double* r0 = g;
   double* r1 = g + d;
@@ -156,9 +192,8 @@ void SwimmerModel::node_row_block(int n, bool after, const Workspace& ws, double
 void SwimmerModel::node_row_block_derivative(int n, bool after, int k, const Workspace& ws,
                                              const double* g, double* dg) const {
   const int d = 3 + m_;
-  const double th = after ? ws.th_p[n] : ws.th_m[n];
   const double dth = after ? Th_p[n * m_ + k] : Th_m[n * m_ + k];
-  const double c = std::cos(th), s = std::sin(th);
+  const double c = after ? ws.cos_p[n] : ws.cos_m[n], s = after ? ws.sin_p[n] : ws.sin_m[n];
   // Rotating the frame: d(R^T w)/dtheta = (l_y, -l_x) for l = R^T w.
   for (int col = 0; col < d; ++col) {
     dg[col] = g[d + col] * dth;
@@ -177,8 +212,8 @@ void SwimmerModel::node_row_block_derivative(int n, bool after, int k, const Wor
   }
 }
 
-void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Workspace& ws) const {
-  const bool deriv = need == Need::MetricDerivative;
+void SwimmerModel::generic_quadrature(const double* b, bool deriv, int rows, Workspace& ws,
+                                      CentreSums& centre) const {
   kinematics(b, deriv, ws);
   const int nodes = node_count(), d = 3 + m_, blk = 3 * d;
   ws.full.setZero();
@@ -187,9 +222,9 @@ void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Wo
     for (auto& f : ws.dfull) f.setZero(d, d);
   }
   auto add = [&](const double* g, const double* dg, double w) {
-    add_outer(g, d, mu_, w, ws.full);
+    add_outer(g, d, mu_, w, rows, ws.full.data());
     if (deriv)
-      for (int k = 0; k < m_; ++k) add_outer_derivative(g, dg + k * blk, d, mu_, w, ws.dfull[k]);
+      for (int k = 0; k < m_; ++k) add_outer_derivative(g, dg + k * blk, d, mu_, w, ws.dfull[k].data());
   };
   auto block = [&](int n, bool after, std::vector<double>& g, std::vector<double>& dg) {
     node_row_block(n, after, ws, g.data());
@@ -217,16 +252,10 @@ void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Wo
       add(ws.g_prev.data(), ws.dg_prev.data(), right / 6.0);
     }
   }
-  symmetrise(ws.full);
-
-  const Eigen::Matrix3d mff = ws.full.topLeftCorner<3, 3>();
-  const Eigen::Matrix3d mff_inv = mff.inverse();
-  const Matrix3X x = mff_inv * ws.full.topRightCorner(3, m_);  // = -tail connection
-  out.tail_connection = -x;
-
   // Reported frame: centroid and mean tangent angle (trapezoid, exact on straight links).
   double cx = 0.0, cy = 0.0, mt = 0.0;
-  Eigen::Matrix<double, 2, Eigen::Dynamic> dc = Eigen::Matrix<double, 2, Eigen::Dynamic>::Zero(2, m_);
+  auto& dc = centre.rate;
+  dc.setZero(2, m_);
   for (int n = 0; n + 1 < nodes; ++n) {
     const double half = h_[n] / 2.0;
     cx += half * (ws.px[n] + ws.px[n + 1]);
@@ -237,7 +266,23 @@ void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Wo
       dc(1, i) += half * (ws.dpy[n * m_ + i] + ws.dpy[(n + 1) * m_ + i]);
     }
   }
-  out.reported_frame = SE2(cx, cy, mt);
+  centre.cx = cx;
+  centre.cy = cy;
+  centre.mean_theta = mt;
+}
+
+void SwimmerModel::finish(Need need, const CentreSums& centre, LocalQuantities& out, Workspace& ws) const {
+  const bool deriv = need == Need::MetricDerivative;
+  symmetrise(ws.full);
+
+  const Eigen::Matrix3d mff = ws.full.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d mff_inv = mff.inverse();
+  const Matrix3X x = mff_inv * ws.full.topRightCorner(3, m_);  // = -tail connection
+  out.tail_connection = -x;
+
+  const double mt = centre.mean_theta;
+  const auto& dc = centre.rate;
+  out.reported_frame = SE2(centre.cx, centre.cy, mt);
   const Eigen::Matrix3d ad_inv = out.reported_frame.inverse().adjoint();
   const double c = std::cos(mt), s = std::sin(mt);
   Eigen::Matrix2d rt;
@@ -263,6 +308,116 @@ void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Wo
   }
 }
 
+void SwimmerModel::evaluate_generic(const double* b, Need need, LocalQuantities& out, Workspace& ws) const {
+  CentreSums centre;
+  const bool deriv = need == Need::MetricDerivative;
+  generic_quadrature(b, deriv, need == Need::Connection ? 3 : 3 + m_, ws, centre);
+  finish(need, centre, out, ws);
+}
+
+void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Workspace& ws) const {
+  if (need == Need::MetricDerivative || m_ > 3) return evaluate_generic(b, need, out, ws);
+  CentreSums centre;
+  const bool rot = mu_[2] != 0.0, all = need != Need::Connection;
+  auto run = [&]<int M>() {
+    if (rot && all) fused_quadrature<M, true, true>(b, ws, centre);
+    else if (rot) fused_quadrature<M, true, false>(b, ws, centre);
+    else if (all) fused_quadrature<M, false, true>(b, ws, centre);
+    else fused_quadrature<M, false, false>(b, ws, centre);
+  };
+  if (m_ == 1) run.template operator()<1>();
+  else if (m_ == 2) run.template operator()<2>();
+  else run.template operator()<3>();
+  finish(need, centre, out, ws);
+}
+
+template <int M, bool kRotational, bool kAllRows>
+void SwimmerModel::fused_quadrature(const double* b, Workspace& ws, CentreSums& centre) const {
+  constexpr int D = 3 + M;
+  constexpr int kRows = kAllRows ? D : 3;
+  const double mu0 = mu_[0], mu1 = mu_[1], mu2 = mu_[2];
+  double f[D * D] = {};
+  double bb[M];
+  for (int i = 0; i < M; ++i) bb[i] = b[i];
+
+  // Rank-3 update of the upper triangle with w * G^T mu G for G = [r0; r1; r2].
+  auto accumulate = [&](const double* g, double w) {
+    const double* r0 = g;
+    const double* r1 = g + D;
+    const double* r2 = g + 2 * D;
+    for (int c = 0; c < D; ++c) {
+      const double x0 = w * mu0 * r0[c], x1 = w * mu1 * r1[c], x2 = kRotational ? w * mu2 * r2[c] : 0.0;
+      const int top = c < kRows ? c : kRows - 1;
+      for (int a = 0; a <= top; ++a) f[c * D + a] += x0 * r0[a] + x1 * r1[a] + (kRotational ? x2 * r2[a] : 0.0);
+    }
+  };
+  double px = 0.0, py = 0.0, P[2 * M] = {};
+  double cx = 0.0, cy = 0.0, mt = 0.0, dc[2 * M] = {};
+  auto build = [&](double c, double s, const double* tr, double* g) {
+    g[0] = c, g[D] = -s, g[2 * D] = 0.0;
+    g[1] = s, g[D + 1] = c, g[2 * D + 1] = 0.0;
+    g[2] = s * px - c * py, g[D + 2] = c * px + s * py, g[2 * D + 2] = 1.0;
+    for (int i = 0; i < M; ++i) {
+      g[3 + i] = c * P[2 * i] + s * P[2 * i + 1];
+      g[D + 3 + i] = -s * P[2 * i] + c * P[2 * i + 1];
+      g[2 * D + 3 + i] = tr[i];
+    }
+  };
+  double gprev[3 * D], gcur[3 * D], gmid[3 * D];
+  double cprev = 1.0, sprev = 0.0, thprev = 0.0;
+  const double* trprev = nullptr;
+  const int nodes = node_count();
+  for (int n = 0; n < nodes; ++n) {
+    const double* tm = &Th_m[n * M];
+    double thm = 0.0;
+    for (int i = 0; i < M; ++i) thm += tm[i] * bb[i];
+    const double cm = std::cos(thm), sm = std::sin(thm);
+    const double left = n > 0 ? h_[n - 1] : 0.0, right = n + 1 < nodes ? h_[n] : 0.0;
+    if (n > 0) {
+      // Trapezoidal step of the backbone and of its shape derivative, as in kinematics().
+      const double half = left / 2.0, ox = px, oy = py;
+      px += half * (cprev + cm);
+      py += half * (sprev + sm);
+      cx += half * (ox + px);
+      cy += half * (oy + py);
+      mt += half * (thprev + thm);
+      for (int i = 0; i < M; ++i) {
+        const double qx = P[2 * i], qy = P[2 * i + 1];
+        P[2 * i] += half * (-sprev * trprev[i] - sm * tm[i]);
+        P[2 * i + 1] += half * (cprev * trprev[i] + cm * tm[i]);
+        dc[2 * i] += half * (qx + P[2 * i]);
+        dc[2 * i + 1] += half * (qy + P[2 * i + 1]);
+      }
+    }
+    build(cm, sm, tm, gcur);
+    if (n > 0) {
+      for (int q = 0; q < 3 * D; ++q) gmid[q] = 0.5 * (gprev[q] + gcur[q]);
+      accumulate(gmid, 4.0 * left / 6.0);
+    }
+    if (!jump_[n]) {
+      accumulate(gcur, (left + right) / 6.0);
+      for (int q = 0; q < 3 * D; ++q) gprev[q] = gcur[q];
+      cprev = cm, sprev = sm, thprev = thm, trprev = tm;
+    } else {
+      accumulate(gcur, left / 6.0);
+      const double* tp = &Th_p[n * M];
+      double thp = 0.0;
+      for (int i = 0; i < M; ++i) thp += tp[i] * bb[i];
+      const double cp = std::cos(thp), sp = std::sin(thp);
+      build(cp, sp, tp, gprev);
+      accumulate(gprev, right / 6.0);
+      cprev = cp, sprev = sp, thprev = thp, trprev = tp;
+    }
+  }
+  for (int c = 0; c < D; ++c)
+    for (int a = 0; a < D; ++a) ws.full(a, c) = a <= c ? f[c * D + a] : 0.0;
+  centre.cx = cx;
+  centre.cy = cy;
+  centre.mean_theta = mt;
+  centre.rate.resize(2, M);
+  for (int i = 0; i < M; ++i) centre.rate(0, i) = dc[2 * i], centre.rate(1, i) = dc[2 * i + 1];
+}
+
 LocalQuantities SwimmerModel::evaluate(const Eigen::VectorXd& b, Need need) const {
   if (b.size() != m_) throw std::invalid_argument("shape vector size does not match the mode count");
   auto ws = make_workspace();
@@ -275,7 +430,7 @@ BodyShape SwimmerModel::shape(const Eigen::VectorXd& b) const {
   if (b.size() != m_) throw std::invalid_argument("shape vector size does not match the mode count");
   auto ws = make_workspace();
   LocalQuantities lq;
-  evaluate(b.data(), Need::Connection, lq, ws);
+  evaluate_generic(b.data(), Need::Connection, lq, ws);  // fills the node positions too
   BodyShape out;
   out.s = s_;
   for (int n = 0; n < node_count(); ++n) out.point.emplace_back(ws.px[n], ws.py[n]);
@@ -288,7 +443,7 @@ BodyShape SwimmerModel::shape(const Eigen::VectorXd& b) const {
 Matrix3X SwimmerModel::connection_field(const Eigen::VectorXd& b) const {
   auto ws = make_workspace();
   LocalQuantities lq;
-  evaluate(b.data(), Need::Connection, lq, ws);
+  evaluate_generic(b.data(), Need::Connection, lq, ws);  // fills the node positions too
   const int nodes = node_count();
   // J^T mu J per piece (same quadrature as evaluate), then suffix sums from the head.
   auto jmat = [&](double th, double px, double py) {

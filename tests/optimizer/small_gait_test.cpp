@@ -47,7 +47,7 @@ TEST(SmallGaits, LieBracketEstimateAgreesToLeadingOrder) {
     for (double eps : {0.2, 0.1, 0.05}) {
       const Gait gait(small_circle(eps, c.cx, c.cy));
       const Twist exact = exact_displacement(model, gait, 1e-13).displacement.log();
-      const Twist est = lie_bracket_estimate(model, gait, 200, 6);
+      const Twist est = lie_bracket_estimate(model, gait, 200, 6, 100);
       const double rel = (est - exact).norm() / exact.norm();
       EXPECT_LT(rel, prev) << c.fluid.name() << " eps=" << eps;  // the gap closes as eps -> 0
       prev = rel;

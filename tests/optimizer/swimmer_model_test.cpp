@@ -98,3 +98,35 @@ TEST(SwimmerModel, ConnectionFieldReproducesTheReducedConnection) {
 
 }  // namespace
 }  // namespace swimbench::optimizer
+
+namespace swimbench::optimizer {
+namespace {
+using namespace testing;
+
+// The fixed-size fast path (1 to 3 modes) and the general path compute the same quantities.
+TEST(SwimmerModel, FastPathAgreesWithTheGeneralPath) {
+  const std::vector<Design> designs = {
+      {ShapeMode::fourier(2, FourierPhase::Sin)}, serpenoid_modes(), three_link_modes(),
+      {ShapeMode::joint(0.3), ShapeMode::spline({0.2, 1.0, -0.4, 0.3}), ShapeMode::fourier(1, FourierPhase::Cos)}};
+  for (const auto& design : designs) {
+    for (const auto fluid : {low_re(), high_re()}) {
+      const SwimmerModel model(design, fluid, 57);
+      auto ws = model.make_workspace();
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(model.mode_count(), 1.7, -0.9);
+      for (const Need need : {Need::Connection, Need::Metric}) {
+        LocalQuantities fast, general;
+        model.evaluate(b.data(), need, fast, ws);
+        model.evaluate_generic(b.data(), need, general, ws);
+        EXPECT_TRUE(fast.connection.isApprox(general.connection, 1e-13)) << design[0].describe();
+        EXPECT_NEAR(fast.reported_frame.x(), general.reported_frame.x(), 1e-14);
+        EXPECT_NEAR(fast.reported_frame.theta(), general.reported_frame.theta(), 1e-14);
+        if (need == Need::Metric) {
+          EXPECT_TRUE(fast.metric.isApprox(general.metric, 1e-13));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swimbench::optimizer

@@ -14,9 +14,12 @@ std::string to_string(Direction d);
 double component(const SE2& g, Direction d);
 
 struct EvaluationOptions {
-  int time_samples = 100;    // cost and Lie-bracket estimate (periodic rule in t)
-  double tolerance = 1e-9;   // relative and absolute error per step of the SE(2) integration
-  int radial_points = 4;     // Gauss points across the surface spanning the gait (Lie bracket)
+  int time_samples = 100;    // cost and the line integral of the Lie-bracket estimate
+  double tolerance = 1e-8;   // relative and absolute error per step of the SE(2) integration
+  // The bracket's surface integral over the cone spanning the gait: its integrand is smooth, so
+  // a coarser grid suffices (25 x 3 agrees with 800 x 8 to about 3e-6 relative).
+  int bracket_time_samples = 25;
+  int radial_points = 3;
   Direction direction = Direction::X;
 };
 
@@ -28,13 +31,13 @@ struct DisplacementIntegration {
 // Integrates d/dt g = g xi^, xi = A(b) bdot, from the identity over one period with an embedded
 // Dormand-Prince 5(4) pair in the global chart (x, y, theta) of SE(2).
 DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
-                                           double tolerance = 1e-9);
+                                           double tolerance = 1e-8);
 
 // First order: the line integral of the connection (Stokes for dA); second order: the local
 // Lie bracket [A db, A db] over the cone from the mean shape to the gait curve. Returns the
 // estimate of log(g) as a twist.
 Twist lie_bracket_estimate(const SwimmerModel& model, const Gait& gait, int time_samples = 100,
-                           int radial_points = 4);
+                           int radial_points = 3, int bracket_time_samples = 25);
 
 // S of conventions.md: low Re, integral of sqrt(bdot' M bdot); high Re, (integral of a' M a)^1/4
 // with the covariant acceleration a = bddot + M^-1 C.

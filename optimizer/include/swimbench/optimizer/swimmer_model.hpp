@@ -52,6 +52,7 @@ class SwimmerModel {
   // Scratch buffers for one thread; evaluate() allocates nothing once it has one.
   struct Workspace {
     std::vector<double> th_m, th_p;  // tangent angles at nodes
+    std::vector<double> cos_m, sin_m, cos_p, sin_p;  // their cosines and sines, computed once
     std::vector<double> px, py;      // positions
     std::vector<double> dpx, dpy;    // d position / d b_i, node-major
     std::vector<double> ddpx, ddpy;  // d2 position / d b_i d b_k
@@ -62,6 +63,8 @@ class SwimmerModel {
   Workspace make_workspace() const;
 
   void evaluate(const double* b, Need need, LocalQuantities& out, Workspace& ws) const;
+  // The same through the general-size code path only (tests compare the two).
+  void evaluate_generic(const double* b, Need need, LocalQuantities& out, Workspace& ws) const;
   LocalQuantities evaluate(const Eigen::VectorXd& b, Need need = Need::Metric) const;
 
   BodyShape shape(const Eigen::VectorXd& b) const;
@@ -70,7 +73,17 @@ class SwimmerModel {
   Matrix3X connection_field(const Eigen::VectorXd& b) const;
 
  private:
+  struct CentreSums {
+    double cx = 0.0, cy = 0.0, mean_theta = 0.0;
+    Eigen::Matrix<double, 2, Eigen::Dynamic> rate;  // d centroid / d b
+  };
   void kinematics(const double* b, bool second_order, Workspace& ws) const;
+  void generic_quadrature(const double* b, bool deriv, int rows, Workspace& ws, CentreSums& centre) const;
+  // One pass over the nodes for a few modes, sizes known at compile time; fills the same upper
+  // triangle of ws.full as generic_quadrature.
+  template <int M, bool kRotational, bool kAllRows>
+  void fused_quadrature(const double* b, Workspace& ws, CentreSums& centre) const;
+  void finish(Need need, const CentreSums& centre, LocalQuantities& out, Workspace& ws) const;
   void node_row_block(int node, bool after, const Workspace& ws, double* g) const;
   void node_row_block_derivative(int node, bool after, int k, const Workspace& ws, const double* g,
                                  double* dg) const;
