@@ -18,3 +18,14 @@ add_subdirectory(bench)
 if(SWIMBENCH_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# The code follows .clang-format (checked, not rewritten).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE SWIMBENCH_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/optimizer/*.cpp ${PROJECT_SOURCE_DIR}/optimizer/*.hpp
+       ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.hpp
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+  add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${SWIMBENCH_SOURCES})
+  set_tests_properties(clang_format PROPERTIES LABELS unit)
+endif()

@@ -46,7 +46,8 @@ double finish_cost(const SwimmerModel& model, const GaitSweep& sweep) {
 }
 
 Twist cone_bracket(const SwimmerModel& model, const Gait& gait, int samples, int radial) {
-  if (radial < 1 || samples < 4) throw std::invalid_argument("too few quadrature points for the bracket");
+  if (radial < 1 || samples < 4)
+    throw std::invalid_argument("too few quadrature points for the bracket");
   const int m = model.mode_count();
   std::vector<Eigen::VectorXd> b(samples, Eigen::VectorXd(m)), bdot(samples, Eigen::VectorXd(m));
   Eigen::VectorXd mean = Eigen::VectorXd::Zero(m);
@@ -73,7 +74,8 @@ Twist cone_bracket(const SwimmerModel& model, const Gait& gait, int samples, int
       point = mean + r(q) * radial_dir;
       model.evaluate(point.data(), Need::Connection, lq, ws);
       // Surface element of the cone: d/dr = b - mean, d/dt = r bdot.
-      second += w(q) * r(q) * lie_bracket(lq.connection * radial_dir, lq.connection * bdot[j]) / samples;
+      second +=
+          w(q) * r(q) * lie_bracket(lq.connection * radial_dir, lq.connection * bdot[j]) / samples;
     }
   }
   return second;

@@ -28,7 +28,8 @@ NaturalCubicSpline::NaturalCubicSpline(std::vector<double> values) : values_(std
         d[i] = (rhs - d[i - 1]) / den;
       }
     }
-    for (int i = m - 1; i >= 0; --i) second_[i + 1] = d[i] - (i + 1 < m ? c[i] * second_[i + 2] : 0.0);
+    for (int i = m - 1; i >= 0; --i)
+      second_[i + 1] = d[i] - (i + 1 < m ? c[i] * second_[i + 2] : 0.0);
   }
   prefix_.assign(n, 0.0);
   for (int j = 0; j + 1 < n; ++j) {
@@ -48,14 +49,16 @@ double NaturalCubicSpline::value(double s) const {
   const int j = interval(s);
   const double a = (j + 1) * h_ - s, b = s - j * h_;
   return (second_[j] * a * a * a + second_[j + 1] * b * b * b) / (6.0 * h_) +
-         (values_[j] / h_ - second_[j] * h_ / 6.0) * a + (values_[j + 1] / h_ - second_[j + 1] * h_ / 6.0) * b;
+         (values_[j] / h_ - second_[j] * h_ / 6.0) * a +
+         (values_[j + 1] / h_ - second_[j + 1] * h_ / 6.0) * b;
 }
 
 double NaturalCubicSpline::derivative(double s) const {
   const int j = interval(s);
   const double a = (j + 1) * h_ - s, b = s - j * h_;
   return (-second_[j] * a * a + second_[j + 1] * b * b) / (2.0 * h_) -
-         (values_[j] / h_ - second_[j] * h_ / 6.0) + (values_[j + 1] / h_ - second_[j + 1] * h_ / 6.0);
+         (values_[j] / h_ - second_[j] * h_ / 6.0) +
+         (values_[j + 1] / h_ - second_[j + 1] * h_ / 6.0);
 }
 
 double NaturalCubicSpline::integral(double s) const {

@@ -15,10 +15,12 @@ constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 constexpr double a21 = 1.0 / 5;
 constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
 constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                 a54 = -212.0 / 729;
 constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
                  a65 = -5103.0 / 18656;
-constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
+                 b6 = 11.0 / 84;
 constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                  e6 = 22.0 / 525, e7 = -1.0 / 40;
 
@@ -50,7 +52,8 @@ State rate(const State& y, const Twist& xi) {
 }
 }  // namespace
 
-DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait, double tol) {
+DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
+                                           double tol) {
   if (gait.size() != model.mode_count())
     throw std::invalid_argument("the gait has a different number of shape variables than modes");
   if (!(tol > 0.0)) throw std::invalid_argument("the integration tolerance must be positive");
@@ -77,7 +80,8 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
     const State k3 = rate(y + h * (a31 * k1 + a32 * k2), xi(t + c3 * h));
     const State k4 = rate(y + h * (a41 * k1 + a42 * k2 + a43 * k3), xi(t + c4 * h));
     const State k5 = rate(y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), xi(t + c5 * h));
-    const State k6 = rate(y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), xi(t + h));
+    const State k6 =
+        rate(y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), xi(t + h));
     const State y5 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
     const State k7 = rate(y5, xi(t + h));
     const State err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
@@ -97,7 +101,8 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
     }
     const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(norm, -0.2), 0.2, 5.0);
     if (norm <= 1.0)
-      h = last_in_piece ? std::max(proposed, h * factor) : h * factor;  // a clipped step says little
+      h = last_in_piece ? std::max(proposed, h * factor)
+                        : h * factor;  // a clipped step says little
     else
       h *= std::min(1.0, factor);
     if (h < 1e-12) throw std::runtime_error("SE(2) integration step size underflow");

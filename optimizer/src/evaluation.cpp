@@ -36,16 +36,18 @@ Evaluation evaluate(const SwimmerModel& model, const Gait& gait, const Evaluatio
   e.displacement = integration.displacement;
   const auto sweep = detail::sweep_gait(model, gait, options.time_samples, true);
   e.lie_bracket_twist =
-      sweep.first_order + detail::cone_bracket(model, gait, options.bracket_time_samples, options.radial_points);
+      sweep.first_order +
+      detail::cone_bracket(model, gait, options.bracket_time_samples, options.radial_points);
   e.lie_bracket_estimate = SE2::exp(e.lie_bracket_twist);
   e.cost = detail::finish_cost(model, sweep);
   e.direction = options.direction;
-  e.efficiency = e.cost > 0.0 ? std::abs(component(e.displacement, options.direction)) / e.cost : 0.0;
+  e.efficiency =
+      e.cost > 0.0 ? std::abs(component(e.displacement, options.direction)) / e.cost : 0.0;
   e.segments = model.segments();
   e.time_samples = options.time_samples;
   e.integration_steps = integration.steps;
-  e.connection_evaluations =
-      integration.evaluations + options.time_samples + options.bracket_time_samples * options.radial_points;
+  e.connection_evaluations = integration.evaluations + options.time_samples +
+                             options.bracket_time_samples * options.radial_points;
   return e;
 }
 

@@ -32,7 +32,9 @@ std::vector<double> Gait::breakpoints() const {
     for (int j = 1; j < n; ++j) t.push_back(static_cast<double>(j) / n);
   }
   std::sort(t.begin(), t.end());
-  t.erase(std::unique(t.begin(), t.end(), [](double a, double b) { return std::abs(a - b) < 1e-14; }), t.end());
+  t.erase(
+      std::unique(t.begin(), t.end(), [](double a, double b) { return std::abs(a - b) < 1e-14; }),
+      t.end());
   return t;
 }
 

@@ -1,10 +1,10 @@
 #include "swimbench/optimizer/gait_file.hpp"
 
+#include <unistd.h>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace swimbench::optimizer {
 
@@ -45,11 +45,14 @@ struct Reader {
     return v.get<std::string>();
   }
   std::vector<double> numbers(const json& v, const std::string& field, std::size_t min_size) const {
-    if (!v.is_array()) fail(field, "expected an array of numbers, got " + std::string(v.type_name()));
+    if (!v.is_array())
+      fail(field, "expected an array of numbers, got " + std::string(v.type_name()));
     if (v.size() < min_size)
-      fail(field, "expected at least " + std::to_string(min_size) + " numbers, got " + std::to_string(v.size()));
+      fail(field, "expected at least " + std::to_string(min_size) + " numbers, got " +
+                      std::to_string(v.size()));
     std::vector<double> out;
-    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(number(v[i], field + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out.push_back(number(v[i], field + "[" + std::to_string(i) + "]"));
     return out;
   }
 };
@@ -64,7 +67,8 @@ ShapeMode parse_mode(const Reader& r, const json& v, const std::string& field) {
   if (type == "joint") {
     const std::string f = field + ".s";
     const double s = r.number(r.member(v, "s", f), f);
-    if (!(s > 0.0 && s < 1.0)) r.fail(f, "expected a position strictly inside (0, 1), got " + std::to_string(s));
+    if (!(s > 0.0 && s < 1.0))
+      r.fail(f, "expected a position strictly inside (0, 1), got " + std::to_string(s));
     return ShapeMode::joint(s);
   }
   if (type == "fourier") {
@@ -73,7 +77,8 @@ ShapeMode parse_mode(const Reader& r, const json& v, const std::string& field) {
     if (!k.is_number_integer() || k.get<long long>() < 1 || k.get<long long>() > 1000)
       r.fail(fk, "expected a positive integer wavenumber");
     const std::string phase = r.string(r.member(v, "phase", fp), fp);
-    if (phase != "cos" && phase != "sin") r.fail(fp, "expected \"cos\" or \"sin\", got \"" + phase + "\"");
+    if (phase != "cos" && phase != "sin")
+      r.fail(fp, "expected \"cos\" or \"sin\", got \"" + phase + "\"");
     return ShapeMode::fourier(static_cast<int>(k.get<long long>()),
                               phase == "cos" ? FourierPhase::Cos : FourierPhase::Sin);
   }
@@ -86,7 +91,8 @@ GaitFile parse_gait_json(const json& doc, const std::string& name) {
   const Reader r{name};
   r.object(doc, "");
   const std::string format = r.string(r.member(doc, "format", "format"), "format");
-  if (format != kGaitFormat) r.fail("format", std::string("expected \"") + kGaitFormat + "\", got \"" + format + "\"");
+  if (format != kGaitFormat)
+    r.fail("format", std::string("expected \"") + kGaitFormat + "\", got \"" + format + "\"");
 
   GaitFile out;
   const json& sw = r.object(r.member(doc, "swimmer", "swimmer"), "swimmer");
@@ -101,19 +107,22 @@ GaitFile parse_gait_json(const json& doc, const std::string& name) {
     out.fluid.re = Regime::High;
     if (sw.contains("slenderness")) {
       out.fluid.slenderness = r.number(sw["slenderness"], "swimmer.slenderness");
-      if (!(out.fluid.slenderness >= 1.0)) r.fail("swimmer.slenderness", "expected a number >= 1 (length over radius)");
+      if (!(out.fluid.slenderness >= 1.0))
+        r.fail("swimmer.slenderness", "expected a number >= 1 (length over radius)");
     }
   } else {
     r.fail("swimmer.re", "expected \"low\" or \"high\", got \"" + re + "\"");
   }
 
   const json& modes = r.member(doc, "modes", "modes");
-  if (!modes.is_array() || modes.empty()) r.fail("modes", "expected a non-empty array of shape modes");
+  if (!modes.is_array() || modes.empty())
+    r.fail("modes", "expected a non-empty array of shape modes");
   for (std::size_t i = 0; i < modes.size(); ++i)
     out.modes.push_back(parse_mode(r, modes[i], "modes[" + std::to_string(i) + "]"));
 
   const json& gait = r.member(doc, "gait", "gait");
-  if (!gait.is_array()) r.fail("gait", "expected an array of rows, got " + std::string(gait.type_name()));
+  if (!gait.is_array())
+    r.fail("gait", "expected an array of rows, got " + std::string(gait.type_name()));
   if (gait.size() != modes.size())
     r.fail("gait", "expected one row per mode (" + std::to_string(modes.size()) + "), got " +
                        std::to_string(gait.size()));
@@ -126,7 +135,8 @@ GaitFile read_gait_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw GaitFileError(name, "", "no such file");
-  if (std::filesystem::is_directory(path, ec)) throw GaitFileError(name, "", "is a directory, expected a gait file");
+  if (std::filesystem::is_directory(path, ec))
+    throw GaitFileError(name, "", "is a directory, expected a gait file");
   std::ifstream in(path);
   if (!in) throw GaitFileError(name, "", "cannot be opened for reading");
   std::stringstream buf;
@@ -172,7 +182,9 @@ void write_gait_file(const std::filesystem::path& path, const json& doc) {
   const auto tmp = path.string() + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw std::runtime_error(path.string() + ": cannot write (directory missing or not writable)");
+    if (!out)
+      throw std::runtime_error(path.string() +
+                               ": cannot write (directory missing or not writable)");
     out << doc.dump(2) << "\n";
     out.flush();
     if (!out) {

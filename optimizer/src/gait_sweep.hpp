@@ -16,6 +16,7 @@ GaitSweep sweep_gait(const SwimmerModel& model, const Gait& gait, int samples, b
 double finish_cost(const SwimmerModel& model, const GaitSweep& sweep);
 // Second-order term: the local Lie bracket over the cone from the mean shape to the gait, on
 // its own grid of time samples.
-Twist cone_bracket(const SwimmerModel& model, const Gait& gait, int time_samples, int radial_points);
+Twist cone_bracket(const SwimmerModel& model, const Gait& gait, int time_samples,
+                   int radial_points);
 
 }  // namespace swimbench::optimizer::detail

@@ -15,7 +15,8 @@ ShapeMode ShapeMode::spline(std::vector<double> control_points) {
 }
 
 ShapeMode ShapeMode::joint(double s0) {
-  if (!(s0 > 0.0 && s0 < 1.0)) throw std::invalid_argument("a joint must sit strictly inside (0, 1)");
+  if (!(s0 > 0.0 && s0 < 1.0))
+    throw std::invalid_argument("a joint must sit strictly inside (0, 1)");
   ShapeMode m;
   m.type_ = ModeType::Joint;
   m.joint_s_ = s0;
@@ -79,7 +80,8 @@ std::string ShapeMode::describe() const {
       os << "joint(s=" << joint_s_ << ")";
       break;
     case ModeType::Fourier:
-      os << "fourier(k=" << wavenumber_ << ", " << (phase_ == FourierPhase::Cos ? "cos" : "sin") << ")";
+      os << "fourier(k=" << wavenumber_ << ", " << (phase_ == FourierPhase::Cos ? "cos" : "sin")
+         << ")";
       break;
   }
   return os.str();

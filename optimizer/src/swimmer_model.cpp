@@ -15,7 +15,8 @@ constexpr double kSnap = 1e-12;
 // three). One fused pass: this is the model's innermost loop, so small sizes are compiled
 // with D and the row count known.
 template <int D, bool kRotational>
-void add_outer_fixed(const double* __restrict g, int d, const double* c, int rows, double* __restrict full) {
+void add_outer_fixed(const double* __restrict g, int d, const double* c, int rows,
+                     double* __restrict full) {
   const int n = D > 0 ? D : d;
   const double* __restrict r0 = g;
   const double* __restrict r1 = g + n;
@@ -24,22 +25,29 @@ void add_outer_fixed(const double* __restrict g, int d, const double* c, int row
     const double x0 = c[0] * r0[b], x1 = c[1] * r1[b], x2 = kRotational ? c[2] * r2[b] : 0.0;
     double* __restrict col = full + b * n;
     const int top = b < rows ? b : rows - 1;
-    for (int a = 0; a <= top; ++a) col[a] += x0 * r0[a] + x1 * r1[a] + (kRotational ? x2 * r2[a] : 0.0);
+    for (int a = 0; a <= top; ++a)
+      col[a] += x0 * r0[a] + x1 * r1[a] + (kRotational ? x2 * r2[a] : 0.0);
   }
 }
 
 template <bool kRotational>
 void add_outer_dispatch(const double* g, int d, const double* c, int rows, double* full) {
   switch (d) {
-    case 4: return add_outer_fixed<4, kRotational>(g, d, c, rows, full);
-    case 5: return add_outer_fixed<5, kRotational>(g, d, c, rows, full);
-    case 6: return add_outer_fixed<6, kRotational>(g, d, c, rows, full);
-    case 7: return add_outer_fixed<7, kRotational>(g, d, c, rows, full);
-    default: return add_outer_fixed<0, kRotational>(g, d, c, rows, full);
+    case 4:
+      return add_outer_fixed<4, kRotational>(g, d, c, rows, full);
+    case 5:
+      return add_outer_fixed<5, kRotational>(g, d, c, rows, full);
+    case 6:
+      return add_outer_fixed<6, kRotational>(g, d, c, rows, full);
+    case 7:
+      return add_outer_fixed<7, kRotational>(g, d, c, rows, full);
+    default:
+      return add_outer_fixed<0, kRotational>(g, d, c, rows, full);
   }
 }
 
-void add_outer(const double* g, int d, const Eigen::Vector3d& mu, double w, int rows, double* full) {
+void add_outer(const double* g, int d, const Eigen::Vector3d& mu, double w, int rows,
+               double* full) {
   const double c[3] = {w * mu[0], w * mu[1], w * mu[2]};
   // Low Re has no rotational drag: skip the third row's products altogether.
   if (mu[2] == 0.0)
@@ -224,12 +232,14 @@ void SwimmerModel::generic_quadrature(const double* b, bool deriv, int rows, Wor
   auto add = [&](const double* g, const double* dg, double w) {
     add_outer(g, d, mu_, w, rows, ws.full.data());
     if (deriv)
-      for (int k = 0; k < m_; ++k) add_outer_derivative(g, dg + k * blk, d, mu_, w, ws.dfull[k].data());
+      for (int k = 0; k < m_; ++k)
+        add_outer_derivative(g, dg + k * blk, d, mu_, w, ws.dfull[k].data());
   };
   auto block = [&](int n, bool after, std::vector<double>& g, std::vector<double>& dg) {
     node_row_block(n, after, ws, g.data());
     if (deriv)
-      for (int k = 0; k < m_; ++k) node_row_block_derivative(n, after, k, ws, g.data(), dg.data() + k * blk);
+      for (int k = 0; k < m_; ++k)
+        node_row_block_derivative(n, after, k, ws, g.data(), dg.data() + k * blk);
   };
   // Piecewise-linear local velocity, integrated exactly: Simpson's weights on the ends and the
   // mean of the ends; a continuous node's two end weights merge.
@@ -271,7 +281,8 @@ void SwimmerModel::generic_quadrature(const double* b, bool deriv, int rows, Wor
   centre.mean_theta = mt;
 }
 
-void SwimmerModel::finish(Need need, const CentreSums& centre, LocalQuantities& out, Workspace& ws) const {
+void SwimmerModel::finish(Need need, const CentreSums& centre, LocalQuantities& out,
+                          Workspace& ws) const {
   const bool deriv = need == Need::MetricDerivative;
   symmetrise(ws.full);
 
@@ -303,12 +314,13 @@ void SwimmerModel::finish(Need need, const CentreSums& centre, LocalQuantities& 
     const Eigen::MatrixXd dfb = ws.dfull[k].topRightCorner(3, m_);
     const Eigen::MatrixXd t = dfb.transpose() * x;
     // Derivative of the Schur complement Mbb - Mfb^T Mff^-1 Mfb.
-    out.metric_derivative[k] = ws.dfull[k].bottomRightCorner(m_, m_) - t - t.transpose() +
-                               x.transpose() * dff * x;
+    out.metric_derivative[k] =
+        ws.dfull[k].bottomRightCorner(m_, m_) - t - t.transpose() + x.transpose() * dff * x;
   }
 }
 
-void SwimmerModel::evaluate_generic(const double* b, Need need, LocalQuantities& out, Workspace& ws) const {
+void SwimmerModel::evaluate_generic(const double* b, Need need, LocalQuantities& out,
+                                    Workspace& ws) const {
   CentreSums centre;
   const bool deriv = need == Need::MetricDerivative;
   generic_quadrature(b, deriv, need == Need::Connection ? 3 : 3 + m_, ws, centre);
@@ -320,14 +332,21 @@ void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Wo
   CentreSums centre;
   const bool rot = mu_[2] != 0.0, all = need != Need::Connection;
   auto run = [&]<int M>() {
-    if (rot && all) fused_quadrature<M, true, true>(b, ws, centre);
-    else if (rot) fused_quadrature<M, true, false>(b, ws, centre);
-    else if (all) fused_quadrature<M, false, true>(b, ws, centre);
-    else fused_quadrature<M, false, false>(b, ws, centre);
+    if (rot && all)
+      fused_quadrature<M, true, true>(b, ws, centre);
+    else if (rot)
+      fused_quadrature<M, true, false>(b, ws, centre);
+    else if (all)
+      fused_quadrature<M, false, true>(b, ws, centre);
+    else
+      fused_quadrature<M, false, false>(b, ws, centre);
   };
-  if (m_ == 1) run.template operator()<1>();
-  else if (m_ == 2) run.template operator()<2>();
-  else run.template operator()<3>();
+  if (m_ == 1)
+    run.template operator()<1>();
+  else if (m_ == 2)
+    run.template operator()<2>();
+  else
+    run.template operator()<3>();
   finish(need, centre, out, ws);
 }
 
@@ -346,9 +365,11 @@ void SwimmerModel::fused_quadrature(const double* b, Workspace& ws, CentreSums& 
     const double* r1 = g + D;
     const double* r2 = g + 2 * D;
     for (int c = 0; c < D; ++c) {
-      const double x0 = w * mu0 * r0[c], x1 = w * mu1 * r1[c], x2 = kRotational ? w * mu2 * r2[c] : 0.0;
+      const double x0 = w * mu0 * r0[c], x1 = w * mu1 * r1[c],
+                   x2 = kRotational ? w * mu2 * r2[c] : 0.0;
       const int top = c < kRows ? c : kRows - 1;
-      for (int a = 0; a <= top; ++a) f[c * D + a] += x0 * r0[a] + x1 * r1[a] + (kRotational ? x2 * r2[a] : 0.0);
+      for (int a = 0; a <= top; ++a)
+        f[c * D + a] += x0 * r0[a] + x1 * r1[a] + (kRotational ? x2 * r2[a] : 0.0);
     }
   };
   double px = 0.0, py = 0.0, P[2 * M] = {};
@@ -419,7 +440,8 @@ void SwimmerModel::fused_quadrature(const double* b, Workspace& ws, CentreSums& 
 }
 
 LocalQuantities SwimmerModel::evaluate(const Eigen::VectorXd& b, Need need) const {
-  if (b.size() != m_) throw std::invalid_argument("shape vector size does not match the mode count");
+  if (b.size() != m_)
+    throw std::invalid_argument("shape vector size does not match the mode count");
   auto ws = make_workspace();
   LocalQuantities out;
   evaluate(b.data(), need, out, ws);
@@ -427,7 +449,8 @@ LocalQuantities SwimmerModel::evaluate(const Eigen::VectorXd& b, Need need) cons
 }
 
 BodyShape SwimmerModel::shape(const Eigen::VectorXd& b) const {
-  if (b.size() != m_) throw std::invalid_argument("shape vector size does not match the mode count");
+  if (b.size() != m_)
+    throw std::invalid_argument("shape vector size does not match the mode count");
   auto ws = make_workspace();
   LocalQuantities lq;
   evaluate_generic(b.data(), Need::Connection, lq, ws);  // fills the node positions too
@@ -453,15 +476,18 @@ Matrix3X SwimmerModel::connection_field(const Eigen::VectorXd& b) const {
     return j;
   };
   std::vector<Eigen::Matrix3d> suffix(nodes, Eigen::Matrix3d::Zero());
-  std::vector<Eigen::Vector2d> csuffix(nodes, Eigen::Vector2d::Zero());  // integral of p from s to 1
+  std::vector<Eigen::Vector2d> csuffix(nodes,
+                                       Eigen::Vector2d::Zero());  // integral of p from s to 1
   for (int n = nodes - 2; n >= 0; --n) {
     const Eigen::Matrix3d ja = jmat(ws.th_p[n], ws.px[n], ws.py[n]);
     const Eigen::Matrix3d jb = jmat(ws.th_m[n + 1], ws.px[n + 1], ws.py[n + 1]);
     const Eigen::Matrix3d jm = 0.5 * (ja + jb);
     const auto mu = mu_.asDiagonal();
-    suffix[n] = suffix[n + 1] + h_[n] / 6.0 * (ja.transpose() * mu * ja + jb.transpose() * mu * jb +
-                                               4.0 * jm.transpose() * mu * jm);
-    csuffix[n] = csuffix[n + 1] + h_[n] / 2.0 * Eigen::Vector2d(ws.px[n] + ws.px[n + 1], ws.py[n] + ws.py[n + 1]);
+    suffix[n] = suffix[n + 1] + h_[n] / 6.0 *
+                                    (ja.transpose() * mu * ja + jb.transpose() * mu * jb +
+                                     4.0 * jm.transpose() * mu * jm);
+    csuffix[n] = csuffix[n + 1] +
+                 h_[n] / 2.0 * Eigen::Vector2d(ws.px[n] + ws.px[n + 1], ws.py[n] + ws.py[n + 1]);
   }
   // The suffix sum from the tail is the whole body's Mff.
   const Eigen::Matrix3d mff_inv = suffix[0].inverse();

@@ -18,10 +18,10 @@ struct Run {
 
 Run run(const std::string& args) {
   static int counter = 0;
-  const fs::path base = fs::temp_directory_path() / ("swimbench-cli-" + std::to_string(::getpid()) + "-" +
-                                                     std::to_string(counter++));
-  const std::string cmd = std::string(SWIMBENCH_BINARY) + " " + args + " >" + base.string() + ".out 2>" +
-                          base.string() + ".err </dev/null";
+  const fs::path base = fs::temp_directory_path() / ("swimbench-cli-" + std::to_string(::getpid()) +
+                                                     "-" + std::to_string(counter++));
+  const std::string cmd = std::string(SWIMBENCH_BINARY) + " " + args + " >" + base.string() +
+                          ".out 2>" + base.string() + ".err </dev/null";
   const int raw = std::system(cmd.c_str());
   auto slurp = [](const std::string& p) {
     std::ifstream in(p);
@@ -30,7 +30,8 @@ Run run(const std::string& args) {
     fs::remove(p);
     return ss.str();
   };
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(base.string() + ".out"), slurp(base.string() + ".err")};
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(base.string() + ".out"),
+          slurp(base.string() + ".err")};
 }
 
 const std::string kExamples = SWIMBENCH_EXAMPLES_DIR;
@@ -50,7 +51,8 @@ TEST(Cli, EvaluateJsonFollowsTheContract) {
 }
 
 TEST(Cli, EvaluateDirectionAndSegmentsAreHonoured) {
-  const auto r = run("evaluate " + kExamples + "/three_link_low_re.json --json --direction y --segments 37");
+  const auto r =
+      run("evaluate " + kExamples + "/three_link_low_re.json --json --direction y --segments 37");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["segments"], 37);
@@ -76,7 +78,8 @@ TEST(Cli, MalformedFilesExitWithStatusTwoAndNameTheField) {
     std::istringstream ls(line);
     std::string file, field;
     ls >> file >> field;
-    const auto r = run("evaluate " + std::string(SWIMBENCH_TEST_DATA) + "/malformed/" + file + " --json");
+    const auto r =
+        run("evaluate " + std::string(SWIMBENCH_TEST_DATA) + "/malformed/" + file + " --json");
     EXPECT_EQ(r.status, 2) << file;
     EXPECT_TRUE(r.out.empty()) << file << ": " << r.out;
     EXPECT_NE(r.err.find(file), std::string::npos) << r.err;

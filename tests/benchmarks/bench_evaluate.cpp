@@ -24,10 +24,13 @@ Gait circle(double a) {
   }
   return Gait(rows);
 }
-FluidModel fluid(int re) { return re == 0 ? FluidModel{Regime::Low, 2.0, 100.0} : FluidModel{Regime::High, 2.0, 100.0}; }
+FluidModel fluid(int re) {
+  return re == 0 ? FluidModel{Regime::Low, 2.0, 100.0} : FluidModel{Regime::High, 2.0, 100.0};
+}
 
 void BM_FullEvaluation(benchmark::State& state) {
-  const SwimmerModel model(two_modes(), fluid(static_cast<int>(state.range(2))), static_cast<int>(state.range(0)));
+  const SwimmerModel model(two_modes(), fluid(static_cast<int>(state.range(2))),
+                           static_cast<int>(state.range(0)));
   const Gait gait = circle(3.0);
   EvaluationOptions o;
   o.time_samples = static_cast<int>(state.range(1));

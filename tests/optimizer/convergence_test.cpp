@@ -59,7 +59,8 @@ TEST(Convergence, IntegrationToleranceControlsTheError) {
     const auto r = exact_displacement(model, gait, tol);
     EXPECT_LT(std::abs(r.displacement.x() - ref), 20 * tol) << tol;
   }
-  EXPECT_GT(exact_displacement(model, gait, 1e-11).steps, exact_displacement(model, gait, 1e-5).steps);
+  EXPECT_GT(exact_displacement(model, gait, 1e-11).steps,
+            exact_displacement(model, gait, 1e-5).steps);
 }
 
 }  // namespace

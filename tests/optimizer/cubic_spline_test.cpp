@@ -56,7 +56,8 @@ TEST(PeriodicCubicSpline, ApproximatesACosineToFourthOrder) {
     for (int j = 0; j < n; ++j) y.push_back(std::cos(2 * kPi * j / n));
     const PeriodicCubicSpline sp(y);
     double err = 0.0;
-    for (int k = 0; k < 1000; ++k) err = std::max(err, std::abs(sp.value(k / 1000.0) - std::cos(2 * kPi * k / 1000.0)));
+    for (int k = 0; k < 1000; ++k)
+      err = std::max(err, std::abs(sp.value(k / 1000.0) - std::cos(2 * kPi * k / 1000.0)));
     return err;
   };
   const double e10 = max_error(10), e20 = max_error(20);

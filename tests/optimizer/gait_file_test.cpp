@@ -55,7 +55,8 @@ TEST(GaitFile, MissingFileIsAClearError) {
 }
 
 TEST(GaitFile, RoundTripsThroughJson) {
-  const auto f = read_gait_file(std::string(SWIMBENCH_EXAMPLES_DIR) + "/two_mode_formats_example.json");
+  const auto f =
+      read_gait_file(std::string(SWIMBENCH_EXAMPLES_DIR) + "/two_mode_formats_example.json");
   const auto again = parse_gait_json(to_json(f), "round trip");
   ASSERT_EQ(again.modes.size(), f.modes.size());
   EXPECT_EQ(again.modes[0].control_points(), f.modes[0].control_points());
@@ -76,7 +77,8 @@ TEST(GaitFile, WritingIsAtomic) {
   const fs::path dir = fs::temp_directory_path() / ("swimbench-gait-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path target = dir / "out.json";
-  const auto doc = to_json(read_gait_file(std::string(SWIMBENCH_EXAMPLES_DIR) + "/three_link_low_re.json"));
+  const auto doc =
+      to_json(read_gait_file(std::string(SWIMBENCH_EXAMPLES_DIR) + "/three_link_low_re.json"));
   write_gait_file(target, doc);
   EXPECT_EQ(read_gait_file(target).modes.size(), 2u);
   EXPECT_THROW(write_gait_file(dir / "missing" / "out.json", doc), std::runtime_error);

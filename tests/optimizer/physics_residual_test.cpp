@@ -28,7 +28,8 @@ Balance net_balance(const SwimmerModel& model, const Gait& gait, double t, const
   const int nodes = model.node_count();
   std::vector<Eigen::Vector3d> density(nodes), magnitude(nodes);
   for (int n = 0; n < nodes; ++n) {
-    const Eigen::Vector2d v = (g_ahead.act(ahead.point[n]) - g_behind.act(behind.point[n])) / (2 * dt);
+    const Eigen::Vector2d v =
+        (g_ahead.act(ahead.point[n]) - g_behind.act(behind.point[n])) / (2 * dt);
     const double w = (ahead.theta_after[n] - behind.theta_after[n]) / (2 * dt) + xi_tail.z();
     const double th = now.theta_after[n];
     const Eigen::Vector2d e(std::cos(th), std::sin(th)), perp(-std::sin(th), std::cos(th));

@@ -14,7 +14,8 @@ Eigen::Matrix3d hat(const Twist& xi) {
 }
 Eigen::Matrix3d matrix(const SE2& g) {
   Eigen::Matrix3d m;
-  m << std::cos(g.theta()), -std::sin(g.theta()), g.x(), std::sin(g.theta()), std::cos(g.theta()), g.y(), 0, 0, 1;
+  m << std::cos(g.theta()), -std::sin(g.theta()), g.x(), std::sin(g.theta()), std::cos(g.theta()),
+      g.y(), 0, 0, 1;
   return m;
 }
 

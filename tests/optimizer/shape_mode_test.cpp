@@ -9,12 +9,14 @@ namespace swimbench::optimizer {
 namespace {
 
 TEST(ShapeMode, TangentAngleIsTheIntegralOfCurvature) {
-  for (const auto& mode : {ShapeMode::fourier(1, FourierPhase::Cos), ShapeMode::fourier(3, FourierPhase::Sin),
-                           ShapeMode::spline({0.2, -1.0, 0.5, 0.7})}) {
+  for (const auto& mode :
+       {ShapeMode::fourier(1, FourierPhase::Cos), ShapeMode::fourier(3, FourierPhase::Sin),
+        ShapeMode::spline({0.2, -1.0, 0.5, 0.7})}) {
     EXPECT_DOUBLE_EQ(mode.tangent_angle(0.0), 0.0) << mode.describe();
     for (double s : {0.1, 0.45, 0.9}) {
       const double e = 1e-6;
-      EXPECT_NEAR((mode.tangent_angle(s + e) - mode.tangent_angle(s - e)) / (2 * e), mode.curvature(s), 1e-7)
+      EXPECT_NEAR((mode.tangent_angle(s + e) - mode.tangent_angle(s - e)) / (2 * e),
+                  mode.curvature(s), 1e-7)
           << mode.describe() << " at " << s;
     }
   }

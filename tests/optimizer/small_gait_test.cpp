@@ -32,8 +32,10 @@ TEST(SmallGaits, DisplacementScalesWithAmplitudeSquared) {
   for (const auto& c : cases()) {
     const SwimmerModel model(c.design, c.fluid, 100);
     const double e1 = 0.04, e2 = 0.02;
-    const SE2 g1 = exact_displacement(model, Gait(small_circle(e1, c.cx, c.cy)), 1e-13).displacement;
-    const SE2 g2 = exact_displacement(model, Gait(small_circle(e2, c.cx, c.cy)), 1e-13).displacement;
+    const SE2 g1 =
+        exact_displacement(model, Gait(small_circle(e1, c.cx, c.cy)), 1e-13).displacement;
+    const SE2 g2 =
+        exact_displacement(model, Gait(small_circle(e2, c.cx, c.cy)), 1e-13).displacement;
     const double n1 = g1.translation().norm(), n2 = g2.translation().norm();
     EXPECT_GT(n1, 1e-7);
     EXPECT_NEAR(n1 / n2, 4.0, 0.05) << c.fluid.name() << " " << c.design[0].describe();

@@ -43,7 +43,8 @@ TEST(SwimmerModel, PulledBackMetricOfAStraightBodyIsAnalytic) {
     const Eigen::Vector3d mu = fluid.local_metric();
     Eigen::Matrix3d expected;
     expected << mu(0), 0, 0, 0, mu(1), mu(1) / 2, 0, mu(1) / 2, mu(1) / 3 + mu(2);
-    EXPECT_TRUE((lq.pulled_back_metric.topLeftCorner<3, 3>().isApprox(expected, 1e-13))) << fluid.name();
+    EXPECT_TRUE((lq.pulled_back_metric.topLeftCorner<3, 3>().isApprox(expected, 1e-13)))
+        << fluid.name();
   }
 }
 
@@ -58,8 +59,8 @@ TEST(SwimmerModel, ReducedMetricIsSymmetricPositiveDefinite) {
 }
 
 TEST(SwimmerModel, MetricDerivativeMatchesCentralDifferences) {
-  const Design mixed = {ShapeMode::spline({0.3, -0.2, 0.9, 0.4, -0.6}), ShapeMode::fourier(1, FourierPhase::Sin),
-                        ShapeMode::joint(0.55)};
+  const Design mixed = {ShapeMode::spline({0.3, -0.2, 0.9, 0.4, -0.6}),
+                        ShapeMode::fourier(1, FourierPhase::Sin), ShapeMode::joint(0.55)};
   for (const auto fluid : {low_re(), high_re()}) {
     const SwimmerModel model(mixed, fluid, 60);
     const Eigen::Vector3d b(1.2, -2.0, 0.7);
@@ -70,7 +71,8 @@ TEST(SwimmerModel, MetricDerivativeMatchesCentralDifferences) {
       bp(k) += e;
       bm(k) -= e;
       const Eigen::MatrixXd fd = (model.evaluate(bp).metric - model.evaluate(bm).metric) / (2 * e);
-      EXPECT_LT((lq.metric_derivative[k] - fd).norm(), 1e-6 * (1.0 + fd.norm())) << fluid.name() << " k=" << k;
+      EXPECT_LT((lq.metric_derivative[k] - fd).norm(), 1e-6 * (1.0 + fd.norm()))
+          << fluid.name() << " k=" << k;
     }
   }
 }
@@ -90,9 +92,11 @@ TEST(SwimmerModel, ConnectionFieldReproducesTheReducedConnection) {
     EXPECT_TRUE(field.col(joint_node).isApprox(lq.connection.col(0), 1e-11)) << fluid.name();
     Eigen::Vector3d integral = Eigen::Vector3d::Zero();
     for (int n = 0; n + 1 < model.node_count(); ++n)
-      integral += (s[n + 1] - s[n]) / 2 * (field.col(n) * design[1].curvature(s[n]) +
-                                           field.col(n + 1) * design[1].curvature(s[n + 1]));
-    EXPECT_LT((integral - lq.connection.col(1)).norm(), 1e-3 * lq.connection.col(1).norm()) << fluid.name();
+      integral += (s[n + 1] - s[n]) / 2 *
+                  (field.col(n) * design[1].curvature(s[n]) +
+                   field.col(n + 1) * design[1].curvature(s[n + 1]));
+    EXPECT_LT((integral - lq.connection.col(1)).norm(), 1e-3 * lq.connection.col(1).norm())
+        << fluid.name();
   }
 }
 
@@ -106,8 +110,11 @@ using namespace testing;
 // The fixed-size fast path (1 to 3 modes) and the general path compute the same quantities.
 TEST(SwimmerModel, FastPathAgreesWithTheGeneralPath) {
   const std::vector<Design> designs = {
-      {ShapeMode::fourier(2, FourierPhase::Sin)}, serpenoid_modes(), three_link_modes(),
-      {ShapeMode::joint(0.3), ShapeMode::spline({0.2, 1.0, -0.4, 0.3}), ShapeMode::fourier(1, FourierPhase::Cos)}};
+      {ShapeMode::fourier(2, FourierPhase::Sin)},
+      serpenoid_modes(),
+      three_link_modes(),
+      {ShapeMode::joint(0.3), ShapeMode::spline({0.2, 1.0, -0.4, 0.3}),
+       ShapeMode::fourier(1, FourierPhase::Cos)}};
   for (const auto& design : designs) {
     for (const auto fluid : {low_re(), high_re()}) {
       const SwimmerModel model(design, fluid, 57);

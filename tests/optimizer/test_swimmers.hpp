@@ -9,7 +9,8 @@
 
 namespace swimbench::optimizer::testing {
 
-inline std::vector<std::vector<double>> circle_gait(double amplitude, int n = 10, double phase = 0.0) {
+inline std::vector<std::vector<double>> circle_gait(double amplitude, int n = 10,
+                                                    double phase = 0.0) {
   std::vector<std::vector<double>> rows(2);
   for (int j = 0; j < n; ++j) {
     const double t = 2.0 * std::numbers::pi * j / n + phase;
@@ -22,7 +23,9 @@ inline std::vector<std::vector<double>> circle_gait(double amplitude, int n = 10
 inline Design serpenoid_modes() {
   return {ShapeMode::fourier(1, FourierPhase::Cos), ShapeMode::fourier(1, FourierPhase::Sin)};
 }
-inline Design three_link_modes() { return {ShapeMode::joint(1.0 / 3.0), ShapeMode::joint(2.0 / 3.0)}; }
+inline Design three_link_modes() {
+  return {ShapeMode::joint(1.0 / 3.0), ShapeMode::joint(2.0 / 3.0)};
+}
 
 // Two smooth spline modes with no special symmetry, for tests that must not lean on one.
 inline Design two_spline_modes() {
@@ -30,7 +33,11 @@ inline Design two_spline_modes() {
           ShapeMode::spline({-0.4, 0.2, 0.7, 0.9, 0.6, 0.1, -0.5, -0.8, -0.7, -0.3})};
 }
 
-inline FluidModel low_re(double k = 2.0) { return {Regime::Low, k, 100.0}; }
-inline FluidModel high_re(double slenderness = 100.0) { return {Regime::High, 2.0, slenderness}; }
+inline FluidModel low_re(double k = 2.0) {
+  return {Regime::Low, k, 100.0};
+}
+inline FluidModel high_re(double slenderness = 100.0) {
+  return {Regime::High, 2.0, slenderness};
+}
 
 }  // namespace swimbench::optimizer::testing

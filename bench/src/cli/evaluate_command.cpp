@@ -27,7 +27,8 @@ Direction parse_direction(const std::string& d) {
 
 void add_evaluate_command(CLI::App& app, int& status) {
   auto args = std::make_shared<EvaluateArgs>();
-  auto* cmd = app.add_subcommand("evaluate", "Evaluate one gait file: displacement, cost, efficiency");
+  auto* cmd =
+      app.add_subcommand("evaluate", "Evaluate one gait file: displacement, cost, efficiency");
   cmd->add_option("file", args->file, "gait file (swimbench.gait/1)")->required();
   cmd->add_option("--segments", args->segments, "body segments N")->check(CLI::Range(2, 100000));
   cmd->add_option("--direction", args->direction, "target direction of the efficiency")

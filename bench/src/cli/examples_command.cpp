@@ -34,7 +34,8 @@ std::string cell(double v, const char* f = "%9.4f") {
 
 void add_examples_command(CLI::App& app, int& status) {
   auto args = std::make_shared<ExamplesArgs>();
-  auto* cmd = app.add_subcommand("examples", "Evaluate the example swimmers against the anchor values");
+  auto* cmd =
+      app.add_subcommand("examples", "Evaluate the example swimmers against the anchor values");
   cmd->add_option("--dir", args->dir, "folder of example gait files");
   cmd->add_option("--segments", args->segments, "body segments N")->check(CLI::Range(2, 100000));
   cmd->add_flag("--json", args->json, "print a JSON array instead of the table");
@@ -51,9 +52,10 @@ void add_examples_command(CLI::App& app, int& status) {
     std::sort(files.begin(), files.end());
     json rows = json::array();
     if (!args->json) {
-      std::printf("Example swimmers, N = %d segments (anchors: ../shared/docs/conventions.md)\n\n", args->segments);
-      std::printf("%-26s %-4s %9s %9s %9s %9s %9s | %9s %9s %9s %8s\n", "swimmer", "Re", "x", "y", "theta",
-                  "S", "eta", "anchor|d|", "anchor S", "anchor eta", "max dev");
+      std::printf("Example swimmers, N = %d segments (anchors: ../shared/docs/conventions.md)\n\n",
+                  args->segments);
+      std::printf("%-26s %-4s %9s %9s %9s %9s %9s | %9s %9s %9s %8s\n", "swimmer", "Re", "x", "y",
+                  "theta", "S", "eta", "anchor|d|", "anchor S", "anchor eta", "max dev");
     }
     for (const auto& path : files) {
       GaitFile file;
@@ -83,7 +85,8 @@ void add_examples_command(CLI::App& app, int& status) {
           ad = cell(a["abs_displacement"].get<double>());
         }
         if (a.contains("abs_x")) {
-          dev = std::max(dev, std::abs(std::abs(e.displacement.x()) / a["abs_x"].get<double>() - 1.0));
+          dev = std::max(dev,
+                         std::abs(std::abs(e.displacement.x()) / a["abs_x"].get<double>() - 1.0));
           ad = cell(a["abs_x"].get<double>());
         }
         if (a.contains("cost")) {
@@ -99,8 +102,9 @@ void add_examples_command(CLI::App& app, int& status) {
       rows.push_back(row);
       if (!args->json) {
         std::printf("%-26s %-4s %9.4f %9.4f %9.4f %9.4f %9.4f | %9s %9s %9s %8s\n", name.c_str(),
-                    file.fluid.name().c_str(), e.displacement.x(), e.displacement.y(), e.displacement.theta(),
-                    e.cost, e.efficiency, ad.c_str(), as.c_str(), ae.c_str(),
+                    file.fluid.name().c_str(), e.displacement.x(), e.displacement.y(),
+                    e.displacement.theta(), e.cost, e.efficiency, ad.c_str(), as.c_str(),
+                    ae.c_str(),
                     raw.contains("anchor") ? (cell(100.0 * dev, "%7.3f") + "%").c_str() : "");
       }
     }

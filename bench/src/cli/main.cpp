@@ -5,7 +5,8 @@
 #include "swimbench/bench/commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"swimbench: design-and-gait co-optimisation and a test bench for soft swimming robots"};
+  CLI::App app{
+      "swimbench: design-and-gait co-optimisation and a test bench for soft swimming robots"};
   app.set_version_flag("--version", SWIMBENCH_VERSION);
   app.require_subcommand(1);
   int status = 0;

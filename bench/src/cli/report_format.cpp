@@ -9,7 +9,9 @@ using nlohmann::json;
 using namespace swimbench::optimizer;
 
 namespace {
-json pose(const SE2& g) { return {{"x", g.x()}, {"y", g.y()}, {"theta", g.theta()}}; }
+json pose(const SE2& g) {
+  return {{"x", g.x()}, {"y", g.y()}, {"theta", g.theta()}};
+}
 
 std::string fmt(const char* f, double a, double b, double c) {
   char buf[160];
@@ -23,7 +25,8 @@ std::string num(double a) {
 }
 }  // namespace
 
-json evaluation_json(const Evaluation& e, const FluidModel& fluid, const EvaluationOptions& options) {
+json evaluation_json(const Evaluation& e, const FluidModel& fluid,
+                     const EvaluationOptions& options) {
   return {{"displacement", pose(e.displacement)},
           {"lie_bracket_estimate", pose(e.lie_bracket_estimate)},
           {"cost", e.cost},
@@ -48,15 +51,16 @@ void print_evaluation(std::ostream& os, const Evaluation& e, const GaitFile& fil
   os << "  segments      " << e.segments << ", time samples " << e.time_samples << ", "
      << e.integration_steps << " integration steps\n";
   os << "                          x            y        theta\n";
-  os << "  displacement  " << fmt("%11.6f  %11.6f  %11.6f", e.displacement.x(), e.displacement.y(), e.displacement.theta())
+  os << "  displacement  "
+     << fmt("%11.6f  %11.6f  %11.6f", e.displacement.x(), e.displacement.y(),
+            e.displacement.theta())
      << "   (L per cycle, exact)\n";
   os << "  lie bracket   "
      << fmt("%11.6f  %11.6f  %11.6f", e.lie_bracket_estimate.x(), e.lie_bracket_estimate.y(),
             e.lie_bracket_estimate.theta())
      << "   (estimate)\n";
   os << "  cost S        " << num(e.cost) << "\n";
-  os << "  efficiency    " << num(e.efficiency) << "   (|" << to_string(e.direction)
-     << "| / S)\n";
+  os << "  efficiency    " << num(e.efficiency) << "   (|" << to_string(e.direction) << "| / S)\n";
 }
 
 }  // namespace swimbench::bench

@@ -10,6 +10,7 @@ namespace swimbench::bench {
 
 nlohmann::json evaluation_json(const optimizer::Evaluation& e, const optimizer::FluidModel& fluid,
                                const optimizer::EvaluationOptions& options);
-void print_evaluation(std::ostream& os, const optimizer::Evaluation& e, const optimizer::GaitFile& file);
+void print_evaluation(std::ostream& os, const optimizer::Evaluation& e,
+                      const optimizer::GaitFile& file);
 
 }  // namespace swimbench::bench

@@ -14,8 +14,8 @@ std::string to_string(Direction d);
 double component(const SE2& g, Direction d);
 
 struct EvaluationOptions {
-  int time_samples = 100;    // cost and the line integral of the Lie-bracket estimate
-  double tolerance = 1e-8;   // relative and absolute error per step of the SE(2) integration
+  int time_samples = 100;   // cost and the line integral of the Lie-bracket estimate
+  double tolerance = 1e-8;  // relative and absolute error per step of the SE(2) integration
   // The bracket's surface integral over the cone spanning the gait: its integrand is smooth, so
   // a coarser grid suffices (25 x 3 agrees with 800 x 8 to about 3e-6 relative).
   int bracket_time_samples = 25;
@@ -53,6 +53,7 @@ struct Evaluation {
   int segments = 0, time_samples = 0, integration_steps = 0, connection_evaluations = 0;
 };
 
-Evaluation evaluate(const SwimmerModel& model, const Gait& gait, const EvaluationOptions& options = {});
+Evaluation evaluate(const SwimmerModel& model, const Gait& gait,
+                    const EvaluationOptions& options = {});
 
 }  // namespace swimbench::optimizer

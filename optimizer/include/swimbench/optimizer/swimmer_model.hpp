@@ -30,11 +30,11 @@ struct BodyShape {
 enum class Need { Connection, Metric, MetricDerivative };
 
 struct LocalQuantities {
-  Matrix3X connection;       // reported frame: xi = connection * bdot
-  Matrix3X tail_connection;  // the same in the tail frame
-  SE2 reported_frame;        // in the tail frame
-  Eigen::MatrixXd pulled_back_metric;  // on [xi_tail; bdot], (3+m) square
-  Eigen::MatrixXd metric;              // reduced shape metric M(b), m x m
+  Matrix3X connection;                             // reported frame: xi = connection * bdot
+  Matrix3X tail_connection;                        // the same in the tail frame
+  SE2 reported_frame;                              // in the tail frame
+  Eigen::MatrixXd pulled_back_metric;              // on [xi_tail; bdot], (3+m) square
+  Eigen::MatrixXd metric;                          // reduced shape metric M(b), m x m
   std::vector<Eigen::MatrixXd> metric_derivative;  // dM/db_k, k = 0..m-1
 };
 
@@ -51,11 +51,11 @@ class SwimmerModel {
 
   // Scratch buffers for one thread; evaluate() allocates nothing once it has one.
   struct Workspace {
-    std::vector<double> th_m, th_p;  // tangent angles at nodes
+    std::vector<double> th_m, th_p;                  // tangent angles at nodes
     std::vector<double> cos_m, sin_m, cos_p, sin_p;  // their cosines and sines, computed once
-    std::vector<double> px, py;      // positions
-    std::vector<double> dpx, dpy;    // d position / d b_i, node-major
-    std::vector<double> ddpx, ddpy;  // d2 position / d b_i d b_k
+    std::vector<double> px, py;                      // positions
+    std::vector<double> dpx, dpy;                    // d position / d b_i, node-major
+    std::vector<double> ddpx, ddpy;                  // d2 position / d b_i d b_k
     std::vector<double> g_prev, g_cur, g_mid, dg_prev, dg_cur, dg_mid;
     Eigen::MatrixXd full;
     std::vector<Eigen::MatrixXd> dfull;
@@ -78,7 +78,8 @@ class SwimmerModel {
     Eigen::Matrix<double, 2, Eigen::Dynamic> rate;  // d centroid / d b
   };
   void kinematics(const double* b, bool second_order, Workspace& ws) const;
-  void generic_quadrature(const double* b, bool deriv, int rows, Workspace& ws, CentreSums& centre) const;
+  void generic_quadrature(const double* b, bool deriv, int rows, Workspace& ws,
+                          CentreSums& centre) const;
   // One pass over the nodes for a few modes, sizes known at compile time; fills the same upper
   // triangle of ws.full as generic_quadrature.
   template <int M, bool kRotational, bool kAllRows>
@@ -93,9 +94,9 @@ class SwimmerModel {
   Eigen::Vector3d mu_;
   int segments_;
   int m_;
-  std::vector<double> s_, h_;      // nodes and piece lengths
-  std::vector<double> Th_m, Th_p;  // d theta / d b at nodes, node-major (n * m + i)
-  std::vector<bool> jump_;         // node carries a joint
+  std::vector<double> s_, h_;           // nodes and piece lengths
+  std::vector<double> Th_m, Th_p;       // d theta / d b at nodes, node-major (n * m + i)
+  std::vector<bool> jump_;              // node carries a joint
   Eigen::RowVectorXd mean_theta_rate_;  // d(mean theta)/db
 };
 
