@@ -4,6 +4,8 @@ add_library(swimbench_cli STATIC
   src/cli/evaluate_command.cpp
   src/cli/examples_command.cpp
   src/cli/report_format.cpp
+  src/cli/optimize_command.cpp
+  src/cli/optimize_support.cpp
 )
 target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"

@@ -8,9 +8,13 @@ add_library(swimbench_optimizer
   src/cost.cpp
   src/evaluation.cpp
   src/gait_file.cpp
+  src/design_variables.cpp
+  src/self_collision.cpp
+  src/swimmer_catalog.cpp
+  src/co_optimizer.cpp
 )
 add_library(swimbench::optimizer ALIAS swimbench_optimizer)
 target_include_directories(swimbench_optimizer PUBLIC include)
 target_link_libraries(swimbench_optimizer
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE swimbench_flags)
+  PRIVATE swimbench_flags PkgConfig::NLOPT Threads::Threads)

@@ -50,6 +50,24 @@ State rate(const State& y, const Twist& xi) {
   const double c = std::cos(y.z()), s = std::sin(y.z());
   return {c * xi.x() - s * xi.y(), s * xi.x() + c * xi.y(), xi.z()};
 }
+
+struct Step {
+  State y5, k7, err;
+};
+
+// One Dormand-Prince step from (t, y) with first stage k1.
+Step dopri_step(BodyVelocity& xi, double t, const State& y, const State& k1, double h) {
+  const State k2 = rate(y + h * a21 * k1, xi(t + c2 * h));
+  const State k3 = rate(y + h * (a31 * k1 + a32 * k2), xi(t + c3 * h));
+  const State k4 = rate(y + h * (a41 * k1 + a42 * k2 + a43 * k3), xi(t + c4 * h));
+  const State k5 = rate(y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), xi(t + c5 * h));
+  const State k6 = rate(y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), xi(t + h));
+  Step s;
+  s.y5 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+  s.k7 = rate(s.y5, xi(t + h));
+  s.err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * s.k7);
+  return s;
+}
 }  // namespace
 
 DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
@@ -76,15 +94,9 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
       h = stop - t;
       last_in_piece = true;
     }
-    const State k2 = rate(y + h * a21 * k1, xi(t + c2 * h));
-    const State k3 = rate(y + h * (a31 * k1 + a32 * k2), xi(t + c3 * h));
-    const State k4 = rate(y + h * (a41 * k1 + a42 * k2 + a43 * k3), xi(t + c4 * h));
-    const State k5 = rate(y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), xi(t + c5 * h));
-    const State k6 =
-        rate(y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), xi(t + h));
-    const State y5 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
-    const State k7 = rate(y5, xi(t + h));
-    const State err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+    const Step step = dopri_step(xi, t, y, k1, h);
+    const State& y5 = step.y5;
+    const State& err = step.err;
     double norm = 0.0;
     for (int i = 0; i < 3; ++i) {
       const double sc = tol + tol * std::max(std::abs(y(i)), std::abs(y5(i)));
@@ -94,22 +106,42 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
     if (norm <= 1.0) {
       t = last_in_piece ? stop : t + h;
       y = y5;
-      k1 = k7;  // first same as last
+      k1 = step.k7;  // first same as last
       ++out.steps;
+      out.step_times.push_back(t);
     } else {
       ++out.rejected_steps;
     }
     const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(norm, -0.2), 0.2, 5.0);
-    if (norm <= 1.0)
-      h = last_in_piece ? std::max(proposed, h * factor)
-                        : h * factor;  // a clipped step says little
-    else
+    if (norm > 1.0)
       h *= std::min(1.0, factor);
+    else if (last_in_piece)
+      h = std::max(proposed, h * factor);  // a step clipped at a knot says little about the next
+    else
+      h *= factor;
     if (h < 1e-12) throw std::runtime_error("SE(2) integration step size underflow");
   }
   out.displacement = SE2(y.x(), y.y(), y.z());
   out.evaluations = xi.calls;
   return out;
+}
+
+SE2 displacement_on_schedule(const SwimmerModel& model, const Gait& gait,
+                             const std::vector<double>& times) {
+  if (gait.size() != model.mode_count())
+    throw std::invalid_argument("the gait has a different number of shape variables than modes");
+  BodyVelocity xi(model, gait);
+  State y = State::Zero();
+  double t = 0.0;
+  State k1 = rate(y, xi(0.0));
+  for (const double next : times) {
+    if (!(next > t)) throw std::invalid_argument("a step schedule must increase");
+    const Step step = dopri_step(xi, t, y, k1, next - t);
+    y = step.y5;
+    k1 = step.k7;
+    t = next;
+  }
+  return SE2(y.x(), y.y(), y.z());
 }
 
 Twist lie_bracket_estimate(const SwimmerModel& model, const Gait& gait, int samples, int radial,

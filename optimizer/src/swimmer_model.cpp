@@ -9,6 +9,7 @@ namespace swimbench::optimizer {
 
 namespace {
 constexpr double kSnap = 1e-12;
+constexpr int kMaxFusedModes = 10;  // the flexible swimmer of the paper has 10
 
 // Adds w * sum_r mu_r g_r^T g_r to the upper triangle of the column-major d x d array `full`
 // (g is 3 x d, row-major), rows 0..rows-1 of the result only (the connection needs the top
@@ -328,7 +329,8 @@ void SwimmerModel::evaluate_generic(const double* b, Need need, LocalQuantities&
 }
 
 void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Workspace& ws) const {
-  if (need == Need::MetricDerivative || m_ > 3) return evaluate_generic(b, need, out, ws);
+  if (need == Need::MetricDerivative || m_ > kMaxFusedModes)
+    return evaluate_generic(b, need, out, ws);
   CentreSums centre;
   const bool rot = mu_[2] != 0.0, all = need != Need::Connection;
   auto run = [&]<int M>() {
@@ -341,12 +343,38 @@ void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Wo
     else
       fused_quadrature<M, false, false>(b, ws, centre);
   };
-  if (m_ == 1)
-    run.template operator()<1>();
-  else if (m_ == 2)
-    run.template operator()<2>();
-  else
-    run.template operator()<3>();
+  switch (m_) {
+    case 1:
+      run.template operator()<1>();
+      break;
+    case 2:
+      run.template operator()<2>();
+      break;
+    case 3:
+      run.template operator()<3>();
+      break;
+    case 4:
+      run.template operator()<4>();
+      break;
+    case 5:
+      run.template operator()<5>();
+      break;
+    case 6:
+      run.template operator()<6>();
+      break;
+    case 7:
+      run.template operator()<7>();
+      break;
+    case 8:
+      run.template operator()<8>();
+      break;
+    case 9:
+      run.template operator()<9>();
+      break;
+    default:
+      run.template operator()<10>();
+      break;
+  }
   finish(need, centre, out, ws);
 }
 

@@ -107,14 +107,15 @@ namespace swimbench::optimizer {
 namespace {
 using namespace testing;
 
-// The fixed-size fast path (1 to 3 modes) and the general path compute the same quantities.
+// The fixed-size fast path (1 to 10 modes) and the general path compute the same quantities.
 TEST(SwimmerModel, FastPathAgreesWithTheGeneralPath) {
   const std::vector<Design> designs = {
       {ShapeMode::fourier(2, FourierPhase::Sin)},
       serpenoid_modes(),
       three_link_modes(),
       {ShapeMode::joint(0.3), ShapeMode::spline({0.2, 1.0, -0.4, 0.3}),
-       ShapeMode::fourier(1, FourierPhase::Cos)}};
+       ShapeMode::fourier(1, FourierPhase::Cos)},
+      unit_spline_modes(10)};
   for (const auto& design : designs) {
     for (const auto fluid : {low_re(), high_re()}) {
       const SwimmerModel model(design, fluid, 57);

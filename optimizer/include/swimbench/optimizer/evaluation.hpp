@@ -2,6 +2,7 @@
 // One-cycle performance of a design and gait: exact displacement (integrated on SE(2)), the
 // paper's total-Lie-bracket estimate, the cost S of conventions.md and the efficiency.
 #include <string>
+#include <vector>
 
 #include "swimbench/optimizer/gait.hpp"
 #include "swimbench/optimizer/se2.hpp"
@@ -26,12 +27,19 @@ struct EvaluationOptions {
 struct DisplacementIntegration {
   SE2 displacement;  // g_c(0)^-1 g_c(1) as (x, y, theta)
   int steps = 0, rejected_steps = 0, evaluations = 0;
+  std::vector<double> step_times;  // accepted step ends, from 0 to 1
 };
 
 // Integrates d/dt g = g xi^, xi = A(b) bdot, from the identity over one period with an embedded
 // Dormand-Prince 5(4) pair in the global chart (x, y, theta) of SE(2).
 DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
                                            double tolerance = 1e-8);
+
+// The same fifth-order formula on a given step schedule (0 = t_0 < ... < t_n = 1), without error
+// control: a smooth function of the design and gait, so finite differences taken on one schedule
+// are consistent.
+SE2 displacement_on_schedule(const SwimmerModel& model, const Gait& gait,
+                             const std::vector<double>& times);
 
 // First order: the line integral of the connection (Stokes for dA); second order: the local
 // Lie bracket [A db, A db] over the cone from the mean shape to the gait curve. Returns the

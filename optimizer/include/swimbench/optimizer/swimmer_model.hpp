@@ -80,7 +80,7 @@ class SwimmerModel {
   void kinematics(const double* b, bool second_order, Workspace& ws) const;
   void generic_quadrature(const double* b, bool deriv, int rows, Workspace& ws,
                           CentreSums& centre) const;
-  // One pass over the nodes for a few modes, sizes known at compile time; fills the same upper
+  // One pass over the nodes for up to 10 modes, sizes known at compile time; fills the same upper
   // triangle of ws.full as generic_quadrature.
   template <int M, bool kRotational, bool kAllRows>
   void fused_quadrature(const double* b, Workspace& ws, CentreSums& centre) const;

@@ -1,0 +1,79 @@
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "optimize_support.hpp"
+#include "swimbench/bench/commands.hpp"
+
+namespace swimbench::bench {
+
+using nlohmann::json;
+using namespace swimbench::optimizer;
+
+namespace {
+struct OptimizeArgs {
+  std::string swimmer, re = "low", direction = "x", init, out, algorithm = "slsqp";
+  int control_points = 10, segments = 100, max_evaluations = 400;
+  double clearance = 0.02, drag_ratio = 2.0, slenderness = 100.0;
+  bool straight = false, verbose = false;
+};
+}  // namespace
+
+void add_optimize_command(CLI::App& app, int& status) {
+  auto a = std::make_shared<OptimizeArgs>();
+  auto* cmd = app.add_subcommand("optimize", "Co-optimise design and gait for efficiency (NLopt)");
+  cmd->add_option("--swimmer", a->swimmer, "three-link, serpenoid, modes:N or flexible")
+      ->required();
+  cmd->add_option("--re", a->re, "low or high")->check(CLI::IsMember({"low", "high"}));
+  cmd->add_option("--direction", a->direction, "x, y or theta")
+      ->check(CLI::IsMember({"x", "y", "theta"}));
+  cmd->add_option("--init", a->init, "start from this gait file");
+  cmd->add_option("--out", a->out, "write the optimum here (a gait file with a result object)");
+  cmd->add_option("--control-points", a->control_points, "control points per mode and gait")
+      ->check(CLI::Range(4, 40));
+  cmd->add_option("--segments", a->segments, "body segments N")->check(CLI::Range(4, 10000));
+  cmd->add_option("--algorithm", a->algorithm, "slsqp, mma, ccsaq or lbfgs");
+  cmd->add_option("--clearance", a->clearance, "self-collision clearance in L (0: off)")
+      ->check(CLI::Range(0.0, 0.12));
+  cmd->add_option("--drag-ratio", a->drag_ratio, "low Re drag ratio")->check(CLI::PositiveNumber);
+  cmd->add_option("--slenderness", a->slenderness, "high Re length over radius")
+      ->check(CLI::Range(1.0, 1e6));
+  cmd->add_option("--max-evaluations", a->max_evaluations, "objective evaluations at most")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_flag("--straight", a->straight, "hold the net motion in the other directions at zero");
+  cmd->add_flag("--verbose", a->verbose, "one line per iteration");
+  cmd->callback([a, &status] {
+    OptimizeRequest req;
+    req.swimmer = a->swimmer;
+    req.fluid = {a->re == "high" ? Regime::High : Regime::Low, a->drag_ratio, a->slenderness};
+    req.init = a->init;
+    req.out = a->out;
+    req.control_points = a->control_points;
+    req.options.direction = parse_direction(a->direction);
+    req.options.algorithm = a->algorithm;
+    req.options.segments = a->segments;
+    req.options.clearance = a->clearance;
+    req.options.straight = a->straight;
+    req.options.max_evaluations = a->max_evaluations;
+    const bool tty = ::isatty(STDERR_FILENO);
+    if (a->verbose || tty) {
+      const bool verbose = a->verbose;
+      req.options.progress = [verbose](const OptimizeProgress& p) {
+        if (verbose)
+          std::fprintf(stderr,
+                       "iter %4d  efficiency %.6f  best feasible %.6f  min distance %.4f  %.1f s\n",
+                       p.iteration, p.efficiency, p.best, p.min_distance, p.seconds);
+        else
+          std::fprintf(stderr, "\r  iteration %d, efficiency %.5f (best %.5f), %.1f s   ",
+                       p.iteration, p.efficiency, p.best, p.seconds);
+      };
+    }
+    status = run_optimize(req, std::cout, std::cerr);
+    if (tty && !a->verbose) std::fprintf(stderr, "\n");
+  });
+}
+
+}  // namespace swimbench::bench

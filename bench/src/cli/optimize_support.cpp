@@ -1,0 +1,103 @@
+#include "optimize_support.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "report_format.hpp"
+
+namespace swimbench::bench {
+
+using nlohmann::json;
+using namespace swimbench::optimizer;
+
+Direction parse_direction(const std::string& d) {
+  if (d == "y") return Direction::Y;
+  if (d == "theta") return Direction::Theta;
+  return Direction::X;
+}
+
+json result_json(const OptimizationResult& r, const std::string& swimmer) {
+  const auto& e = r.evaluation;
+  return {
+      {"swimmer", swimmer},
+      {"direction", to_string(e.direction)},
+      {"efficiency", e.efficiency},
+      {"displacement",
+       {{"x", e.displacement.x()}, {"y", e.displacement.y()}, {"theta", e.displacement.theta()}}},
+      {"cost", e.cost},
+      {"min_distance", r.min_distance},
+      {"iterations", r.iterations},
+      {"evaluations", r.evaluations},
+      {"seconds", r.seconds},
+      {"algorithm", r.algorithm},
+      {"termination", r.termination},
+      {"gradient", r.gradient},
+      {"segments", e.segments}};
+}
+
+int run_optimize(const OptimizeRequest& req, std::ostream& out, std::ostream& err,
+                 OptimizationResult* result) {
+  SwimmerKind kind;
+  GaitFile start;
+  try {
+    check_algorithm(req.options.algorithm);
+    kind = parse_swimmer(req.swimmer, req.control_points);
+    if (!req.init.empty()) {
+      GaitFile init = read_gait_file(req.init);
+      init.fluid = req.fluid;
+      if (kind.design_is_free() || kind.family == SwimmerKind::Family::Flexible) {
+        // A lower-order optimum seeds a higher-order swimmer; one with the same modes continues.
+        start = starting_design(kind, req.fluid, req.control_points, init);
+      } else {
+        check_fits(kind, init);
+        start = init;
+      }
+    } else {
+      start = starting_design(kind, req.fluid, req.control_points, req.seed);
+    }
+  } catch (const GaitFileError& e) {
+    err << "swimbench optimize: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    err << "swimbench optimize: " << e.what() << "\n";
+    return 2;
+  }
+  if (!req.out.empty()) {
+    // Refuse an unwritable destination before spending minutes on the search.
+    const auto dir = std::filesystem::absolute(req.out).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec) || ::access(dir.c_str(), W_OK) != 0) {
+      err << "swimbench optimize: " << req.out
+          << ": cannot write there (directory missing or not writable)\n";
+      return 2;
+    }
+  }
+  OptimizationResult r;
+  try {
+    r = co_optimize(DesignVariables(start, free_modes(kind)), req.options);
+  } catch (const std::invalid_argument& e) {
+    err << "swimbench optimize: " << e.what() << "\n";
+    return 2;
+  }
+  json doc = to_json(r.file);
+  doc["result"] = result_json(r, req.swimmer);
+  if (!req.out.empty()) {
+    try {
+      write_gait_file(req.out, doc);
+    } catch (const std::exception& e) {
+      err << "swimbench optimize: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  out << req.swimmer << " at " << req.fluid.name() << " Re: efficiency " << r.evaluation.efficiency
+      << " (" << r.iterations << " iterations, " << r.evaluations << " model evaluations, "
+      << r.seconds << " s, " << r.termination << ")\n";
+  if (req.out.empty()) out << doc.dump(2) << "\n";
+  if (result) *result = r;
+  return 0;
+}
+
+}  // namespace swimbench::bench

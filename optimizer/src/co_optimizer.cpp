@@ -1,0 +1,306 @@
+#include "swimbench/optimizer/co_optimizer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <nlopt.hpp>
+#include <stdexcept>
+#include <thread>
+
+#include "swimbench/optimizer/self_collision.hpp"
+
+namespace swimbench::optimizer {
+
+namespace {
+
+// What one design-and-gait point yields: displacement, cost, collision aggregate.
+struct Sample {
+  SE2 displacement;
+  double cost = 0.0, collision = 0.0, min_distance = 0.0;
+};
+
+// Values at x and their central-difference gradients. The perturbed points are integrated on
+// the step schedule chosen at x, so every difference compares the same discrete function.
+struct Probe {
+  Eigen::VectorXd x;
+  Sample at;
+  std::vector<Sample> plus, minus;
+  std::vector<double> step;
+};
+
+class Problem {
+ public:
+  Problem(const DesignVariables& v, const OptimizeOptions& o) : vars_(v), opt_(o) {}
+
+  Sample sample(const Eigen::VectorXd& x, const std::vector<double>* schedule,
+                std::vector<double>* chosen) const {
+    const GaitFile f = vars_.to_file(x);
+    const SwimmerModel model(f.modes, f.fluid, opt_.segments);
+    const Gait gait = f.make_gait();
+    Sample s;
+    if (schedule) {
+      s.displacement = displacement_on_schedule(model, gait, *schedule);
+    } else {
+      auto r = exact_displacement(model, gait, opt_.tolerance);
+      s.displacement = r.displacement;
+      if (chosen) *chosen = std::move(r.step_times);
+    }
+    s.cost = gait_cost(model, gait, opt_.time_samples);
+    if (opt_.clearance > 0.0) {
+      SelfCollisionOptions co;
+      co.clearance = opt_.clearance;
+      const auto c = self_collision(model, gait, co);
+      s.collision = c.aggregate;
+      s.min_distance = c.min_distance;
+    }
+    return s;
+  }
+
+  const Probe& probe(const double* xp, int n) {
+    Eigen::Map<const Eigen::VectorXd> x(xp, n);
+    if (cache_.x.size() == n && cache_.x == x) return cache_;
+    Probe p;
+    p.x = x;
+    std::vector<double> schedule;
+    p.at = sample(p.x, nullptr, &schedule);
+    p.plus.resize(n);
+    p.minus.resize(n);
+    p.step.resize(n);
+    auto work = [&](int first, int stride) {
+      for (int k = first; k < n; k += stride) {
+        const double h = 1e-6 * std::max(1.0, std::abs(p.x(k)));
+        Eigen::VectorXd xk = p.x;
+        xk(k) += h;
+        p.plus[k] = sample(xk, &schedule, nullptr);
+        xk(k) = p.x(k) - h;
+        p.minus[k] = sample(xk, &schedule, nullptr);
+        p.step[k] = h;
+      }
+    };
+    const int threads = std::max(1, opt_.threads);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+    work(0, threads);
+    for (auto& th : pool) th.join();
+    evaluations_ += 1 + 2 * n;
+    cache_ = std::move(p);
+    return cache_;
+  }
+
+  // The objective: signed efficiency, so the search keeps the initial direction of travel.
+  double efficiency(const Sample& s) const {
+    return sign_ * component(s.displacement, opt_.direction) / s.cost;
+  }
+
+  void set_sign(double s) { sign_ = s; }
+  int evaluations() const { return evaluations_; }
+  const DesignVariables& vars() const { return vars_; }
+  const OptimizeOptions& options() const { return opt_; }
+
+ private:
+  const DesignVariables& vars_;
+  const OptimizeOptions& opt_;
+  Probe cache_;
+  double sign_ = 1.0;
+  int evaluations_ = 0;
+};
+
+struct Context {
+  Problem* problem;
+  int iteration = 0;
+  double best = 0.0;  // best feasible objective so far (the start is not assumed feasible)
+  std::chrono::steady_clock::time_point start;
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* ctx = static_cast<Context*>(data);
+  const Probe& p = ctx->problem->probe(x, static_cast<int>(n));
+  const double f = ctx->problem->efficiency(p.at);
+  if (grad)
+    for (unsigned k = 0; k < n; ++k)
+      grad[k] = (ctx->problem->efficiency(p.plus[k]) - ctx->problem->efficiency(p.minus[k])) /
+                (2 * p.step[k]);
+  ++ctx->iteration;
+  if (p.at.collision <= 1e-9) ctx->best = std::max(ctx->best, f);
+  if (ctx->problem->options().progress) {
+    OptimizeProgress pr;
+    pr.iteration = ctx->iteration;
+    pr.efficiency = f;
+    pr.best = ctx->best;
+    pr.min_distance = p.at.min_distance;
+    pr.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count();
+    ctx->problem->options().progress(pr);
+  }
+  return f;
+}
+
+double collision_constraint(unsigned n, const double* x, double* grad, void* data) {
+  auto* ctx = static_cast<Context*>(data);
+  const Probe& p = ctx->problem->probe(x, static_cast<int>(n));
+  if (grad)
+    for (unsigned k = 0; k < n; ++k)
+      grad[k] = (p.plus[k].collision - p.minus[k].collision) / (2 * p.step[k]);
+  return p.at.collision;
+}
+
+struct OtherDirection {
+  Context* ctx;
+  Direction d;
+};
+
+double other_direction_constraint(unsigned n, const double* x, double* grad, void* data) {
+  auto* od = static_cast<OtherDirection*>(data);
+  const Probe& p = od->ctx->problem->probe(x, static_cast<int>(n));
+  if (grad)
+    for (unsigned k = 0; k < n; ++k)
+      grad[k] =
+          (component(p.plus[k].displacement, od->d) - component(p.minus[k].displacement, od->d)) /
+          (2 * p.step[k]);
+  return component(p.at.displacement, od->d);
+}
+
+struct ModeScale {
+  int offset, length;
+};
+
+// A mode and its shape variable trade scale freely: fix each free mode's RMS control point to 1.
+double mode_scale_constraint(unsigned n, const double* x, double* grad, void* data) {
+  const auto* ms = static_cast<ModeScale*>(data);
+  double sum = 0.0;
+  for (int j = 0; j < ms->length; ++j) sum += x[ms->offset + j] * x[ms->offset + j];
+  if (grad) {
+    for (unsigned k = 0; k < n; ++k) grad[k] = 0.0;
+    for (int j = 0; j < ms->length; ++j)
+      grad[ms->offset + j] = 2.0 * x[ms->offset + j] / ms->length;
+  }
+  return sum / ms->length - 1.0;
+}
+
+nlopt::algorithm algorithm_of(const std::string& name) {
+  if (name == "slsqp") return nlopt::LD_SLSQP;
+  if (name == "mma") return nlopt::LD_MMA;
+  if (name == "ccsaq") return nlopt::LD_CCSAQ;
+  if (name == "lbfgs")
+    return nlopt::AUGLAG;  // LBFGS inside an augmented Lagrangian for the constraints
+  throw std::invalid_argument("unknown algorithm '" + name +
+                              "' (expected slsqp, mma, ccsaq or lbfgs)");
+}
+
+std::string termination(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval reached";
+    case nlopt::FTOL_REACHED:
+      return "ftol reached (optimality: objective change below tolerance)";
+    case nlopt::XTOL_REACHED:
+      return "xtol reached (step size below tolerance)";
+    case nlopt::MAXEVAL_REACHED:
+      return "maxeval reached";
+    case nlopt::MAXTIME_REACHED:
+      return "maxtime reached";
+    default:
+      return "nlopt result " + std::to_string(static_cast<int>(r));
+  }
+}
+
+}  // namespace
+
+void check_algorithm(const std::string& name) {
+  (void)algorithm_of(name);
+}
+
+OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Problem problem(vars, options);
+  const int n = vars.size();
+  Eigen::VectorXd x = vars.initial();
+  {
+    const Sample s0 = problem.sample(x, nullptr, nullptr);
+    problem.set_sign(component(s0.displacement, options.direction) < 0.0 ? -1.0 : 1.0);
+  }
+  const nlopt::algorithm alg = algorithm_of(options.algorithm);
+  const bool equality_ok = alg == nlopt::LD_SLSQP || alg == nlopt::AUGLAG;
+  nlopt::opt opt(alg, static_cast<unsigned>(n));
+  if (alg == nlopt::AUGLAG) {
+    nlopt::opt local(nlopt::LD_LBFGS, static_cast<unsigned>(n));
+    local.set_xtol_rel(options.xtol_rel);
+    local.set_ftol_rel(options.ftol_rel);
+    opt.set_local_optimizer(local);
+  }
+  Context ctx{&problem, 0, 0.0, start};
+  opt.set_max_objective(objective, &ctx);
+  if (options.clearance > 0.0) opt.add_inequality_constraint(collision_constraint, &ctx, 1e-9);
+
+  std::vector<ModeScale> scales;
+  for (std::size_t i = 0; i < vars.start().modes.size(); ++i)
+    if (vars.mode_length(static_cast<int>(i)) > 0)
+      scales.push_back(
+          {vars.mode_offset(static_cast<int>(i)), vars.mode_length(static_cast<int>(i))});
+  std::vector<OtherDirection> others;
+  if (options.straight)
+    for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
+      if (d != options.direction) others.push_back({&ctx, d});
+  if ((!scales.empty() || !others.empty()) && !equality_ok)
+    throw std::invalid_argument(
+        "algorithm '" + options.algorithm +
+        "' takes no equality constraints: use slsqp or lbfgs for co-optimised modes or --straight");
+  for (auto& s : scales) {
+    // Start on the constraint: rescale the mode and its shape variable against each other.
+    double sum = 0.0;
+    for (int j = 0; j < s.length; ++j) sum += x(s.offset + j) * x(s.offset + j);
+    const double rms = std::sqrt(sum / s.length);
+    if (rms > 0.0) {
+      x.segment(s.offset, s.length) /= rms;
+      for (std::size_t i = 0; i < vars.start().modes.size(); ++i)
+        if (vars.mode_offset(static_cast<int>(i)) == s.offset &&
+            vars.mode_length(static_cast<int>(i)) == s.length)
+          x.segment(vars.gait_offset(static_cast<int>(i)),
+                    static_cast<int>(vars.start().gait[i].size())) *= rms;
+    }
+    opt.add_equality_constraint(mode_scale_constraint, &s, 1e-10);
+  }
+  for (auto& o : others) opt.add_equality_constraint(other_direction_constraint, &o, 1e-9);
+  opt.set_xtol_rel(options.xtol_rel);
+  opt.set_ftol_rel(options.ftol_rel);
+  opt.set_maxeval(options.max_evaluations);
+
+  std::vector<double> xv(x.data(), x.data() + n);
+  double fval = 0.0;
+  std::string term;
+  try {
+    term = termination(opt.optimize(xv, fval));
+  } catch (const nlopt::roundoff_limited&) {
+    term = "roundoff limited (no further progress possible at this precision)";
+  } catch (const nlopt::forced_stop&) {
+    term = "forced stop";
+  }
+  const Eigen::VectorXd best = Eigen::Map<Eigen::VectorXd>(xv.data(), n);
+
+  OptimizationResult r;
+  r.file = vars.to_file(best);
+  const SwimmerModel model(r.file.modes, r.file.fluid, options.segments);
+  EvaluationOptions eo;
+  eo.direction = options.direction;
+  eo.time_samples = options.time_samples;
+  eo.tolerance = options.tolerance;
+  r.evaluation = evaluate(model, r.file.make_gait(), eo);
+  if (options.clearance > 0.0) {
+    SelfCollisionOptions co;
+    co.clearance = options.clearance;
+    r.min_distance = self_collision(model, r.file.make_gait(), co).min_distance;
+  } else {
+    r.min_distance = self_collision(model, r.file.make_gait()).min_distance;
+  }
+  r.iterations = ctx.iteration;
+  r.evaluations = problem.evaluations();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.algorithm = options.algorithm;
+  r.termination = term;
+  r.gradient = "central differences on a frozen integration schedule";
+  return r;
+}
+
+}  // namespace swimbench::optimizer
