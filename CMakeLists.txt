@@ -37,6 +37,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(Threads REQUIRED)
 
+# Debian 12 ships OpenCV's CMake config only with the full libopencv-dev; the figures need just
+# core, imgproc and imgcodecs, so find those three directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATHS /usr/include/opencv4 REQUIRED)
+foreach(component core imgproc imgcodecs)
+  find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
+  list(APPEND OPENCV_DRAW_LIBRARIES ${OPENCV_${component}_LIBRARY})
+endforeach()
+add_library(swimbench_opencv_draw INTERFACE)
+target_include_directories(swimbench_opencv_draw SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(swimbench_opencv_draw INTERFACE ${OPENCV_DRAW_LIBRARIES})
+
 set(SWIMBENCH_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples")
 
 add_subdirectory(optimizer)

@@ -6,11 +6,14 @@ add_library(swimbench_cli STATIC
   src/cli/report_format.cpp
   src/cli/optimize_command.cpp
   src/cli/optimize_support.cpp
+  src/cli/reproduce_command.cpp
+  src/figures/paper_figures.cpp
 )
 target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                                  SWIMBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer CLI11::CLI11 PRIVATE swimbench_flags)
+target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer CLI11::CLI11
+                                    PRIVATE swimbench_flags swimbench_opencv_draw)
 
 add_executable(swimbench src/cli/main.cpp)
 target_compile_definitions(swimbench PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")

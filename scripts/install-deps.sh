@@ -8,7 +8,8 @@ packages=(
   libeigen3-dev        # linear algebra
   nlohmann-json3-dev   # gait files and --json output
   libcli11-dev         # command line
-  libnlopt-cxx-dev     # co-optimisation (issue: optimize)
+  libnlopt-cxx-dev     # co-optimisation
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # figures (vision later)
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format
 )

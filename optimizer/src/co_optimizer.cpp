@@ -105,11 +105,26 @@ class Problem {
   int evaluations_ = 0;
 };
 
+// NLopt returns only points it deems feasible to its own tolerances, and SLSQP meets equality
+// constraints only approximately, so the search keeps its own record of the best feasible point.
+// The mode scale does not count for feasibility: it changes nothing physical and is restored
+// exactly at the end.
 struct Context {
-  Problem* problem;
-  int iteration = 0;
-  double best = 0.0;  // best feasible objective so far (the start is not assumed feasible)
+  Problem* problem = nullptr;
   std::chrono::steady_clock::time_point start;
+  int iteration = 0;
+  double best = 0.0;  // best feasible objective so far
+  Eigen::VectorXd best_x;
+  static constexpr double kFeasible = 1e-6;
+
+  bool feasible(const Sample& s) const {
+    const auto& o = problem->options();
+    if (o.clearance > 0.0 && s.collision > kFeasible) return false;
+    if (o.straight)
+      for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
+        if (d != o.direction && std::abs(component(s.displacement, d)) > kFeasible) return false;
+    return true;
+  }
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
@@ -121,7 +136,10 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
       grad[k] = (ctx->problem->efficiency(p.plus[k]) - ctx->problem->efficiency(p.minus[k])) /
                 (2 * p.step[k]);
   ++ctx->iteration;
-  if (p.at.collision <= 1e-9) ctx->best = std::max(ctx->best, f);
+  if (ctx->feasible(p.at) && (ctx->best_x.size() == 0 || f > ctx->best)) {
+    ctx->best = f;
+    ctx->best_x = p.x;
+  }
   if (ctx->problem->options().progress) {
     OptimizeProgress pr;
     pr.iteration = ctx->iteration;
@@ -230,9 +248,12 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
     local.set_ftol_rel(options.ftol_rel);
     opt.set_local_optimizer(local);
   }
-  Context ctx{&problem, 0, 0.0, start};
+  Context ctx;
+  ctx.problem = &problem;
+  ctx.start = start;
   opt.set_max_objective(objective, &ctx);
-  if (options.clearance > 0.0) opt.add_inequality_constraint(collision_constraint, &ctx, 1e-9);
+  if (options.clearance > 0.0)
+    opt.add_inequality_constraint(collision_constraint, &ctx, 0.1 * Context::kFeasible);
 
   std::vector<ModeScale> scales;
   for (std::size_t i = 0; i < vars.start().modes.size(); ++i)
@@ -260,9 +281,10 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
           x.segment(vars.gait_offset(static_cast<int>(i)),
                     static_cast<int>(vars.start().gait[i].size())) *= rms;
     }
-    opt.add_equality_constraint(mode_scale_constraint, &s, 1e-10);
+    opt.add_equality_constraint(mode_scale_constraint, &s, 1e-8);
   }
-  for (auto& o : others) opt.add_equality_constraint(other_direction_constraint, &o, 1e-9);
+  for (auto& o : others)
+    opt.add_equality_constraint(other_direction_constraint, &o, 0.1 * Context::kFeasible);
   opt.set_xtol_rel(options.xtol_rel);
   opt.set_ftol_rel(options.ftol_rel);
   opt.set_maxeval(options.max_evaluations);
@@ -277,7 +299,19 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   } catch (const nlopt::forced_stop&) {
     term = "forced stop";
   }
-  const Eigen::VectorXd best = Eigen::Map<Eigen::VectorXd>(xv.data(), n);
+  Eigen::VectorXd best =
+      ctx.best_x.size() == n ? ctx.best_x : Eigen::Map<Eigen::VectorXd>(xv.data(), n);
+  if (ctx.best_x.size() != n) term += "; no feasible point found, the last iterate is returned";
+  for (const auto& s : scales) {
+    // Put every co-optimised mode back on RMS 1 exactly, against its shape variable.
+    const double rms = std::sqrt(best.segment(s.offset, s.length).squaredNorm() / s.length);
+    if (!(rms > 0.0)) continue;
+    best.segment(s.offset, s.length) /= rms;
+    for (std::size_t i = 0; i < vars.start().modes.size(); ++i)
+      if (vars.mode_offset(static_cast<int>(i)) == s.offset)
+        best.segment(vars.gait_offset(static_cast<int>(i)),
+                     static_cast<int>(vars.start().gait[i].size())) *= rms;
+  }
 
   OptimizationResult r;
   r.file = vars.to_file(best);

@@ -178,7 +178,7 @@ json to_json(const GaitFile& f) {
   return doc;
 }
 
-void write_gait_file(const std::filesystem::path& path, const json& doc) {
+void write_json_file(const std::filesystem::path& path, const json& doc) {
   const auto tmp = path.string() + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::trunc);

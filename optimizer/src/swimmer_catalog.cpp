@@ -59,12 +59,12 @@ GaitFile starting_design(const SwimmerKind& kind, const FluidModel& fluid, int n
   switch (kind.family) {
     case F::ThreeLink:
       f.modes = {ShapeMode::joint(1.0 / 3.0), ShapeMode::joint(2.0 / 3.0)};
-      f.gait = {circle_row(1.0, n, 0.0), circle_row(1.0, n, kPi / 2)};
+      f.gait = {circle_row(1.0, n, 0.0), circle_row(1.0, n, -kPi / 2)};
       return f;
     case F::Serpenoid:
       f.modes = {ShapeMode::fourier(1, FourierPhase::Cos),
                  ShapeMode::fourier(1, FourierPhase::Sin)};
-      f.gait = {circle_row(4.0, n, 0.0), circle_row(4.0, n, kPi / 2)};
+      f.gait = {circle_row(4.0, n, 0.0), circle_row(4.0, n, -kPi / 2)};
       return f;
     case F::Modes: {
       const GaitFile base = seed ? *seed : starting_design(parse_swimmer("serpenoid"), fluid, n);

@@ -539,4 +539,25 @@ Matrix3X SwimmerModel::connection_field(const Eigen::VectorXd& b) const {
   return field;
 }
 
+Matrix3X SwimmerModel::local_velocities(const Eigen::VectorXd& b,
+                                        const Eigen::VectorXd& bdot) const {
+  if (b.size() != m_ || bdot.size() != m_)
+    throw std::invalid_argument("shape vector size does not match the mode count");
+  auto ws = make_workspace();
+  LocalQuantities lq;
+  evaluate_generic(b.data(), Need::Connection, lq, ws);
+  Eigen::VectorXd z(3 + m_);
+  z << lq.tail_connection * bdot, bdot;
+  Matrix3X out(3, node_count());
+  std::vector<double> g(3 * (3 + m_));
+  for (int n = 0; n < node_count(); ++n) {
+    node_row_block(n, true, ws, g.data());
+    out.col(n) =
+        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            g.data(), 3, 3 + m_) *
+        z;
+  }
+  return out;
+}
+
 }  // namespace swimbench::optimizer

@@ -114,3 +114,50 @@ TEST(Cli, ExamplesTableCoversEveryShippedSwimmer) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliOptimize, BadRequestsExitWithStatusTwoAndWriteNothing) {
+  const fs::path dir = fs::temp_directory_path() / ("swimbench-opt-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string out = (dir / "out.json").string();
+  for (const std::string args :
+       {"--swimmer four-link", "--swimmer serpenoid --algorithm simplex",
+        "--swimmer serpenoid --direction z", "--swimmer serpenoid --re medium", "--swimmer modes:0",
+        "--swimmer three-link --init " + kExamples + "/serpenoid_low_re_a4.json",
+        "--swimmer modes:2 --init " + std::string(SWIMBENCH_TEST_DATA) + "/malformed/not_json.json",
+        "--swimmer serpenoid --clearance 0.5"}) {
+    const auto r = run("optimize " + args + " --out " + out);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_FALSE(r.err.empty()) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  const auto r = run("optimize --swimmer serpenoid --out /nonexistent/dir/out.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+// The written optimum, fed to evaluate, gives the efficiency its result object claims.
+TEST(CliOptimize, WrittenOptimumEvaluatesToWhatItClaims) {
+  const fs::path out =
+      fs::temp_directory_path() / ("swimbench-opt-" + std::to_string(::getpid()) + ".json");
+  const auto r =
+      run("optimize --swimmer serpenoid --segments 40 --max-evaluations 30 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out);
+  const auto doc = nlohmann::json::parse(in);
+  const auto& result = doc["result"];
+  for (const char* key : {"efficiency", "displacement", "cost", "iterations", "evaluations",
+                          "seconds", "algorithm", "termination"})
+    EXPECT_TRUE(result.contains(key)) << key;
+  EXPECT_EQ(result["algorithm"], "slsqp");
+  const auto e = run("evaluate " + out.string() + " --segments 40 --json");
+  ASSERT_EQ(e.status, 0) << e.err;
+  const double claimed = result["efficiency"].get<double>();
+  EXPECT_NEAR(nlohmann::json::parse(e.out)["efficiency"].get<double>(), claimed, 1e-7 * claimed);
+  EXPECT_GT(claimed, 0.216);  // better than the amplitude-4 circle it starts from (anchor 0.216)
+  fs::remove(out);
+}
+
+}  // namespace

@@ -79,9 +79,9 @@ TEST(GaitFile, WritingIsAtomic) {
   const fs::path target = dir / "out.json";
   const auto doc =
       to_json(read_gait_file(std::string(SWIMBENCH_EXAMPLES_DIR) + "/three_link_low_re.json"));
-  write_gait_file(target, doc);
+  write_json_file(target, doc);
   EXPECT_EQ(read_gait_file(target).modes.size(), 2u);
-  EXPECT_THROW(write_gait_file(dir / "missing" / "out.json", doc), std::runtime_error);
+  EXPECT_THROW(write_json_file(dir / "missing" / "out.json", doc), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "missing"));
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;

@@ -86,7 +86,7 @@ int run_optimize(const OptimizeRequest& req, std::ostream& out, std::ostream& er
   doc["result"] = result_json(r, req.swimmer);
   if (!req.out.empty()) {
     try {
-      write_gait_file(req.out, doc);
+      write_json_file(req.out, doc);
     } catch (const std::exception& e) {
       err << "swimbench optimize: " << e.what() << "\n";
       return 2;

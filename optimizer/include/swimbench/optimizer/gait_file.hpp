@@ -36,7 +36,7 @@ inline constexpr const char* kGaitFormat = "swimbench.gait/1";
 GaitFile parse_gait_json(const nlohmann::json& doc, const std::string& name);
 GaitFile read_gait_file(const std::filesystem::path& path);
 nlohmann::json to_json(const GaitFile& file);
-// Writes to a temporary file beside `path` and renames it, so a failure leaves no half file.
-void write_gait_file(const std::filesystem::path& path, const nlohmann::json& doc);
+// Writes JSON to a temporary file beside `path` and renames it, so a failure leaves no half file.
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& doc);
 
 }  // namespace swimbench::optimizer

@@ -71,6 +71,9 @@ class SwimmerModel {
   // The paper's local connection field A(s): xi = integral A(s) dkappa/dt(s) ds, one column per
   // node (reported frame). A joint mode's column of the reduced connection is A at the joint.
   Matrix3X connection_field(const Eigen::VectorXd& b) const;
+  // Local body velocity [v_t, v_n, omega] of every node's frame (head side at a joint) while the
+  // shape moves at bdot and the body swims as the connection says: what the drag acts on.
+  Matrix3X local_velocities(const Eigen::VectorXd& b, const Eigen::VectorXd& bdot) const;
 
  private:
   struct CentreSums {
