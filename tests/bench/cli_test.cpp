@@ -121,12 +121,16 @@ TEST(CliOptimize, BadRequestsExitWithStatusTwoAndWriteNothing) {
   const fs::path dir = fs::temp_directory_path() / ("swimbench-opt-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string out = (dir / "out.json").string();
-  for (const std::string args :
-       {"--swimmer four-link", "--swimmer serpenoid --algorithm simplex",
-        "--swimmer serpenoid --direction z", "--swimmer serpenoid --re medium", "--swimmer modes:0",
-        "--swimmer three-link --init " + kExamples + "/serpenoid_low_re_a4.json",
-        "--swimmer modes:2 --init " + std::string(SWIMBENCH_TEST_DATA) + "/malformed/not_json.json",
-        "--swimmer serpenoid --clearance 0.5"}) {
+  const std::vector<std::string> requests = {
+      "--swimmer four-link",
+      "--swimmer serpenoid --algorithm simplex",
+      "--swimmer serpenoid --direction z",
+      "--swimmer serpenoid --re medium",
+      "--swimmer modes:0",
+      "--swimmer three-link --init " + kExamples + "/serpenoid_low_re_a4.json",
+      "--swimmer modes:2 --init " + std::string(SWIMBENCH_TEST_DATA) + "/malformed/not_json.json",
+      "--swimmer serpenoid --clearance 0.5"};
+  for (const auto& args : requests) {
     const auto r = run("optimize " + args + " --out " + out);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
     EXPECT_FALSE(r.err.empty()) << args;
