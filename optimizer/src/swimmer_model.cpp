@@ -120,7 +120,6 @@ SwimmerModel::Workspace SwimmerModel::make_workspace() const {
   ws.dpx.resize(nodes * m_);
   ws.dpy.resize(nodes * m_);
   for (auto* v : {&ws.g_prev, &ws.g_cur, &ws.g_mid}) v->resize(3 * d);
-  for (auto* v : {&ws.dg_prev, &ws.dg_cur, &ws.dg_mid}) v->resize(3 * d * m_);
   ws.full.resize(d, d);
   return ws;
 }
@@ -198,10 +197,10 @@ void SwimmerModel::node_row_block(int n, bool after, const Workspace& ws, double
   }
 }
 
-void SwimmerModel::node_row_block_derivative(int n, bool after, int k, const Workspace& ws,
-                                             const double* g, double* dg) const {
+void SwimmerModel::tangent_row_block(int n, bool after, const NodeTangent& t, const Workspace& ws,
+                                     const double* g, double* dg) const {
   const int d = 3 + m_;
-  const double dth = after ? Th_p[n * m_ + k] : Th_m[n * m_ + k];
+  const double dth = after ? t.th_p[n] : t.th_m[n];
   const double c = after ? ws.cos_p[n] : ws.cos_m[n], s = after ? ws.sin_p[n] : ws.sin_m[n];
   // Rotating the frame: d(R^T w)/dtheta = (l_y, -l_x) for l = R^T w.
   for (int col = 0; col < d; ++col) {
@@ -210,37 +209,110 @@ void SwimmerModel::node_row_block_derivative(int n, bool after, int k, const Wor
     dg[2 * d + col] = 0.0;
   }
   // Moving the point: column 2 holds R^T perp(p), perp(p) = (-p_y, p_x).
-  const double qx = -ws.dpy[n * m_ + k], qy = ws.dpx[n * m_ + k];
+  const double qx = -t.py[n], qy = t.px[n];
   dg[2] += c * qx + s * qy;
   dg[d + 2] += -s * qx + c * qy;
-  const int m2 = m_ * m_;
   for (int i = 0; i < m_; ++i) {
-    const double vx = ws.ddpx[n * m2 + i * m_ + k], vy = ws.ddpy[n * m2 + i * m_ + k];
+    const double vx = t.Px[n * m_ + i], vy = t.Py[n * m_ + i];
     dg[3 + i] += c * vx + s * vy;
     dg[d + 3 + i] += -s * vx + c * vy;
+    if (!t.Th_m.empty()) dg[2 * d + 3 + i] = after ? t.Th_p[n * m_ + i] : t.Th_m[n * m_ + i];
   }
 }
 
-void SwimmerModel::generic_quadrature(const double* b, bool deriv, int rows, Workspace& ws,
-                                      CentreSums& centre) const {
-  kinematics(b, deriv, ws);
-  const int nodes = node_count(), d = 3 + m_, blk = 3 * d;
-  ws.full.setZero();
-  if (deriv) {
-    ws.dfull.resize(m_);
-    for (auto& f : ws.dfull) f.setZero(d, d);
+std::vector<SwimmerModel::NodeTangent> SwimmerModel::shape_tangents(const Workspace& ws) const {
+  // Along b_k: theta moves by Theta_k, positions by dp/db_k, their shape derivatives by d2p.
+  const int nodes = node_count(), m2 = m_ * m_;
+  std::vector<NodeTangent> out(m_);
+  for (int k = 0; k < m_; ++k) {
+    auto& t = out[k];
+    t.th_m.resize(nodes), t.th_p.resize(nodes), t.px.resize(nodes), t.py.resize(nodes);
+    t.Px.resize(nodes * m_), t.Py.resize(nodes * m_);
+    for (int n = 0; n < nodes; ++n) {
+      t.th_m[n] = Th_m[n * m_ + k];
+      t.th_p[n] = Th_p[n * m_ + k];
+      t.px[n] = ws.dpx[n * m_ + k];
+      t.py[n] = ws.dpy[n * m_ + k];
+      for (int i = 0; i < m_; ++i) {
+        t.Px[n * m_ + i] = ws.ddpx[n * m2 + i * m_ + k];
+        t.Py[n * m_ + i] = ws.ddpy[n * m2 + i * m_ + k];
+      }
+    }
   }
+  return out;
+}
+
+SwimmerModel::NodeTangent SwimmerModel::tangent_of(const ShapeDirection& dir,
+                                                   const Workspace& ws) const {
+  const int nodes = node_count();
+  if (static_cast<int>(dir.theta_before.size()) != nodes ||
+      static_cast<int>(dir.theta_after.size()) != nodes)
+    throw std::invalid_argument("a shape direction needs one angle change per node");
+  const bool profiles = !dir.profile_before.empty();
+  NodeTangent t;
+  t.th_m = dir.theta_before;
+  t.th_p = dir.theta_after;
+  if (profiles) t.Th_m = dir.profile_before, t.Th_p = dir.profile_after;
+  t.px.assign(nodes, 0.0), t.py.assign(nodes, 0.0), t.Px.assign(nodes * m_, 0.0),
+      t.Py.assign(nodes * m_, 0.0);
+  // The trapezoidal backbone of kinematics(), differentiated along the direction.
+  for (int n = 0; n + 1 < nodes; ++n) {
+    const double half = h_[n] / 2.0;
+    const double ca = ws.cos_p[n], sa = ws.sin_p[n], cb = ws.cos_m[n + 1], sb = ws.sin_m[n + 1];
+    const double da = t.th_p[n], db = t.th_m[n + 1];
+    t.px[n + 1] = t.px[n] + half * (-sa * da - sb * db);
+    t.py[n + 1] = t.py[n] + half * (ca * da + cb * db);
+    for (int i = 0; i < m_; ++i) {
+      const double ta = Th_p[n * m_ + i], tb = Th_m[(n + 1) * m_ + i];
+      const double pa = profiles ? t.Th_p[n * m_ + i] : 0.0,
+                   pb = profiles ? t.Th_m[(n + 1) * m_ + i] : 0.0;
+      t.Px[(n + 1) * m_ + i] =
+          t.Px[n * m_ + i] + half * (-ca * da * ta - sa * pa - cb * db * tb - sb * pb);
+      t.Py[(n + 1) * m_ + i] =
+          t.Py[n * m_ + i] + half * (-sa * da * ta + ca * pa - sb * db * tb + cb * pb);
+    }
+  }
+  return t;
+}
+
+SwimmerModel::CentreSums SwimmerModel::centre_of(const NodeTangent& t) const {
+  CentreSums c;
+  c.rate.setZero(2, m_);
+  c.theta_rate.setZero(m_);
+  for (int n = 0; n + 1 < node_count(); ++n) {
+    const double half = h_[n] / 2.0;
+    c.cx += half * (t.px[n] + t.px[n + 1]);
+    c.cy += half * (t.py[n] + t.py[n + 1]);
+    c.mean_theta += half * (t.th_p[n] + t.th_m[n + 1]);
+    for (int i = 0; i < m_; ++i) {
+      c.rate(0, i) += half * (t.Px[n * m_ + i] + t.Px[(n + 1) * m_ + i]);
+      c.rate(1, i) += half * (t.Py[n * m_ + i] + t.Py[(n + 1) * m_ + i]);
+      if (!t.Th_m.empty())
+        c.theta_rate(i) += half * (t.Th_p[n * m_ + i] + t.Th_m[(n + 1) * m_ + i]);
+    }
+  }
+  return c;
+}
+
+void SwimmerModel::generic_quadrature(const std::vector<NodeTangent>& tangents, int rows,
+                                      Workspace& ws, CentreSums& centre) const {
+  const bool deriv = !tangents.empty();
+  const int nt = static_cast<int>(tangents.size());
+  const int nodes = node_count(), d = 3 + m_, blk = 3 * d;
+  for (auto* v : {&ws.dg_prev, &ws.dg_cur, &ws.dg_mid})
+    v->resize(static_cast<std::size_t>(blk) * std::max(1, nt));
+  ws.full.setZero();
+  ws.dfull.resize(nt);
+  for (auto& f : ws.dfull) f.setZero(d, d);
   auto add = [&](const double* g, const double* dg, double w) {
     add_outer(g, d, mu_, w, rows, ws.full.data());
-    if (deriv)
-      for (int k = 0; k < m_; ++k)
-        add_outer_derivative(g, dg + k * blk, d, mu_, w, ws.dfull[k].data());
+    for (int k = 0; k < nt; ++k)
+      add_outer_derivative(g, dg + k * blk, d, mu_, w, ws.dfull[k].data());
   };
   auto block = [&](int n, bool after, std::vector<double>& g, std::vector<double>& dg) {
     node_row_block(n, after, ws, g.data());
-    if (deriv)
-      for (int k = 0; k < m_; ++k)
-        node_row_block_derivative(n, after, k, ws, g.data(), dg.data() + k * blk);
+    for (int k = 0; k < nt; ++k)
+      tangent_row_block(n, after, tangents[k], ws, g.data(), dg.data() + k * blk);
   };
   // Piecewise-linear local velocity, integrated exactly: Simpson's weights on the ends and the
   // mean of the ends; a continuous node's two end weights merge.
@@ -250,7 +322,7 @@ void SwimmerModel::generic_quadrature(const double* b, bool deriv, int rows, Wor
     if (n > 0) {
       for (int q = 0; q < blk; ++q) ws.g_mid[q] = 0.5 * (ws.g_prev[q] + ws.g_cur[q]);
       if (deriv)
-        for (int q = 0; q < blk * m_; ++q) ws.dg_mid[q] = 0.5 * (ws.dg_prev[q] + ws.dg_cur[q]);
+        for (int q = 0; q < blk * nt; ++q) ws.dg_mid[q] = 0.5 * (ws.dg_prev[q] + ws.dg_cur[q]);
       add(ws.g_mid.data(), ws.dg_mid.data(), 4.0 * left / 6.0);
     }
     if (!jump_[n]) {
@@ -324,7 +396,9 @@ void SwimmerModel::evaluate_generic(const double* b, Need need, LocalQuantities&
                                     Workspace& ws) const {
   CentreSums centre;
   const bool deriv = need == Need::MetricDerivative;
-  generic_quadrature(b, deriv, need == Need::Connection ? 3 : 3 + m_, ws, centre);
+  kinematics(b, deriv, ws);
+  generic_quadrature(deriv ? shape_tangents(ws) : std::vector<NodeTangent>{},
+                     need == Need::Connection ? 3 : 3 + m_, ws, centre);
   finish(need, centre, out, ws);
 }
 
@@ -556,6 +630,62 @@ Matrix3X SwimmerModel::local_velocities(const Eigen::VectorXd& b,
         Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
             g.data(), 3, 3 + m_) *
         z;
+  }
+  return out;
+}
+
+ShapeDirection SwimmerModel::shape_direction(int k) const {
+  ShapeDirection d;
+  for (int n = 0; n < node_count(); ++n) {
+    d.theta_before.push_back(Th_m[n * m_ + k]);
+    d.theta_after.push_back(Th_p[n * m_ + k]);
+  }
+  return d;
+}
+
+LocalDerivative SwimmerModel::derivative(const Eigen::VectorXd& b, const ShapeDirection& dir,
+                                         Need need) const {
+  if (b.size() != m_)
+    throw std::invalid_argument("shape vector size does not match the mode count");
+  auto ws = make_workspace();
+  kinematics(b.data(), false, ws);
+  const NodeTangent t = tangent_of(dir, ws);
+  CentreSums centre;
+  const bool metric = need != Need::Connection;
+  generic_quadrature({t}, metric ? 3 + m_ : 3, ws, centre);
+  LocalQuantities lq;
+  finish(metric ? Need::Metric : Need::Connection, centre, lq, ws);
+  symmetrise(ws.dfull[0]);
+  const Eigen::MatrixXd& df = ws.dfull[0];
+
+  // Tail connection A_t = -X, X = Mff^-1 Mfb: dX = Mff^-1 (dMfb - dMff X).
+  const Eigen::Matrix3d mff = ws.full.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d mff_inv = mff.inverse();
+  const Matrix3X x = -lq.tail_connection;
+  const Matrix3X dx = mff_inv * (df.topRightCorner(3, m_) - df.topLeftCorner<3, 3>() * x);
+  const Matrix3X da_tail = -dx;
+
+  // Reported frame g_c = (c, theta_c): A = Ad_{g_c^-1} A_t + [R(theta_c)^T dc/db; dtheta_c/db].
+  const CentreSums dc = centre_of(t);
+  const double th = centre.mean_theta, c = std::cos(th), s = std::sin(th);
+  Eigen::Matrix2d rt, drt;  // R^T and its derivative in theta
+  rt << c, s, -s, c;
+  drt << -s, c, -c, -s;
+  const Eigen::Vector2d q(centre.cy, -centre.cx), dq(dc.cy, -dc.cx);
+  Eigen::Matrix3d ad = Eigen::Matrix3d::Zero(), dad = Eigen::Matrix3d::Zero();
+  ad.topLeftCorner<2, 2>() = rt;
+  ad.topRightCorner<2, 1>() = -rt * q;
+  ad(2, 2) = 1.0;
+  dad.topLeftCorner<2, 2>() = drt * dc.mean_theta;
+  dad.topRightCorner<2, 1>() = -(drt * dc.mean_theta * q + rt * dq);
+  LocalDerivative out;
+  out.connection = dad * lq.tail_connection + ad * da_tail;
+  out.connection.topRows<2>() += drt * dc.mean_theta * centre.rate + rt * dc.rate;
+  out.connection.row(2) += dc.theta_rate;
+  if (metric) {
+    const Eigen::MatrixXd t1 = df.topRightCorner(3, m_).transpose() * x;
+    out.metric = df.bottomRightCorner(m_, m_) - t1 - t1.transpose() +
+                 x.transpose() * df.topLeftCorner<3, 3>() * x;
   }
   return out;
 }

@@ -4,6 +4,7 @@ swimbench_test(optimizer_unit_tests unit
   cubic_spline_test.cpp
   shape_mode_test.cpp
   swimmer_model_test.cpp
+  derivative_test.cpp
   gait_file_test.cpp
 )
 swimbench_test(optimizer_physics_tests integration

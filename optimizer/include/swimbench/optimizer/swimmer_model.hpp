@@ -29,6 +29,21 @@ struct BodyShape {
 
 enum class Need { Connection, Metric, MetricDerivative };
 
+// A change of the body's tangent-angle field: per node, the change of theta (tail side and head
+// side of the node) and of each mode's tangent-angle profile Theta_i (node-major, n * m + i;
+// empty when the profiles stay). Moving along b_k is theta = Theta_k; changing mode i's profile
+// by phi is theta = b_i phi with Theta_i = phi.
+struct ShapeDirection {
+  std::vector<double> theta_before, theta_after;
+  std::vector<double> profile_before, profile_after;
+};
+
+// First-order change of the local quantities along a ShapeDirection.
+struct LocalDerivative {
+  Matrix3X connection;     // reported frame
+  Eigen::MatrixXd metric;  // reduced shape metric (when asked for)
+};
+
 struct LocalQuantities {
   Matrix3X connection;                             // reported frame: xi = connection * bdot
   Matrix3X tail_connection;                        // the same in the tail frame
@@ -71,6 +86,25 @@ class SwimmerModel {
   // The paper's local connection field A(s): xi = integral A(s) dkappa/dt(s) ds, one column per
   // node (reported frame). A joint mode's column of the reduced connection is A at the joint.
   Matrix3X connection_field(const Eigen::VectorXd& b) const;
+  // d/de of the connection (and with Need::Metric, the reduced metric) at b moved along `dir`.
+  LocalDerivative derivative(const Eigen::VectorXd& b, const ShapeDirection& dir, Need need) const;
+  // The direction of changing mode i's tangent-angle profile by `profile` (a function of s).
+  template <class F>
+  ShapeDirection mode_direction(const Eigen::VectorXd& b, int mode, F&& profile) const {
+    ShapeDirection d;
+    const int nodes = node_count();
+    d.profile_before.assign(nodes * m_, 0.0);
+    d.profile_after.assign(nodes * m_, 0.0);
+    for (int n = 0; n < nodes; ++n) {
+      const double before = profile(s_[n], false), after = profile(s_[n], true);
+      d.theta_before.push_back(b(mode) * before);
+      d.theta_after.push_back(b(mode) * after);
+      d.profile_before[n * m_ + mode] = before;
+      d.profile_after[n * m_ + mode] = after;
+    }
+    return d;
+  }
+  ShapeDirection shape_direction(int k) const;  // along b_k
   // Local body velocity [v_t, v_n, omega] of every node's frame (head side at a joint) while the
   // shape moves at bdot and the body swims as the connection says: what the drag acts on.
   Matrix3X local_velocities(const Eigen::VectorXd& b, const Eigen::VectorXd& bdot) const;
@@ -79,18 +113,27 @@ class SwimmerModel {
   struct CentreSums {
     double cx = 0.0, cy = 0.0, mean_theta = 0.0;
     Eigen::Matrix<double, 2, Eigen::Dynamic> rate;  // d centroid / d b
+    Eigen::RowVectorXd theta_rate;                  // d mean theta / d b
+  };
+  // How every node moves along one direction: changes of theta, of the position and of the
+  // position's shape derivatives (node-major), and of the profiles (empty: unchanged).
+  struct NodeTangent {
+    std::vector<double> th_m, th_p, px, py, Px, Py, Th_m, Th_p;
   };
   void kinematics(const double* b, bool second_order, Workspace& ws) const;
-  void generic_quadrature(const double* b, bool deriv, int rows, Workspace& ws,
+  std::vector<NodeTangent> shape_tangents(const Workspace& ws) const;
+  NodeTangent tangent_of(const ShapeDirection& dir, const Workspace& ws) const;
+  CentreSums centre_of(const NodeTangent& t) const;
+  void generic_quadrature(const std::vector<NodeTangent>& tangents, int rows, Workspace& ws,
                           CentreSums& centre) const;
+  void tangent_row_block(int node, bool after, const NodeTangent& t, const Workspace& ws,
+                         const double* g, double* dg) const;
   // One pass over the nodes for up to 10 modes, sizes known at compile time; fills the same upper
   // triangle of ws.full as generic_quadrature.
   template <int M, bool kRotational, bool kAllRows>
   void fused_quadrature(const double* b, Workspace& ws, CentreSums& centre) const;
   void finish(Need need, const CentreSums& centre, LocalQuantities& out, Workspace& ws) const;
   void node_row_block(int node, bool after, const Workspace& ws, double* g) const;
-  void node_row_block_derivative(int node, bool after, int k, const Workspace& ws, const double* g,
-                                 double* dg) const;
 
   Design design_;
   FluidModel fluid_;
