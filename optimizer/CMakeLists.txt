@@ -13,6 +13,7 @@ add_library(swimbench_optimizer
   src/swimmer_catalog.cpp
   src/co_optimizer.cpp
   src/curvature_field.cpp
+  src/efficiency_gradient.cpp
 )
 add_library(swimbench::optimizer ALIAS swimbench_optimizer)
 target_include_directories(swimbench_optimizer PUBLIC include)

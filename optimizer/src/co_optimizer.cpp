@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "swimbench/optimizer/efficiency_gradient.hpp"
 #include "swimbench/optimizer/self_collision.hpp"
 
 namespace swimbench::optimizer {
@@ -24,28 +25,31 @@ struct Sample {
 struct Probe {
   Eigen::VectorXd x;
   Sample at;
-  std::vector<Sample> plus, minus;
-  std::vector<double> step;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> d_displacement;  // d(x, y, theta) / dx_k
+  Eigen::RowVectorXd d_cost, d_collision;
 };
 
 class Problem {
  public:
   Problem(const DesignVariables& v, const OptimizeOptions& o) : vars_(v), opt_(o) {}
 
+  // `motion` false: the collision aggregate only.
   Sample sample(const Eigen::VectorXd& x, const std::vector<double>* schedule,
-                std::vector<double>* chosen) const {
+                std::vector<double>* chosen, bool motion = true) const {
     const GaitFile f = vars_.to_file(x);
     const SwimmerModel model(f.modes, f.fluid, opt_.segments);
     const Gait gait = f.make_gait();
     Sample s;
-    if (schedule) {
+    if (!motion) {
+      // fall through to the collision check
+    } else if (schedule) {
       s.displacement = displacement_on_schedule(model, gait, *schedule);
     } else {
       auto r = exact_displacement(model, gait, opt_.tolerance);
       s.displacement = r.displacement;
       if (chosen) *chosen = std::move(r.step_times);
     }
-    s.cost = gait_cost(model, gait, opt_.time_samples);
+    if (motion) s.cost = gait_cost(model, gait, opt_.time_samples);
     if (opt_.clearance > 0.0) {
       SelfCollisionOptions co;
       co.clearance = opt_.clearance;
@@ -61,30 +65,64 @@ class Problem {
     if (cache_.x.size() == n && cache_.x == x) return cache_;
     Probe p;
     p.x = x;
+    p.d_displacement.setZero(3, n);
+    p.d_cost.setZero(n);
+    p.d_collision.setZero(n);
     std::vector<double> schedule;
-    p.at = sample(p.x, nullptr, &schedule);
-    p.plus.resize(n);
-    p.minus.resize(n);
-    p.step.resize(n);
-    auto work = [&](int first, int stride) {
-      for (int k = first; k < n; k += stride) {
-        const double h = 1e-6 * std::max(1.0, std::abs(p.x(k)));
-        Eigen::VectorXd xk = p.x;
-        xk(k) += h;
-        p.plus[k] = sample(xk, &schedule, nullptr);
-        xk(k) = p.x(k) - h;
-        p.minus[k] = sample(xk, &schedule, nullptr);
-        p.step[k] = h;
-      }
-    };
-    const int threads = std::max(1, opt_.threads);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-    work(0, threads);
-    for (auto& th : pool) th.join();
-    evaluations_ += 1 + 2 * n;
+    const bool exact = opt_.gradient == "exact";
+    if (exact) {
+      GradientOptions go;
+      go.segments = opt_.segments;
+      go.time_samples = opt_.time_samples;
+      go.tolerance = opt_.tolerance;
+      const PartsGradient g = parts_gradient(vars_, p.x, go);
+      p.at = sample(p.x, nullptr, nullptr, false);
+      p.at.displacement = g.displacement;
+      p.at.cost = g.cost;
+      p.d_displacement = g.displacement_gradient;
+      p.d_cost = g.cost_gradient;
+      evaluations_ += 1;
+    } else {
+      p.at = sample(p.x, nullptr, &schedule);
+    }
+    // Central differences: of everything without exact gradients, and of the collision
+    // aggregate only where the constraint is within reach (it is flat elsewhere).
+    const bool collision_near = opt_.clearance > 0.0 && p.at.collision > -opt_.clearance;
+    if (!exact || collision_near) {
+      auto work = [&](int first, int stride) {
+        for (int k = first; k < n; k += stride) {
+          const double h = 1e-6 * std::max(1.0, std::abs(p.x(k)));
+          Eigen::VectorXd xk = p.x;
+          xk(k) += h;
+          const Sample plus =
+              exact ? sample(xk, nullptr, nullptr, false) : sample(xk, &schedule, nullptr);
+          xk(k) = p.x(k) - h;
+          const Sample minus =
+              exact ? sample(xk, nullptr, nullptr, false) : sample(xk, &schedule, nullptr);
+          p.d_collision(k) = (plus.collision - minus.collision) / (2 * h);
+          if (exact) continue;
+          for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
+            p.d_displacement(static_cast<int>(d), k) =
+                (component(plus.displacement, d) - component(minus.displacement, d)) / (2 * h);
+          p.d_cost(k) = (plus.cost - minus.cost) / (2 * h);
+        }
+      };
+      const int threads = std::max(1, opt_.threads);
+      std::vector<std::thread> pool;
+      for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+      work(0, threads);
+      for (auto& th : pool) th.join();
+      if (!exact) evaluations_ += 1 + 2 * n;
+    }
     cache_ = std::move(p);
     return cache_;
+  }
+
+  // d(signed efficiency)/dx from the probe's parts.
+  Eigen::RowVectorXd efficiency_gradient(const Probe& p) const {
+    const int d = static_cast<int>(opt_.direction);
+    const double disp = component(p.at.displacement, opt_.direction), cost = p.at.cost;
+    return sign_ * (p.d_displacement.row(d) / cost - disp / (cost * cost) * p.d_cost);
   }
 
   // The objective: signed efficiency, so the search keeps the initial direction of travel.
@@ -131,10 +169,10 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   auto* ctx = static_cast<Context*>(data);
   const Probe& p = ctx->problem->probe(x, static_cast<int>(n));
   const double f = ctx->problem->efficiency(p.at);
-  if (grad)
-    for (unsigned k = 0; k < n; ++k)
-      grad[k] = (ctx->problem->efficiency(p.plus[k]) - ctx->problem->efficiency(p.minus[k])) /
-                (2 * p.step[k]);
+  if (grad) {
+    const Eigen::RowVectorXd g = ctx->problem->efficiency_gradient(p);
+    for (unsigned k = 0; k < n; ++k) grad[k] = g(k);
+  }
   ++ctx->iteration;
   if (ctx->feasible(p.at) && (ctx->best_x.size() == 0 || f > ctx->best)) {
     ctx->best = f;
@@ -157,8 +195,7 @@ double collision_constraint(unsigned n, const double* x, double* grad, void* dat
   auto* ctx = static_cast<Context*>(data);
   const Probe& p = ctx->problem->probe(x, static_cast<int>(n));
   if (grad)
-    for (unsigned k = 0; k < n; ++k)
-      grad[k] = (p.plus[k].collision - p.minus[k].collision) / (2 * p.step[k]);
+    for (unsigned k = 0; k < n; ++k) grad[k] = p.d_collision(k);
   return p.at.collision;
 }
 
@@ -171,10 +208,7 @@ double other_direction_constraint(unsigned n, const double* x, double* grad, voi
   auto* od = static_cast<OtherDirection*>(data);
   const Probe& p = od->ctx->problem->probe(x, static_cast<int>(n));
   if (grad)
-    for (unsigned k = 0; k < n; ++k)
-      grad[k] =
-          (component(p.plus[k].displacement, od->d) - component(p.minus[k].displacement, od->d)) /
-          (2 * p.step[k]);
+    for (unsigned k = 0; k < n; ++k) grad[k] = p.d_displacement(static_cast<int>(od->d), k);
   return component(p.at.displacement, od->d);
 }
 
@@ -264,6 +298,9 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   if (options.straight)
     for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
       if (d != options.direction) others.push_back({&ctx, d});
+  if (options.gradient != "exact" && options.gradient != "differences")
+    throw std::invalid_argument("unknown gradient '" + options.gradient +
+                                "' (expected exact or differences)");
   if ((!scales.empty() || !others.empty()) && !equality_ok)
     throw std::invalid_argument(
         "algorithm '" + options.algorithm +
@@ -333,7 +370,11 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.algorithm = options.algorithm;
   r.termination = term;
-  r.gradient = "central differences on a frozen integration schedule";
+  r.gradient = options.gradient == "exact"
+                   ? (r.file.fluid.re == Regime::Low
+                          ? "exact (SE(2) variation of the displacement, derivative of the cost)"
+                          : "exact displacement; cost by central differences")
+                   : "central differences on a frozen integration schedule";
   return r;
 }
 

@@ -72,6 +72,13 @@ Step dopri_step(BodyVelocity& xi, double t, const State& y, const State& k1, dou
 
 DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
                                            double tol) {
+  std::vector<SE2> unused;
+  return exact_displacement(model, gait, tol, {}, unused);
+}
+
+DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait, double tol,
+                                           const std::vector<double>& stops,
+                                           std::vector<SE2>& poses) {
   if (gait.size() != model.mode_count())
     throw std::invalid_argument("the gait has a different number of shape variables than modes");
   if (!(tol > 0.0)) throw std::invalid_argument("the integration tolerance must be positive");
@@ -83,7 +90,12 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
   // Step between the gait's knots: inside each piece the body velocity is smooth, so the
   // fifth-order pair keeps its order and its error estimate stays honest. xi is continuous at
   // a knot, so the last stage still serves as the next first one.
-  const std::vector<double> knots = gait.breakpoints();
+  std::vector<double> knots = gait.breakpoints();
+  knots.insert(knots.end(), stops.begin(), stops.end());
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  poses.clear();
+  std::size_t next_stop = 0;
   std::size_t next = 1;
   while (t < 1.0) {
     while (next + 1 < knots.size() && knots[next] <= t + 1e-14) ++next;
@@ -109,6 +121,10 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
       k1 = step.k7;  // first same as last
       ++out.steps;
       out.step_times.push_back(t);
+      while (next_stop < stops.size() && stops[next_stop] <= t + 1e-15) {
+        poses.emplace_back(y.x(), y.y(), y.z());
+        ++next_stop;
+      }
     } else {
       ++out.rejected_steps;
     }

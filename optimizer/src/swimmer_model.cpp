@@ -645,49 +645,60 @@ ShapeDirection SwimmerModel::shape_direction(int k) const {
 
 LocalDerivative SwimmerModel::derivative(const Eigen::VectorXd& b, const ShapeDirection& dir,
                                          Need need) const {
+  return derivatives(b, {dir}, need).front();
+}
+
+std::vector<LocalDerivative> SwimmerModel::derivatives(const Eigen::VectorXd& b,
+                                                       const std::vector<ShapeDirection>& dirs,
+                                                       Need need) const {
   if (b.size() != m_)
     throw std::invalid_argument("shape vector size does not match the mode count");
   auto ws = make_workspace();
   kinematics(b.data(), false, ws);
-  const NodeTangent t = tangent_of(dir, ws);
+  std::vector<NodeTangent> tangents;
+  for (const auto& dir : dirs) tangents.push_back(tangent_of(dir, ws));
   CentreSums centre;
   const bool metric = need != Need::Connection;
-  generic_quadrature({t}, metric ? 3 + m_ : 3, ws, centre);
+  // One pass over the body serves every direction.
+  generic_quadrature(tangents, metric ? 3 + m_ : 3, ws, centre);
   LocalQuantities lq;
   finish(metric ? Need::Metric : Need::Connection, centre, lq, ws);
-  symmetrise(ws.dfull[0]);
-  const Eigen::MatrixXd& df = ws.dfull[0];
-
-  // Tail connection A_t = -X, X = Mff^-1 Mfb: dX = Mff^-1 (dMfb - dMff X).
   const Eigen::Matrix3d mff = ws.full.topLeftCorner<3, 3>();
   const Eigen::Matrix3d mff_inv = mff.inverse();
   const Matrix3X x = -lq.tail_connection;
-  const Matrix3X dx = mff_inv * (df.topRightCorner(3, m_) - df.topLeftCorner<3, 3>() * x);
-  const Matrix3X da_tail = -dx;
-
-  // Reported frame g_c = (c, theta_c): A = Ad_{g_c^-1} A_t + [R(theta_c)^T dc/db; dtheta_c/db].
-  const CentreSums dc = centre_of(t);
   const double th = centre.mean_theta, c = std::cos(th), s = std::sin(th);
   Eigen::Matrix2d rt, drt;  // R^T and its derivative in theta
   rt << c, s, -s, c;
   drt << -s, c, -c, -s;
-  const Eigen::Vector2d q(centre.cy, -centre.cx), dq(dc.cy, -dc.cx);
-  Eigen::Matrix3d ad = Eigen::Matrix3d::Zero(), dad = Eigen::Matrix3d::Zero();
+  const Eigen::Vector2d q(centre.cy, -centre.cx);
+  Eigen::Matrix3d ad = Eigen::Matrix3d::Zero();
   ad.topLeftCorner<2, 2>() = rt;
   ad.topRightCorner<2, 1>() = -rt * q;
   ad(2, 2) = 1.0;
-  dad.topLeftCorner<2, 2>() = drt * dc.mean_theta;
-  dad.topRightCorner<2, 1>() = -(drt * dc.mean_theta * q + rt * dq);
-  LocalDerivative out;
-  out.connection = dad * lq.tail_connection + ad * da_tail;
-  out.connection.topRows<2>() += drt * dc.mean_theta * centre.rate + rt * dc.rate;
-  out.connection.row(2) += dc.theta_rate;
-  if (metric) {
-    const Eigen::MatrixXd t1 = df.topRightCorner(3, m_).transpose() * x;
-    out.metric = df.bottomRightCorner(m_, m_) - t1 - t1.transpose() +
-                 x.transpose() * df.topLeftCorner<3, 3>() * x;
+  std::vector<LocalDerivative> result;
+  for (std::size_t t = 0; t < tangents.size(); ++t) {
+    symmetrise(ws.dfull[t]);
+    const Eigen::MatrixXd& df = ws.dfull[t];
+    // Tail connection A_t = -X, X = Mff^-1 Mfb: dX = Mff^-1 (dMfb - dMff X).
+    const Matrix3X da_tail = -(mff_inv * (df.topRightCorner(3, m_) - df.topLeftCorner<3, 3>() * x));
+    // Reported frame g_c = (c, theta_c): A = Ad_{g_c^-1} A_t + [R(theta_c)^T dc/db; dtheta_c/db].
+    const CentreSums dc = centre_of(tangents[t]);
+    const Eigen::Vector2d dq(dc.cy, -dc.cx);
+    Eigen::Matrix3d dad = Eigen::Matrix3d::Zero();
+    dad.topLeftCorner<2, 2>() = drt * dc.mean_theta;
+    dad.topRightCorner<2, 1>() = -(drt * dc.mean_theta * q + rt * dq);
+    LocalDerivative out;
+    out.connection = dad * lq.tail_connection + ad * da_tail;
+    out.connection.topRows<2>() += drt * dc.mean_theta * centre.rate + rt * dc.rate;
+    out.connection.row(2) += dc.theta_rate;
+    if (metric) {
+      const Eigen::MatrixXd t1 = df.topRightCorner(3, m_).transpose() * x;
+      out.metric = df.bottomRightCorner(m_, m_) - t1 - t1.transpose() +
+                   x.transpose() * df.topLeftCorner<3, 3>() * x;
+    }
+    result.push_back(std::move(out));
   }
-  return out;
+  return result;
 }
 
 }  // namespace swimbench::optimizer

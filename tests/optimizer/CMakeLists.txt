@@ -15,4 +15,4 @@ swimbench_test(optimizer_physics_tests integration
   physics_residual_test.cpp
   parametrisation_test.cpp
 )
-swimbench_test(optimizer_search_tests integration co_optimizer_test.cpp)
+swimbench_test(optimizer_search_tests integration co_optimizer_test.cpp gradient_test.cpp)

@@ -34,6 +34,10 @@ struct DisplacementIntegration {
 // Dormand-Prince 5(4) pair in the global chart (x, y, theta) of SE(2).
 DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
                                            double tolerance = 1e-8);
+// The same, also stopping at `stops` (sorted, inside (0, 1)) and recording the pose there.
+DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
+                                           double tolerance, const std::vector<double>& stops,
+                                           std::vector<SE2>& poses);
 
 // The same fifth-order formula on a given step schedule (0 = t_0 < ... < t_n = 1), without error
 // control: a smooth function of the design and gait, so finite differences taken on one schedule

@@ -1,0 +1,37 @@
+#pragma once
+// Exact gradients of the one-cycle displacement and of the cost with respect to the decision
+// variables (design and gait control points).
+//
+// Displacement: for d/dt g = g xi^, a change of xi moves the end pose by
+//   eta(1) = integral_0^1 Ad_{g(1)^-1 g(t)} dxi(t) dt      (body frame at the end),
+// integrated with Gauss-Legendre points inside every knot interval of the gait, at poses from
+// the adaptive integration; dxi comes from the directional derivatives of the connection.
+// Cost: low Re exactly from the directional derivatives of the reduced metric; high Re by central
+// differences of the cost alone (the covariant acceleration needs second derivatives of M).
+#include <Eigen/Core>
+
+#include "swimbench/optimizer/design_variables.hpp"
+#include "swimbench/optimizer/evaluation.hpp"
+
+namespace swimbench::optimizer {
+
+struct PartsGradient {
+  SE2 displacement;
+  double cost = 0.0;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> displacement_gradient;  // d(x, y, theta) / dx_k
+  Eigen::RowVectorXd cost_gradient;
+  bool cost_exact = true;
+  std::vector<double> step_times;  // of the displacement integration at x
+};
+
+struct GradientOptions {
+  int segments = 100;
+  int time_samples = 100;
+  double tolerance = 1e-9;
+  int gauss_points = 8;  // per knot interval of the gait (4 leave ~1e-5 relative error)
+};
+
+PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd& x,
+                             const GradientOptions& o = {});
+
+}  // namespace swimbench::optimizer

@@ -1,0 +1,63 @@
+// The efficiency gradient against central differences of the same objective (displacement
+// integrated to 1e-12), for joint, fourier, co-optimised spline and unit modes, at both Re.
+#include <gtest/gtest.h>
+
+#include "swimbench/optimizer/efficiency_gradient.hpp"
+#include "swimbench/optimizer/swimmer_catalog.hpp"
+#include "test_swimmers.hpp"
+
+namespace swimbench::optimizer {
+namespace {
+using namespace testing;
+
+double efficiency_at(const DesignVariables& vars, const Eigen::VectorXd& x, int segments) {
+  const GaitFile f = vars.to_file(x);
+  const SwimmerModel model(f.modes, f.fluid, segments);
+  const Gait g = f.make_gait();
+  return exact_displacement(model, g, 1e-12).displacement.x() / gait_cost(model, g, 100);
+}
+
+void check(const std::string& swimmer, const FluidModel& fluid, int segments,
+           std::vector<int> which) {
+  const auto kind = parse_swimmer(swimmer);
+  const DesignVariables vars(starting_design(kind, fluid, 10), free_modes(kind));
+  Eigen::VectorXd x = vars.initial();
+  for (int k = 0; k < x.size(); ++k) x(k) += 0.05 * std::sin(1.7 * k);  // off the symmetric circle
+  GradientOptions o;
+  o.segments = segments;
+  o.tolerance = 1e-12;
+  const PartsGradient g = parts_gradient(vars, x, o);
+  const Eigen::RowVectorXd exact = g.displacement_gradient.row(0) / g.cost -
+                                   g.displacement.x() / (g.cost * g.cost) * g.cost_gradient;
+  const double scale = exact.cwiseAbs().maxCoeff();
+  if (which.empty())
+    for (int k = 0; k < x.size(); ++k) which.push_back(k);
+  for (int k : which) {
+    const double h = 1e-5;
+    Eigen::VectorXd xp = x, xm = x;
+    xp(k) += h;
+    xm(k) -= h;
+    const double fd =
+        (efficiency_at(vars, xp, segments) - efficiency_at(vars, xm, segments)) / (2 * h);
+    EXPECT_NEAR(exact(k), fd, 1e-5 * scale) << swimmer << " " << fluid.name() << " variable " << k;
+  }
+}
+
+TEST(Gradient, ThreeLinkJoints) {
+  check("three-link", low_re(), 30, {});
+  check("three-link", high_re(), 30, {0, 7, 13});
+}
+TEST(Gradient, SerpenoidFourierModes) {
+  check("serpenoid", low_re(), 40, {});
+  check("serpenoid", high_re(), 40, {2, 11, 19});
+}
+TEST(Gradient, CoOptimisedSplineModes) {
+  check("modes:2", low_re(), 40, {0, 4, 9, 13, 20, 31});  // mode and gait control points
+  check("modes:2", high_re(), 40, {1, 12, 25});
+}
+TEST(Gradient, FlexibleUnitModes) {
+  check("flexible", low_re(), 30, {0, 33, 57, 99});
+}
+
+}  // namespace
+}  // namespace swimbench::optimizer
