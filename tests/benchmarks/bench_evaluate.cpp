@@ -7,7 +7,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "swimbench/optimizer/efficiency_gradient.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
+#include "swimbench/optimizer/swimmer_catalog.hpp"
 
 namespace {
 using namespace swimbench::optimizer;
@@ -86,6 +88,23 @@ void BM_Connection(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Connection)->ArgName("N")->Arg(100)->Unit(benchmark::kMicrosecond);
+
+// The exact gradient of the efficiency with respect to every decision variable, against one
+// evaluation of the same swimmer (BM_FullEvaluation) for the cost ratio.
+void BM_ExactGradient(benchmark::State& state) {
+  const auto kind = parse_swimmer(state.range(0) == 0 ? "serpenoid" : "modes:2");
+  const FluidModel f = fluid(static_cast<int>(state.range(1)));
+  const DesignVariables vars(starting_design(kind, f, 10), free_modes(kind));
+  const Eigen::VectorXd x = vars.initial();
+  for (auto _ : state) benchmark::DoNotOptimize(parts_gradient(vars, x).cost);
+  state.counters["variables"] = vars.size();
+}
+BENCHMARK(BM_ExactGradient)
+    ->ArgNames({"modes2", "highRe"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -15,4 +15,6 @@ swimbench_test(optimizer_physics_tests integration
   physics_residual_test.cpp
   parametrisation_test.cpp
 )
-swimbench_test(optimizer_search_tests integration co_optimizer_test.cpp gradient_test.cpp)
+swimbench_test(optimizer_gradient_tests integration gradient_test.cpp)
+# Whole searches run for seconds each: labelled slow as well, and left out of the sanitizer pass.
+swimbench_test(optimizer_search_tests "integration;slow" co_optimizer_test.cpp)

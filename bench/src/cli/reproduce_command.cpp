@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -110,6 +111,10 @@ void add_reproduce_command(CLI::App& app, int& status) {
         if (!seed.empty()) req.seed = best.at(seed);
         req.options.segments = a->segments;
         req.options.max_evaluations = a->max_evaluations;
+        // At high Re the cost gradient is still taken by differences, which for the 100 variables
+        // of the flexible swimmer costs minutes per dozen iterations: give it a small budget.
+        if (re == "high" && swimmer == "flexible")
+          req.options.max_evaluations = std::min(a->max_evaluations, 12);
         std::string name = re + "_" + swimmer;
         for (auto& c : name)
           if (c == ':') c = '_';
