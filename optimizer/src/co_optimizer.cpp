@@ -40,16 +40,16 @@ class Problem {
     const SwimmerModel model(f.modes, f.fluid, opt_.segments);
     const Gait gait = f.make_gait();
     Sample s;
-    if (!motion) {
-      // fall through to the collision check
-    } else if (schedule) {
-      s.displacement = displacement_on_schedule(model, gait, *schedule);
-    } else {
-      auto r = exact_displacement(model, gait, opt_.tolerance);
-      s.displacement = r.displacement;
-      if (chosen) *chosen = std::move(r.step_times);
+    if (motion) {
+      if (schedule) {
+        s.displacement = displacement_on_schedule(model, gait, *schedule);
+      } else {
+        auto r = exact_displacement(model, gait, opt_.tolerance);
+        s.displacement = r.displacement;
+        if (chosen) *chosen = std::move(r.step_times);
+      }
+      s.cost = gait_cost(model, gait, opt_.time_samples);
     }
-    if (motion) s.cost = gait_cost(model, gait, opt_.time_samples);
     if (opt_.clearance > 0.0) {
       SelfCollisionOptions co;
       co.clearance = opt_.clearance;

@@ -3,6 +3,7 @@
 // with the adjoint and co-adjoint operators the paper's kinematics are written in.
 #include <Eigen/Core>
 #include <cmath>
+#include <utility>
 
 namespace swimbench::optimizer {
 
@@ -43,33 +44,23 @@ class SE2 {
   Eigen::Matrix3d coadjoint() const { return adjoint().transpose(); }
 
   static SE2 exp(const Twist& xi) {
-    const double w = xi.z();
-    double a, b;  // sin(w)/w and (1 - cos(w))/w, with their series near zero
-    if (std::abs(w) < 1e-6) {
-      a = 1.0 - w * w / 6.0;
-      b = w / 2.0 - w * w * w / 24.0;
-    } else {
-      a = std::sin(w) / w;
-      b = (1.0 - std::cos(w)) / w;
-    }
-    return {a * xi.x() - b * xi.y(), b * xi.x() + a * xi.y(), w};
+    const auto [a, b] = rotation_series(xi.z());
+    return {a * xi.x() - b * xi.y(), b * xi.x() + a * xi.y(), xi.z()};
   }
 
   Twist log() const {
-    const double w = theta_;
-    double a, b;
-    if (std::abs(w) < 1e-6) {
-      a = 1.0 - w * w / 6.0;
-      b = w / 2.0 - w * w * w / 24.0;
-    } else {
-      a = std::sin(w) / w;
-      b = (1.0 - std::cos(w)) / w;
-    }
+    const auto [a, b] = rotation_series(theta_);
     const double det = a * a + b * b;
-    return {(a * x_ + b * y_) / det, (-b * x_ + a * y_) / det, w};
+    return {(a * x_ + b * y_) / det, (-b * x_ + a * y_) / det, theta_};
   }
 
  private:
+  // sin(w)/w and (1 - cos(w))/w, with their series near zero: the translation part of exp.
+  static std::pair<double, double> rotation_series(double w) {
+    if (std::abs(w) < 1e-6) return {1.0 - w * w / 6.0, w / 2.0 - w * w * w / 24.0};
+    return {std::sin(w) / w, (1.0 - std::cos(w)) / w};
+  }
+
   double x_ = 0.0, y_ = 0.0, theta_ = 0.0;
 };
 
