@@ -58,3 +58,7 @@ if(SWIMBENCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# Programs that measure speed (Google Benchmark); never run as tests.
+if(SWIMBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

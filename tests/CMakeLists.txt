@@ -15,9 +15,6 @@ endfunction()
 
 add_subdirectory(optimizer)
 add_subdirectory(bench)
-if(SWIMBENCH_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
-endif()
 
 # The code follows .clang-format (checked, not rewritten).
 find_program(CLANG_FORMAT clang-format)
@@ -25,7 +22,8 @@ if(CLANG_FORMAT)
   file(GLOB_RECURSE SWIMBENCH_SOURCES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/optimizer/*.cpp ${PROJECT_SOURCE_DIR}/optimizer/*.hpp
        ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.hpp
-       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+       ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${SWIMBENCH_SOURCES})
   set_tests_properties(clang_format PROPERTIES LABELS unit)
 endif()

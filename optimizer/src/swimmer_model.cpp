@@ -72,6 +72,15 @@ void add_outer_derivative(const double* __restrict g, const double* __restrict d
   }
 }
 
+// Calls run.operator()<M>() with M == m known at compile time (1 <= m <= kMaxFusedModes).
+template <int M = 1, class Run>
+void dispatch_modes(int m, Run& run) {
+  if constexpr (M < kMaxFusedModes) {
+    if (m != M) return dispatch_modes<M + 1>(m, run);
+  }
+  run.template operator()<M>();
+}
+
 // Mirrors the upper triangle into the lower one.
 void symmetrise(Eigen::MatrixXd& m) {
   for (int b = 0; b < m.cols(); ++b)
@@ -417,38 +426,7 @@ void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Wo
     else
       fused_quadrature<M, false, false>(b, ws, centre);
   };
-  switch (m_) {
-    case 1:
-      run.template operator()<1>();
-      break;
-    case 2:
-      run.template operator()<2>();
-      break;
-    case 3:
-      run.template operator()<3>();
-      break;
-    case 4:
-      run.template operator()<4>();
-      break;
-    case 5:
-      run.template operator()<5>();
-      break;
-    case 6:
-      run.template operator()<6>();
-      break;
-    case 7:
-      run.template operator()<7>();
-      break;
-    case 8:
-      run.template operator()<8>();
-      break;
-    case 9:
-      run.template operator()<9>();
-      break;
-    default:
-      run.template operator()<10>();
-      break;
-  }
+  dispatch_modes(m_, run);
   finish(need, centre, out, ws);
 }
 
