@@ -75,8 +75,8 @@ void add_optimize_command(CLI::App& app, int& status) {
                        p.iteration, p.efficiency, p.best, p.seconds);
       };
     }
+    if (tty && !a->verbose) req.search_done = [] { std::fprintf(stderr, "\n"); };
     status = run_optimize(req, std::cout, std::cerr);
-    if (tty && !a->verbose) std::fprintf(stderr, "\n");
   });
 }
 

@@ -78,7 +78,9 @@ int run_optimize(const OptimizeRequest& req, std::ostream& out, std::ostream& er
   OptimizationResult r;
   try {
     r = co_optimize(DesignVariables(start, free_modes(kind)), req.options);
+    if (req.search_done) req.search_done();
   } catch (const std::invalid_argument& e) {
+    if (req.search_done) req.search_done();
     err << "swimbench optimize: " << e.what() << "\n";
     return 2;
   }
@@ -93,7 +95,7 @@ int run_optimize(const OptimizeRequest& req, std::ostream& out, std::ostream& er
     }
   }
   out << req.swimmer << " at " << req.fluid.name() << " Re: efficiency " << r.evaluation.efficiency
-      << " (" << r.iterations << " iterations, " << r.evaluations << " model evaluations, "
+      << " (" << r.iterations << " iterations, " << r.evaluations << " objective evaluations, "
       << r.seconds << " s, " << r.termination << ")\n";
   if (req.out.empty()) out << doc.dump(2) << "\n";
   if (result) *result = r;

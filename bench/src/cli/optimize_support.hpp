@@ -1,5 +1,6 @@
 #pragma once
 // Shared by `optimize` and `reproduce`: one optimisation from a request to a written gait file.
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -16,6 +17,7 @@ struct OptimizeRequest {
   std::optional<optimizer::GaitFile> seed;  // used when no init file is given
   int control_points = 10;
   optimizer::OptimizeOptions options;
+  std::function<void()> search_done;  // called when the search returns (ends a progress line)
 };
 
 optimizer::Direction parse_direction(const std::string& d);

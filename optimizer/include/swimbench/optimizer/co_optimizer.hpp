@@ -37,8 +37,9 @@ struct OptimizationResult {
   GaitFile file;
   Evaluation evaluation;
   double min_distance = 0.0;
-  int iterations = 0;   // objective-and-gradient calls made by NLopt
-  int evaluations = 0;  // model evaluations of the objective, gradients included
+  int iterations = 0;  // objective-and-gradient calls made by NLopt
+  // Objective values computed: one per iteration with exact gradients, 1 + 2n with differences.
+  int evaluations = 0;
   double seconds = 0.0;
   std::string algorithm, termination, gradient;
 };
