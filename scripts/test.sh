@@ -13,7 +13,5 @@ ctest --preset ci --parallel "$jobs" ${CTEST_ARGS:-}
 
 if [ "${SWIMBENCH_SKIP_SANITIZERS:-0}" != "1" ]; then
   scripts/build.sh debug
-  # Whole optimiser searches (label slow) run in the release pass only: under the sanitizers they
-  # would take most of CI's time. The gradient, model and CLI tests still run here.
-  ctest --preset debug --parallel "$jobs" -LE slow ${CTEST_ARGS:-}
+  ctest --preset debug --parallel "$jobs" ${CTEST_ARGS:-}
 fi

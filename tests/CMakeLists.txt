@@ -10,7 +10,7 @@ function(swimbench_test name label)
   target_compile_definitions(${name} PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                              SWIMBENCH_BINARY="$<TARGET_FILE:swimbench>"
                                              SWIMBENCH_TEST_DATA="${SWIMBENCH_TEST_DATA_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(optimizer)

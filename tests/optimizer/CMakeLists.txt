@@ -16,5 +16,5 @@ swimbench_test(optimizer_physics_tests integration
   parametrisation_test.cpp
 )
 swimbench_test(optimizer_gradient_tests integration gradient_test.cpp)
-# Whole searches run for seconds each: labelled slow as well, and left out of the sanitizer pass.
-swimbench_test(optimizer_search_tests "integration;slow" co_optimizer_test.cpp)
+# Whole searches, seconds each: `ctest -LE slow` skips them for a quick local run.
+swimbench_test(optimizer_search_tests slow co_optimizer_test.cpp)
