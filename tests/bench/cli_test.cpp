@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -162,6 +163,42 @@ TEST(CliOptimize, WrittenOptimumEvaluatesToWhatItClaims) {
   EXPECT_NEAR(nlohmann::json::parse(e.out)["efficiency"].get<double>(), claimed, 1e-7 * claimed);
   EXPECT_GT(claimed, 0.216);  // better than the amplitude-4 circle it starts from (anchor 0.216)
   fs::remove(out);
+}
+
+}  // namespace
+
+namespace {
+
+// The paper's comparison at low Re, coarse: the table, the orderings of conventions.md, the
+// files and the figures.
+TEST(CliReproduce, LowReComparisonHasThePapersShape) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("swimbench-reproduce-" + std::to_string(::getpid()));
+  const auto r = run("reproduce --quick --re low --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(dir / "reproduce.json");
+  const auto report = nlohmann::json::parse(in);
+  std::map<std::string, double> eta;
+  for (const auto& row : report["table"]) {
+    eta[row["swimmer"]] = row["efficiency"].get<double>();
+    EXPECT_TRUE(fs::exists(dir / row["file"].get<std::string>())) << row["file"];
+  }
+  ASSERT_EQ(eta.size(), 5u);
+  for (const auto& [name, value] : eta)
+    if (name != "three-link") {
+      EXPECT_LT(eta["three-link"], value) << name;  // three-link lowest
+    }
+  EXPECT_GT(eta["modes:2"], eta["serpenoid"]);        // co-design helps
+  EXPECT_GT(eta["modes:2"], 0.98 * eta["flexible"]);  // two modes ~ flexible
+  EXPECT_TRUE(report["nmse_two_mode_vs_flexible_low_re"].is_number());
+  for (const char* png : {"fig5_efficiency.png", "fig6_curvature_low.png", "fig7_snapshots_low.png",
+                          "fig3_connection.png"}) {
+    std::ifstream f(dir / png, std::ios::binary);
+    char magic[4] = {};
+    f.read(magic, 4);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << png;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
