@@ -213,8 +213,18 @@ double other_direction_constraint(unsigned n, const double* x, double* grad, voi
 }
 
 struct ModeScale {
-  int offset, length;
+  int offset, length;            // the mode's control points in x
+  int gait_offset, gait_length;  // its shape variable's
 };
+
+// Moves a mode and its shape variable to RMS 1 against each other: the same body, so nothing
+// physical changes.
+void to_unit_scale(Eigen::VectorXd& x, const ModeScale& s) {
+  const double rms = std::sqrt(x.segment(s.offset, s.length).squaredNorm() / s.length);
+  if (!(rms > 0.0)) return;
+  x.segment(s.offset, s.length) /= rms;
+  x.segment(s.gait_offset, s.gait_length) *= rms;
+}
 
 // A mode and its shape variable trade scale freely: fix each free mode's RMS control point to 1.
 double mode_scale_constraint(unsigned n, const double* x, double* grad, void* data) {
@@ -293,7 +303,8 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   for (std::size_t i = 0; i < vars.start().modes.size(); ++i)
     if (vars.mode_length(static_cast<int>(i)) > 0)
       scales.push_back(
-          {vars.mode_offset(static_cast<int>(i)), vars.mode_length(static_cast<int>(i))});
+          {vars.mode_offset(static_cast<int>(i)), vars.mode_length(static_cast<int>(i)),
+           vars.gait_offset(static_cast<int>(i)), static_cast<int>(vars.start().gait[i].size())});
   std::vector<OtherDirection> others;
   if (options.straight)
     for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
@@ -306,18 +317,7 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
         "algorithm '" + options.algorithm +
         "' takes no equality constraints: use slsqp or lbfgs for co-optimised modes or --straight");
   for (auto& s : scales) {
-    // Start on the constraint: rescale the mode and its shape variable against each other.
-    double sum = 0.0;
-    for (int j = 0; j < s.length; ++j) sum += x(s.offset + j) * x(s.offset + j);
-    const double rms = std::sqrt(sum / s.length);
-    if (rms > 0.0) {
-      x.segment(s.offset, s.length) /= rms;
-      for (std::size_t i = 0; i < vars.start().modes.size(); ++i)
-        if (vars.mode_offset(static_cast<int>(i)) == s.offset &&
-            vars.mode_length(static_cast<int>(i)) == s.length)
-          x.segment(vars.gait_offset(static_cast<int>(i)),
-                    static_cast<int>(vars.start().gait[i].size())) *= rms;
-    }
+    to_unit_scale(x, s);  // start on the constraint
     opt.add_equality_constraint(mode_scale_constraint, &s, 1e-8);
   }
   for (auto& o : others)
@@ -339,16 +339,7 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   Eigen::VectorXd best =
       ctx.best_x.size() == n ? ctx.best_x : Eigen::Map<Eigen::VectorXd>(xv.data(), n);
   if (ctx.best_x.size() != n) term += "; no feasible point found, the last iterate is returned";
-  for (const auto& s : scales) {
-    // Put every co-optimised mode back on RMS 1 exactly, against its shape variable.
-    const double rms = std::sqrt(best.segment(s.offset, s.length).squaredNorm() / s.length);
-    if (!(rms > 0.0)) continue;
-    best.segment(s.offset, s.length) /= rms;
-    for (std::size_t i = 0; i < vars.start().modes.size(); ++i)
-      if (vars.mode_offset(static_cast<int>(i)) == s.offset)
-        best.segment(vars.gait_offset(static_cast<int>(i)),
-                     static_cast<int>(vars.start().gait[i].size())) *= rms;
-  }
+  for (const auto& s : scales) to_unit_scale(best, s);  // back on RMS 1 exactly
 
   OptimizationResult r;
   r.file = vars.to_file(best);

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "gait_sweep.hpp"
+#include "gauss_legendre.hpp"
 
 namespace swimbench::optimizer {
 namespace detail {
@@ -55,15 +56,8 @@ Twist cone_bracket(const SwimmerModel& model, const Gait& gait, int samples, int
     gait.sample(static_cast<double>(j) / samples, b[j].data(), bdot[j].data());
     mean += b[j] / samples;
   }
-  // Gauss-Legendre nodes and weights on [0, 1] (Golub-Welsch).
-  Eigen::VectorXd r(radial), w(radial);
-  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(radial, radial);
-  for (int i = 1; i < radial; ++i) jac(i, i - 1) = jac(i - 1, i) = i / std::sqrt(4.0 * i * i - 1.0);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(jac);
-  for (int i = 0; i < radial; ++i) {
-    r(i) = 0.5 * (es.eigenvalues()(i) + 1.0);
-    w(i) = es.eigenvectors()(0, i) * es.eigenvectors()(0, i);
-  }
+  std::vector<double> r, w;
+  gauss_legendre(radial, r, w);
   auto ws = model.make_workspace();
   LocalQuantities lq;
   Twist second = Twist::Zero();
@@ -71,11 +65,11 @@ Twist cone_bracket(const SwimmerModel& model, const Gait& gait, int samples, int
   for (int j = 0; j < samples; ++j) {
     radial_dir = b[j] - mean;
     for (int q = 0; q < radial; ++q) {
-      point = mean + r(q) * radial_dir;
+      point = mean + r[q] * radial_dir;
       model.evaluate(point.data(), Need::Connection, lq, ws);
       // Surface element of the cone: d/dr = b - mean, d/dt = r bdot.
       second +=
-          w(q) * r(q) * lie_bracket(lq.connection * radial_dir, lq.connection * bdot[j]) / samples;
+          w[q] * r[q] * lie_bracket(lq.connection * radial_dir, lq.connection * bdot[j]) / samples;
     }
   }
   return second;

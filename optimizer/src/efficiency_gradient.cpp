@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "gauss_legendre.hpp"
+
 namespace swimbench::optimizer {
 
 namespace {
@@ -25,17 +27,6 @@ class GaitBasis {
  private:
   std::map<int, std::vector<PeriodicCubicSpline>> splines_;
 };
-
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 1; i < n; ++i) jac(i, i - 1) = jac(i - 1, i) = i / std::sqrt(4.0 * i * i - 1.0);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(jac);
-  x.resize(n), w.resize(n);
-  for (int i = 0; i < n; ++i) {
-    x[i] = 0.5 * (es.eigenvalues()(i) + 1.0);  // on [0, 1]
-    w[i] = es.eigenvectors()(0, i) * es.eigenvectors()(0, i);
-  }
-}
 
 // The directions of every free mode control point: (mode, point, direction).
 struct ModePoint {
@@ -80,7 +71,7 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
 
   // Displacement: poses at Gauss points of every knot interval.
   std::vector<double> gx, gw, times, weights;
-  gauss_legendre(o.gauss_points, gx, gw);
+  detail::gauss_legendre(o.gauss_points, gx, gw);
   const auto knots = gait.breakpoints();
   for (std::size_t k = 0; k + 1 < knots.size(); ++k)
     for (int q = 0; q < o.gauss_points; ++q) {
@@ -101,8 +92,9 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
     const double t = times[q];
     gait.sample(t, b.data(), bd.data());
     const Eigen::Matrix3d w = weights[q] * to_coordinates * (g1_inv * poses[q]).adjoint();
-    const Matrix3X a = model.evaluate(b, Need::Connection).connection;
-    const auto d = model.derivatives(b, directions(b), Need::Connection);
+    LocalQuantities at;
+    const auto d = model.derivatives(b, directions(b), Need::Connection, &at);
+    const Matrix3X& a = at.connection;
     for (int i = 0; i < m; ++i) {
       const Eigen::Vector3d u = d[i].connection * bd;
       const int rows = static_cast<int>(f.gait[i].size());
@@ -117,19 +109,19 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
   }
 
   // Cost.
-  out.cost = gait_cost(model, gait, o.time_samples);
   if (f.fluid.re == Regime::Low) {
     double mean = 0.0;
     for (int q = 0; q < o.time_samples; ++q) {
       const double t = static_cast<double>(q) / o.time_samples;
       gait.sample(t, b.data(), bd.data());
-      const Eigen::MatrixXd mm = model.evaluate(b, Need::Metric).metric;
-      const double power = bd.dot(mm * bd);
+      LocalQuantities at;
+      const auto d = model.derivatives(b, directions(b), Need::Metric, &at);
+      const Eigen::MatrixXd& mm = at.metric;
+      const double power = std::max(0.0, bd.dot(mm * bd));  // as gait_cost
       mean += std::sqrt(power) / o.time_samples;
       if (!(power > 0.0)) continue;
       const double scale = 1.0 / (2.0 * std::sqrt(power) * o.time_samples);
       const Eigen::VectorXd mb = mm * bd;
-      const auto d = model.derivatives(b, directions(b), Need::Metric);
       for (int i = 0; i < m; ++i) {
         const Eigen::MatrixXd& dm = d[i].metric;
         const double dp = bd.dot(dm * bd);
@@ -146,6 +138,7 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
     out.cost = mean;
   } else {
     out.cost_exact = false;
+    out.cost = gait_cost(model, gait, o.time_samples);
     for (int k = 0; k < n; ++k) {
       const double h = 1e-6 * std::max(1.0, std::abs(x(k)));
       Eigen::VectorXd xp = x, xm = x;

@@ -628,7 +628,7 @@ LocalDerivative SwimmerModel::derivative(const Eigen::VectorXd& b, const ShapeDi
 
 std::vector<LocalDerivative> SwimmerModel::derivatives(const Eigen::VectorXd& b,
                                                        const std::vector<ShapeDirection>& dirs,
-                                                       Need need) const {
+                                                       Need need, LocalQuantities* base) const {
   if (b.size() != m_)
     throw std::invalid_argument("shape vector size does not match the mode count");
   auto ws = make_workspace();
@@ -676,6 +676,7 @@ std::vector<LocalDerivative> SwimmerModel::derivatives(const Eigen::VectorXd& b,
     }
     result.push_back(std::move(out));
   }
+  if (base) *base = std::move(lq);
   return result;
 }
 

@@ -88,10 +88,11 @@ class SwimmerModel {
   Matrix3X connection_field(const Eigen::VectorXd& b) const;
   // d/de of the connection (and with Need::Metric, the reduced metric) at b moved along `dir`.
   LocalDerivative derivative(const Eigen::VectorXd& b, const ShapeDirection& dir, Need need) const;
-  // The same for many directions at once (one pass over the body).
+  // The same for many directions at once (one pass over the body); `base`, when given, receives
+  // the local quantities at b themselves, which that pass computes anyway.
   std::vector<LocalDerivative> derivatives(const Eigen::VectorXd& b,
-                                           const std::vector<ShapeDirection>& dirs,
-                                           Need need) const;
+                                           const std::vector<ShapeDirection>& dirs, Need need,
+                                           LocalQuantities* base = nullptr) const;
   // The direction of changing mode i's tangent-angle profile by `profile` (a function of s).
   template <class F>
   ShapeDirection mode_direction(const Eigen::VectorXd& b, int mode, F&& profile) const {
