@@ -51,7 +51,8 @@ target_link_libraries(swimbench_opencv_draw INTERFACE ${OPENCV_DRAW_LIBRARIES})
 set(SWIMBENCH_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples")
 
 add_subdirectory(optimizer)
-# drivers/ and vision/ are added here once they hold code (see their README files).
+add_subdirectory(drivers)
+# vision/ is added here once it holds code (see its README).
 add_subdirectory(bench)
 
 if(SWIMBENCH_BUILD_TESTS)

@@ -14,6 +14,7 @@ function(swimbench_test name label)
 endfunction()
 
 add_subdirectory(optimizer)
+add_subdirectory(drivers)
 add_subdirectory(bench)
 
 # The code follows .clang-format (checked, not rewritten).

@@ -1,0 +1,307 @@
+#include "swimbench/drivers/actuator_protocol.hpp"
+
+#include <cmath>
+
+namespace swimbench::drivers {
+namespace {
+
+void put_i16(std::uint8_t* p, std::int16_t v) {
+  const auto u = static_cast<std::uint16_t>(v);
+  p[0] = static_cast<std::uint8_t>(u & 0xFF);
+  p[1] = static_cast<std::uint8_t>(u >> 8);
+}
+std::int16_t get_i16(const std::uint8_t* p) {
+  return static_cast<std::int16_t>(static_cast<std::uint16_t>(p[0] | (p[1] << 8)));
+}
+std::uint16_t get_u16(const std::uint8_t* p) {
+  return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
+}
+
+bool known_nmt(std::uint8_t c) {
+  return c == 0x01 || c == 0x02 || c == 0x80 || c == 0x81;
+}
+bool known_state(std::uint8_t s) { return s == 0x00 || s == 0x04 || s == 0x05 || s == 0x7F; }
+
+DecodedFrame with_error(FrameKind kind, DecodeError error) {
+  DecodedFrame d;
+  d.kind = kind;
+  d.error = error;
+  return d;
+}
+
+}  // namespace
+
+const char* describe(VentReason reason) {
+  switch (reason) {
+    case VentReason::kNone: return "none";
+    case VentReason::kHostHeartbeatLost: return "host heartbeat lost";
+    case VentReason::kCommandTimeout: return "command timeout";
+    case VentReason::kEstop: return "e-stop";
+    case VentReason::kCommandIntegrity: return "command integrity (CRC)";
+    case VentReason::kHostStop: return "host NMT stop";
+    case VentReason::kDisabled: return "disabled by host";
+  }
+  return "unknown";
+}
+
+const char* describe(DecodeError error) {
+  switch (error) {
+    case DecodeError::kNone: return "ok";
+    case DecodeError::kLength: return "wrong length";
+    case DecodeError::kChecksum: return "CRC mismatch";
+    case DecodeError::kFormat: return "wrong frame format";
+    case DecodeError::kRange: return "field out of range";
+  }
+  return "unknown";
+}
+
+const char* validate(const ProtocolConfig& c) {
+  if (c.node_id < 1 || c.node_id > 127) return "node id must be 1..127";
+  if (c.host_id < 1 || c.host_id > 127) return "host id must be 1..127";
+  if (c.host_id == c.node_id) return "host id must differ from the node id";
+  if (c.channels < 1 || c.channels > kMaxChannels) return "channels must be 1..16";
+  return "";
+}
+
+std::uint8_t crc8_j1850(const std::uint8_t* data, unsigned len, std::uint8_t crc) {
+  for (unsigned i = 0; i < len; ++i) {
+    crc = static_cast<std::uint8_t>(crc ^ data[i]);
+    for (int b = 0; b < 8; ++b) {
+      crc = (crc & 0x80) ? static_cast<std::uint8_t>((crc << 1) ^ 0x1D)
+                         : static_cast<std::uint8_t>(crc << 1);
+    }
+  }
+  return crc;
+}
+
+std::uint8_t frame_crc(std::uint32_t id, const std::uint8_t* payload, unsigned len) {
+  const std::uint8_t data_id[2] = {static_cast<std::uint8_t>(id & 0xFF),
+                                   static_cast<std::uint8_t>((id >> 8) & 0xFF)};
+  const std::uint8_t crc = crc8_j1850(data_id, 2);
+  return static_cast<std::uint8_t>(crc8_j1850(payload, len, crc) ^ 0xFF);
+}
+
+std::int16_t to_raw(double value) {
+  if (!(value == value)) return 0;  // NaN never reaches an actuator as a number
+  const double counts = std::round(value / kSetpointScale);
+  if (counts >= 32767.0) return 32767;
+  if (counts <= -32768.0) return -32768;
+  return static_cast<std::int16_t>(counts);
+}
+
+std::uint32_t ActuatorProtocol::command_id() const {
+  return (config_.fd ? kCommandFdBase : kCommandBase) + config_.node_id;
+}
+std::uint32_t ActuatorProtocol::status_id() const {
+  return (config_.fd ? kStatusFdBase : kStatusBase) + config_.node_id;
+}
+
+CanFrame ActuatorProtocol::encode_command(unsigned index, std::uint8_t counter,
+                                          const std::array<std::int16_t, kMaxChannels>& raw) const {
+  CanFrame f;
+  f.id = command_id();
+  if (config_.fd) {
+    f.fd = true;
+    f.flags = kCanFdBrs;
+    f.len = kFdPayloadLength;
+    f.data[0] = counter;
+    f.data[1] = config_.channels;
+    for (unsigned c = 0; c < config_.channels; ++c) put_i16(&f.data[2 + 2 * c], raw[c]);
+    f.data[kFdPayloadLength - 1] = frame_crc(f.id, f.data.data(), kFdPayloadLength - 1);
+    return f;
+  }
+  f.len = 8;
+  f.data[0] = static_cast<std::uint8_t>(((index & 0xF) << 4) | (counter & 0xF));
+  for (unsigned k = 0; k < kChannelsPerClassicFrame; ++k) {
+    const unsigned c = index * kChannelsPerClassicFrame + k;
+    put_i16(&f.data[1 + 2 * k], c < config_.channels ? raw[c] : std::int16_t{0});
+  }
+  f.data[7] = frame_crc(f.id, f.data.data(), 7);
+  return f;
+}
+
+CanFrame ActuatorProtocol::encode_status(unsigned index, std::uint8_t counter,
+                                         const std::array<std::int16_t, kMaxChannels>& raw,
+                                         const std::array<ChannelState, kMaxChannels>& state) const {
+  CanFrame f;
+  f.id = status_id();
+  if (config_.fd) {
+    f.fd = true;
+    f.flags = kCanFdBrs;
+    f.len = kFdPayloadLength;
+    f.data[0] = counter;
+    f.data[1] = config_.channels;
+    std::uint32_t bits = 0;
+    for (unsigned c = 0; c < config_.channels; ++c) {
+      put_i16(&f.data[2 + 2 * c], raw[c]);
+      bits |= static_cast<std::uint32_t>(state[c]) << (2 * c);
+    }
+    for (unsigned b = 0; b < 4; ++b) f.data[34 + b] = static_cast<std::uint8_t>(bits >> (8 * b));
+    return f;
+  }
+  f.len = 8;
+  f.data[0] = static_cast<std::uint8_t>(((index & 0xF) << 4) | (counter & 0xF));
+  std::uint8_t bits = 0;
+  for (unsigned k = 0; k < kChannelsPerClassicFrame; ++k) {
+    const unsigned c = index * kChannelsPerClassicFrame + k;
+    if (c >= config_.channels) continue;
+    put_i16(&f.data[1 + 2 * k], raw[c]);
+    bits = static_cast<std::uint8_t>(bits | (static_cast<unsigned>(state[c]) << (2 * k)));
+  }
+  f.data[7] = bits;
+  return f;
+}
+
+CanFrame ActuatorProtocol::encode_node_heartbeat(NodeState state, VentReason reason) const {
+  CanFrame f;
+  f.id = node_heartbeat_id();
+  f.len = 2;
+  f.data[0] = static_cast<std::uint8_t>(state);
+  f.data[1] = static_cast<std::uint8_t>(reason);
+  return f;
+}
+
+CanFrame ActuatorProtocol::encode_host_heartbeat() const {
+  CanFrame f;
+  f.id = host_heartbeat_id();
+  f.len = 1;
+  f.data[0] = static_cast<std::uint8_t>(NodeState::kOperational);
+  return f;
+}
+
+CanFrame ActuatorProtocol::encode_emcy(const EmcyMessage& m) const {
+  CanFrame f;
+  f.id = emcy_id();
+  f.len = 8;
+  f.data[0] = static_cast<std::uint8_t>(m.code & 0xFF);
+  f.data[1] = static_cast<std::uint8_t>(m.code >> 8);
+  f.data[2] = m.error_register;
+  f.data[3] = m.channel;
+  f.data[4] = static_cast<std::uint8_t>(m.reason);
+  f.data[5] = static_cast<std::uint8_t>(m.detail & 0xFF);
+  f.data[6] = static_cast<std::uint8_t>(m.detail >> 8);
+  return f;
+}
+
+CanFrame ActuatorProtocol::encode_nmt(NmtCommand command, std::uint8_t node) {
+  CanFrame f;
+  f.id = kNmtId;
+  f.len = 2;
+  f.data[0] = static_cast<std::uint8_t>(command);
+  f.data[1] = node;
+  return f;
+}
+
+CanFrame ActuatorProtocol::encode_estop(std::uint8_t node, std::uint8_t counter) {
+  CanFrame f;
+  f.id = kEstopId;
+  f.len = 4;
+  f.data[0] = kEstopMagic;
+  f.data[1] = node;
+  f.data[2] = counter;
+  f.data[3] = frame_crc(f.id, f.data.data(), 3);
+  return f;
+}
+
+DecodedFrame ActuatorProtocol::decode(const CanFrame& f) const {
+  if (f.extended() || f.error()) return {};
+  const std::uint32_t id = f.arbitration_id();
+  const std::uint8_t n = config_.node_id;
+  if (id == kNmtId) {
+    if (f.fd || f.remote() || f.len != 2) return with_error(FrameKind::kNmt, DecodeError::kLength);
+    if (!known_nmt(f.data[0]) || f.data[1] > 127) {
+      return with_error(FrameKind::kNmt, DecodeError::kRange);
+    }
+    DecodedFrame d;
+    d.kind = FrameKind::kNmt;
+    d.nmt = static_cast<NmtCommand>(f.data[0]);
+    d.target_node = f.data[1];
+    return d;
+  }
+  if (id == kEstopId) {
+    if (f.fd || f.remote() || f.len != 4) {
+      return with_error(FrameKind::kEstop, DecodeError::kLength);
+    }
+    if (f.data[0] != kEstopMagic) return with_error(FrameKind::kEstop, DecodeError::kFormat);
+    if (f.data[3] != frame_crc(f.id, f.data.data(), 3)) {
+      return with_error(FrameKind::kEstop, DecodeError::kChecksum);
+    }
+    DecodedFrame d;
+    d.kind = FrameKind::kEstop;
+    d.target_node = f.data[1];
+    d.counter = f.data[2];
+    return d;
+  }
+  if (id == kEmcyBase + n) {
+    if (f.fd || f.remote() || f.len != 8) return with_error(FrameKind::kEmcy, DecodeError::kLength);
+    DecodedFrame d;
+    d.kind = FrameKind::kEmcy;
+    d.emcy.code = get_u16(&f.data[0]);
+    d.emcy.error_register = f.data[2];
+    d.emcy.channel = f.data[3];
+    d.emcy.reason = f.data[4] <= 6 ? static_cast<VentReason>(f.data[4]) : VentReason::kNone;
+    d.emcy.detail = get_u16(&f.data[5]);
+    return d;
+  }
+  if (id == kHeartbeatBase + n || id == kHeartbeatBase + config_.host_id) {
+    const bool node = id == kHeartbeatBase + n;
+    const FrameKind kind = node ? FrameKind::kNodeHeartbeat : FrameKind::kHostHeartbeat;
+    if (f.fd || f.remote() || f.len < 1 || f.len > (node ? 2 : 1)) {
+      return with_error(kind, DecodeError::kLength);
+    }
+    if (!known_state(f.data[0])) return with_error(kind, DecodeError::kRange);
+    DecodedFrame d;
+    d.kind = kind;
+    d.state = static_cast<NodeState>(f.data[0]);
+    if (node && f.len == 2) {
+      if (f.data[1] > 6) return with_error(kind, DecodeError::kRange);
+      d.reason = static_cast<VentReason>(f.data[1]);
+    }
+    return d;
+  }
+  const bool is_command = id == kCommandBase + n || id == kCommandFdBase + n;
+  const bool is_status = id == kStatusBase + n || id == kStatusFdBase + n;
+  if (!is_command && !is_status) return {};
+  const FrameKind kind = is_command ? FrameKind::kCommand : FrameKind::kStatus;
+  const bool fd_id = id == kCommandFdBase + n || id == kStatusFdBase + n;
+  if (f.remote() || fd_id != f.fd || fd_id != config_.fd) {
+    return with_error(kind, DecodeError::kFormat);
+  }
+  DecodedFrame d;
+  d.kind = kind;
+  if (f.fd) {
+    if (f.len != kFdPayloadLength) return with_error(kind, DecodeError::kLength);
+    if (is_command && f.data[kFdPayloadLength - 1] !=
+                          frame_crc(f.id, f.data.data(), kFdPayloadLength - 1)) {
+      return with_error(kind, DecodeError::kChecksum);
+    }
+    if (f.data[1] != config_.channels) return with_error(kind, DecodeError::kRange);
+    d.block.counter = f.data[0];
+    d.block.first_channel = 0;
+    d.block.count = config_.channels;
+    std::uint32_t bits = 0;
+    for (unsigned b = 0; b < 4; ++b) bits |= static_cast<std::uint32_t>(f.data[34 + b]) << (8 * b);
+    for (unsigned c = 0; c < config_.channels; ++c) {
+      d.block.raw[c] = get_i16(&f.data[2 + 2 * c]);
+      if (is_status) d.block.state[c] = static_cast<ChannelState>((bits >> (2 * c)) & 3U);
+    }
+    return d;
+  }
+  if (f.len != 8) return with_error(kind, DecodeError::kLength);
+  if (is_command && f.data[7] != frame_crc(f.id, f.data.data(), 7)) {
+    return with_error(kind, DecodeError::kChecksum);
+  }
+  const unsigned group = f.data[0] >> 4;
+  if (group >= frames_per_tick(config_)) return with_error(kind, DecodeError::kRange);
+  d.block.counter = f.data[0] & 0xF;
+  d.block.first_channel = static_cast<std::uint8_t>(group * kChannelsPerClassicFrame);
+  const unsigned left = config_.channels - d.block.first_channel;
+  d.block.count = static_cast<std::uint8_t>(left < kChannelsPerClassicFrame ? left : 3);
+  for (unsigned k = 0; k < d.block.count; ++k) {
+    d.block.raw[k] = get_i16(&f.data[1 + 2 * k]);
+    if (is_status) d.block.state[k] = static_cast<ChannelState>((f.data[7] >> (2 * k)) & 3U);
+  }
+  return d;
+}
+
+}  // namespace swimbench::drivers

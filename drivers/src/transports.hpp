@@ -1,0 +1,16 @@
+#pragma once
+// The concrete transports behind open_transport().
+#include <memory>
+#include <string>
+
+#include "swimbench/drivers/can_transport.hpp"
+
+namespace swimbench::drivers {
+
+std::unique_ptr<CanTransport> open_socketcan(const std::string& interface);
+// "HOST:PORT@LOCALPORT"
+std::unique_ptr<CanTransport> open_udp(const std::string& spec);
+// Whether a frame passes a filter list the way the kernel's CAN_RAW_FILTER decides it.
+bool passes_filters(const std::vector<CanFilter>& filters, const CanFrame& frame);
+
+}  // namespace swimbench::drivers
