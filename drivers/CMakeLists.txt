@@ -8,6 +8,7 @@ add_library(swimbench_drivers STATIC
   src/can_frame.cpp
   src/can_transport.cpp
   src/cannelloni.cpp
+  src/control_loops.cpp
   src/frame_text.cpp
   src/linux_can.cpp
   src/node_controller.cpp

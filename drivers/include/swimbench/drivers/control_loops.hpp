@@ -1,0 +1,71 @@
+#pragma once
+// The two ends of the bus run as loops over a transport: the host's ActuatorClient at its control
+// rate, and the robot-side NodeController (the plant's, or a board's test harness). Each waits on
+// the transport's descriptor until its next deadline (ppoll, microsecond resolution), so frames
+// are handled as they arrive and ticks start on time. Tick lateness is recorded for the jitter
+// benchmark.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <vector>
+
+#include "swimbench/drivers/actuator_client.hpp"
+#include "swimbench/drivers/can_transport.hpp"
+#include "swimbench/drivers/node_controller.hpp"
+
+namespace swimbench::drivers {
+
+// Writes every frame seen or sent in candump -l syntax.
+class CandumpWriter {
+ public:
+  CandumpWriter(std::ostream& out, std::string interface) : out_(out), interface_(interface) {}
+  void write(const CanFrame& frame, std::uint64_t timestamp_us);
+
+ private:
+  std::ostream& out_;
+  std::string interface_;
+};
+
+struct LatenessStats {
+  std::vector<std::uint32_t> lateness_us;  // actual start of each tick minus its schedule
+  // Percentile (0..100) of the recorded lateness, microseconds.
+  double percentile(double p) const;
+  std::uint32_t max() const;
+};
+
+class ActuatorLoop {
+ public:
+  ActuatorLoop(ActuatorClient& client, CanTransport& transport)
+      : client_(client), transport_(transport) {}
+  // Runs until `stop` is set or `duration_us` has passed (0: until stop).
+  void run(const std::atomic<bool>& stop, std::uint64_t duration_us);
+  // Called before each control tick with the current monotonic time: set targets here.
+  std::function<void(std::uint64_t now_us)> before_tick;
+  CandumpWriter* log = nullptr;
+  bool record_lateness = false;
+  const LatenessStats& lateness() const { return lateness_; }
+
+ private:
+  ActuatorClient& client_;
+  CanTransport& transport_;
+  LatenessStats lateness_;
+};
+
+class NodeLoop {
+ public:
+  NodeLoop(NodeController& node, CanTransport& transport) : node_(node), transport_(transport) {}
+  void run(const std::atomic<bool>& stop, std::uint64_t duration_us);
+  // Called after every frame the node handled (for a test that checks what it applied).
+  std::function<void(const CanFrame& frame, std::uint64_t now_us)> after_frame;
+  // Called each tick (1 kHz) before the controller's own tick: actuator models update here.
+  std::function<void(std::uint64_t now_us)> before_tick;
+  std::uint32_t tick_us = 1000;
+  CandumpWriter* log = nullptr;
+
+ private:
+  NodeController& node_;
+  CanTransport& transport_;
+};
+
+}  // namespace swimbench::drivers

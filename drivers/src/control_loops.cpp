@@ -1,0 +1,133 @@
+#include "swimbench/drivers/control_loops.hpp"
+
+#include <poll.h>
+#include <sys/prctl.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <ctime>
+
+#include "swimbench/drivers/frame_text.hpp"
+
+namespace swimbench::drivers {
+namespace {
+
+// Waits until the descriptor is readable or the deadline (monotonic us) passes.
+void wait_until(int fd, std::uint64_t deadline_us) {
+  const std::uint64_t now = monotonic_now_us();
+  if (deadline_us <= now) return;
+  const std::uint64_t wait = deadline_us - now;
+  timespec ts{static_cast<time_t>(wait / 1000000), static_cast<long>((wait % 1000000) * 1000)};
+  pollfd p{fd, POLLIN, 0};
+  ::ppoll(&p, 1, &ts, nullptr);
+}
+
+}  // namespace
+
+void CandumpWriter::write(const CanFrame& frame, std::uint64_t timestamp_us) {
+  CandumpRecord r;
+  r.seconds = static_cast<std::int64_t>(timestamp_us / 1000000);
+  r.microseconds = static_cast<std::uint32_t>(timestamp_us % 1000000);
+  r.interface = interface_;
+  r.frame = frame;
+  out_ << format_candump_line(r) << '\n';
+}
+
+double LatenessStats::percentile(double p) const {
+  if (lateness_us.empty()) return 0.0;
+  std::vector<std::uint32_t> v = lateness_us;
+  const auto k = static_cast<std::size_t>(
+      std::min<double>(static_cast<double>(v.size() - 1), std::floor(p / 100.0 * static_cast<double>(v.size()))));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+std::uint32_t LatenessStats::max() const {
+  return lateness_us.empty() ? 0 : *std::max_element(lateness_us.begin(), lateness_us.end());
+}
+
+namespace {
+
+class LoggingSink : public FrameSink {
+ public:
+  LoggingSink(CanTransport& t, CandumpWriter* log) : t_(t), log_(log) {}
+  bool send(const CanFrame& f) override {
+    const bool ok = t_.send(f);
+    if (ok && log_ != nullptr) log_->write(f, realtime_now_us());
+    return ok;
+  }
+
+ private:
+  CanTransport& t_;
+  CandumpWriter* log_;
+};
+
+}  // namespace
+
+// The default 50 us timer slack would show up as tick jitter at 1 kHz.
+void tighten_timer_slack() { ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); }
+
+void ActuatorLoop::run(const std::atomic<bool>& stop, std::uint64_t duration_us) {
+  tighten_timer_slack();
+  const std::uint64_t start = monotonic_now_us();
+  LoggingSink sink(transport_, log);
+  std::vector<ReceivedFrame> rx;
+  while (!stop.load(std::memory_order_relaxed)) {
+    std::uint64_t now = monotonic_now_us();
+    if (duration_us != 0 && now - start >= duration_us) break;
+    const std::uint64_t deadline = client_.next_tick_us();
+    if (now < deadline) {
+      wait_until(transport_.fd(), deadline);
+      now = monotonic_now_us();
+    }
+    rx.clear();
+    if (!transport_.receive(rx, 0)) break;
+    for (const ReceivedFrame& r : rx) {
+      if (log != nullptr) log->write(r.frame, r.timestamp_us);
+      client_.on_frame(r.frame, now);
+    }
+    if (now >= client_.next_tick_us()) {
+      const std::uint64_t scheduled = client_.next_tick_us();
+      if (before_tick) before_tick(now);
+      client_.tick(now, sink);
+      if (record_lateness && scheduled != 0) {
+        lateness_.lateness_us.push_back(static_cast<std::uint32_t>(now - scheduled));
+      }
+    }
+  }
+}
+
+void NodeLoop::run(const std::atomic<bool>& stop, std::uint64_t duration_us) {
+  tighten_timer_slack();
+  const std::uint64_t start = monotonic_now_us();
+  node_.boot(start);
+  std::uint64_t next_tick = start;
+  std::vector<ReceivedFrame> rx;
+  while (!stop.load(std::memory_order_relaxed)) {
+    std::uint64_t now = monotonic_now_us();
+    if (duration_us != 0 && now - start >= duration_us) break;
+    if (now < next_tick) {
+      wait_until(transport_.fd(), next_tick);
+      now = monotonic_now_us();
+    }
+    rx.clear();
+    if (!transport_.receive(rx, 0)) break;
+    for (const ReceivedFrame& r : rx) {
+      if (log != nullptr) log->write(r.frame, r.timestamp_us);
+      node_.on_frame(r.frame, now);
+      if (after_frame) after_frame(r.frame, now);
+    }
+    if (now >= next_tick) {
+      if (before_tick) before_tick(now);
+      node_.tick(now);
+      next_tick = now + tick_us;
+    }
+    CanFrame f;
+    while (node_.pop_outbox(f)) {
+      if (transport_.send(f) && log != nullptr) log->write(f, realtime_now_us());
+    }
+  }
+}
+
+}  // namespace swimbench::drivers
