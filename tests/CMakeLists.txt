@@ -23,6 +23,7 @@ if(CLANG_FORMAT)
   file(GLOB_RECURSE SWIMBENCH_SOURCES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/optimizer/*.cpp ${PROJECT_SOURCE_DIR}/optimizer/*.hpp
        ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.hpp
+       ${PROJECT_SOURCE_DIR}/drivers/*.cpp ${PROJECT_SOURCE_DIR}/drivers/*.hpp
        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
        ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${SWIMBENCH_SOURCES})

@@ -15,23 +15,34 @@ bool auto_recoverable(VentReason reason) {
 
 const char* describe(ClientState state) {
   switch (state) {
-    case ClientState::kWaitingForNode: return "waiting for node";
-    case ClientState::kEnabling: return "enabling";
-    case ClientState::kStreaming: return "streaming";
-    case ClientState::kDisabled: return "disabled";
-    case ClientState::kFault: return "fault";
-    case ClientState::kEstopped: return "e-stopped";
+    case ClientState::kWaitingForNode:
+      return "waiting for node";
+    case ClientState::kEnabling:
+      return "enabling";
+    case ClientState::kStreaming:
+      return "streaming";
+    case ClientState::kDisabled:
+      return "disabled";
+    case ClientState::kFault:
+      return "fault";
+    case ClientState::kEstopped:
+      return "e-stopped";
   }
   return "unknown";
 }
 
 const char* describe(FaultCause cause) {
   switch (cause) {
-    case FaultCause::kNone: return "none";
-    case FaultCause::kBusOff: return "bus-off";
-    case FaultCause::kErrorPassive: return "error-passive";
-    case FaultCause::kNodeFault: return "node fault";
-    case FaultCause::kNodeLost: return "node heartbeat lost";
+    case FaultCause::kNone:
+      return "none";
+    case FaultCause::kBusOff:
+      return "bus-off";
+    case FaultCause::kErrorPassive:
+      return "error-passive";
+    case FaultCause::kNodeFault:
+      return "node fault";
+    case FaultCause::kNodeLost:
+      return "node heartbeat lost";
   }
   return "unknown";
 }
@@ -79,13 +90,15 @@ void ActuatorClient::estop(std::uint64_t, FrameSink& sink) {
   if (targets_epoch_ == epoch_) ++counters_.targets_discarded;
   ++epoch_;
   state_ = ClientState::kEstopped;
-  estop_pending_ = !send(sink, ActuatorProtocol::encode_estop(config_.protocol.node_id,
-                                                              estop_counter_++));
+  estop_pending_ =
+      !send(sink, ActuatorProtocol::encode_estop(config_.protocol.node_id, estop_counter_++));
   last_sent_.fill(0.0);
   send_commands(sink, true);
 }
 
-void ActuatorClient::reset(std::uint64_t) { reset_pending_ = true; }
+void ActuatorClient::reset(std::uint64_t) {
+  reset_pending_ = true;
+}
 
 void ActuatorClient::fault(FaultCause cause, std::uint64_t now_us) {
   fault_at_us_ = now_us;
@@ -173,8 +186,7 @@ void ActuatorClient::drive_state(std::uint64_t now_us, FrameSink& sink) {
     }
     last_nmt_us_ = now_us;
   };
-  if (reset_pending_ &&
-      (state_ == ClientState::kFault || state_ == ClientState::kEstopped)) {
+  if (reset_pending_ && (state_ == ClientState::kFault || state_ == ClientState::kEstopped)) {
     reset_pending_ = false;
     send_nmt(NmtCommand::kResetNode);
     node_state_ = NodeState::kBoot;  // wait for the node to say where it is now
@@ -241,11 +253,11 @@ void ActuatorClient::drive_state(std::uint64_t now_us, FrameSink& sink) {
 
 void ActuatorClient::tick(std::uint64_t now_us, FrameSink& sink) {
   if (estop_pending_) {
-    estop_pending_ = !send(sink, ActuatorProtocol::encode_estop(config_.protocol.node_id,
-                                                                estop_counter_++));
+    estop_pending_ =
+        !send(sink, ActuatorProtocol::encode_estop(config_.protocol.node_id, estop_counter_++));
   }
-  const bool bus_down = state_ == ClientState::kFault && fault_ == FaultCause::kBusOff &&
-                        !bus_recovered_;
+  const bool bus_down =
+      state_ == ClientState::kFault && fault_ == FaultCause::kBusOff && !bus_recovered_;
   if (now_us >= next_host_heartbeat_us_) {
     if (!bus_down && send(sink, protocol_.encode_host_heartbeat())) ++counters_.heartbeats_sent;
     next_host_heartbeat_us_ = now_us + config_.host_heartbeat_period_us;

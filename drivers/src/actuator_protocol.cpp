@@ -20,7 +20,9 @@ std::uint16_t get_u16(const std::uint8_t* p) {
 bool known_nmt(std::uint8_t c) {
   return c == 0x01 || c == 0x02 || c == 0x80 || c == 0x81;
 }
-bool known_state(std::uint8_t s) { return s == 0x00 || s == 0x04 || s == 0x05 || s == 0x7F; }
+bool known_state(std::uint8_t s) {
+  return s == 0x00 || s == 0x04 || s == 0x05 || s == 0x7F;
+}
 
 DecodedFrame with_error(FrameKind kind, DecodeError error) {
   DecodedFrame d;
@@ -33,24 +35,36 @@ DecodedFrame with_error(FrameKind kind, DecodeError error) {
 
 const char* describe(VentReason reason) {
   switch (reason) {
-    case VentReason::kNone: return "none";
-    case VentReason::kHostHeartbeatLost: return "host heartbeat lost";
-    case VentReason::kCommandTimeout: return "command timeout";
-    case VentReason::kEstop: return "e-stop";
-    case VentReason::kCommandIntegrity: return "command integrity (CRC)";
-    case VentReason::kHostStop: return "host NMT stop";
-    case VentReason::kDisabled: return "disabled by host";
+    case VentReason::kNone:
+      return "none";
+    case VentReason::kHostHeartbeatLost:
+      return "host heartbeat lost";
+    case VentReason::kCommandTimeout:
+      return "command timeout";
+    case VentReason::kEstop:
+      return "e-stop";
+    case VentReason::kCommandIntegrity:
+      return "command integrity (CRC)";
+    case VentReason::kHostStop:
+      return "host NMT stop";
+    case VentReason::kDisabled:
+      return "disabled by host";
   }
   return "unknown";
 }
 
 const char* describe(DecodeError error) {
   switch (error) {
-    case DecodeError::kNone: return "ok";
-    case DecodeError::kLength: return "wrong length";
-    case DecodeError::kChecksum: return "CRC mismatch";
-    case DecodeError::kFormat: return "wrong frame format";
-    case DecodeError::kRange: return "field out of range";
+    case DecodeError::kNone:
+      return "ok";
+    case DecodeError::kLength:
+      return "wrong length";
+    case DecodeError::kChecksum:
+      return "CRC mismatch";
+    case DecodeError::kFormat:
+      return "wrong frame format";
+    case DecodeError::kRange:
+      return "field out of range";
   }
   return "unknown";
 }
@@ -120,9 +134,9 @@ CanFrame ActuatorProtocol::encode_command(unsigned index, std::uint8_t counter,
   return f;
 }
 
-CanFrame ActuatorProtocol::encode_status(unsigned index, std::uint8_t counter,
-                                         const std::array<std::int16_t, kMaxChannels>& raw,
-                                         const std::array<ChannelState, kMaxChannels>& state) const {
+CanFrame ActuatorProtocol::encode_status(
+    unsigned index, std::uint8_t counter, const std::array<std::int16_t, kMaxChannels>& raw,
+    const std::array<ChannelState, kMaxChannels>& state) const {
   CanFrame f;
   f.id = status_id();
   if (config_.fd) {
@@ -271,8 +285,8 @@ DecodedFrame ActuatorProtocol::decode(const CanFrame& f) const {
   d.kind = kind;
   if (f.fd) {
     if (f.len != kFdPayloadLength) return with_error(kind, DecodeError::kLength);
-    if (is_command && f.data[kFdPayloadLength - 1] !=
-                          frame_crc(f.id, f.data.data(), kFdPayloadLength - 1)) {
+    if (is_command &&
+        f.data[kFdPayloadLength - 1] != frame_crc(f.id, f.data.data(), kFdPayloadLength - 1)) {
       return with_error(kind, DecodeError::kChecksum);
     }
     if (f.data[1] != config_.channels) return with_error(kind, DecodeError::kRange);

@@ -40,8 +40,8 @@ std::string describe(const BusErrorEvent& e) {
   if (e.back_to_active) add("error-active again");
   if (e.other) add("bus error");
   if (e.has_counters) {
-    add(("tx errors " + std::to_string(e.tx_errors) + " rx errors " +
-         std::to_string(e.rx_errors)).c_str());
+    add(("tx errors " + std::to_string(e.tx_errors) + " rx errors " + std::to_string(e.rx_errors))
+            .c_str());
   }
   return s.empty() ? "error frame" : s;
 }

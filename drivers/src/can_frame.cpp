@@ -32,7 +32,7 @@ bool well_formed(const CanFrame& frame) {
   }
   if (frame.fd) {
     if (frame.remote()) return false;  // CAN FD has no remote frames
-    return valid_fd_length(frame.len) && (frame.flags & ~(kCanFdBrs | kCanFdEsi)) == 0;
+    return valid_fd_length(frame.len) && (frame.flags & ~kCanFdKnownFlags) == 0;
   }
   return frame.len <= kCanMaxLen && frame.flags == 0;
 }

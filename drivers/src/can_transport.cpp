@@ -9,9 +9,15 @@ namespace swimbench::drivers {
 SendStatus CanTransport::send_frame(const CanFrame& frame) {
   const SendStatus s = do_send(frame);
   switch (s) {
-    case SendStatus::kSent: ++counters_.sent; break;
-    case SendStatus::kQueueFull: ++counters_.queue_full; break;
-    case SendStatus::kError: ++counters_.send_errors; break;
+    case SendStatus::kSent:
+      ++counters_.sent;
+      break;
+    case SendStatus::kQueueFull:
+      ++counters_.queue_full;
+      break;
+    case SendStatus::kError:
+      ++counters_.send_errors;
+      break;
   }
   return s;
 }

@@ -28,13 +28,20 @@ void encode_cannelloni(std::span<const CanFrame> frames, std::uint8_t sequence,
 
 const char* describe(CannelloniError error) {
   switch (error) {
-    case CannelloniError::kNone: return "ok";
-    case CannelloniError::kTooShort: return "datagram shorter than the 5-byte header";
-    case CannelloniError::kVersion: return "not cannelloni version 2";
-    case CannelloniError::kOpCode: return "op code is not DATA";
-    case CannelloniError::kTruncated: return "frame count promises more bytes than sent";
-    case CannelloniError::kBadLength: return "frame length invalid for its kind";
-    case CannelloniError::kTrailing: return "bytes after the last frame";
+    case CannelloniError::kNone:
+      return "ok";
+    case CannelloniError::kTooShort:
+      return "datagram shorter than the 5-byte header";
+    case CannelloniError::kVersion:
+      return "not cannelloni version 2";
+    case CannelloniError::kOpCode:
+      return "op code is not DATA";
+    case CannelloniError::kTruncated:
+      return "frame count promises more bytes than sent";
+    case CannelloniError::kBadLength:
+      return "frame length invalid for its kind";
+    case CannelloniError::kTrailing:
+      return "bytes after the last frame";
   }
   return "unknown";
 }

@@ -37,8 +37,8 @@ void CandumpWriter::write(const CanFrame& frame, std::uint64_t timestamp_us) {
 double LatenessStats::percentile(double p) const {
   if (lateness_us.empty()) return 0.0;
   std::vector<std::uint32_t> v = lateness_us;
-  const auto k = static_cast<std::size_t>(
-      std::min<double>(static_cast<double>(v.size() - 1), std::floor(p / 100.0 * static_cast<double>(v.size()))));
+  const auto k = static_cast<std::size_t>(std::min<double>(
+      static_cast<double>(v.size() - 1), std::floor(p / 100.0 * static_cast<double>(v.size()))));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
@@ -66,7 +66,9 @@ class LoggingSink : public FrameSink {
 }  // namespace
 
 // The default 50 us timer slack would show up as tick jitter at 1 kHz.
-void tighten_timer_slack() { ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); }
+void tighten_timer_slack() {
+  ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+}
 
 void ActuatorLoop::run(const std::atomic<bool>& stop, std::uint64_t duration_us) {
   tighten_timer_slack();

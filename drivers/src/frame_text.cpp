@@ -103,7 +103,7 @@ bool parse_frame_text(std::string_view text, CanFrame& frame, std::string& error
     if (rest.size() < 2) return fail(error, "CAN FD frame needs a flags digit after '##'");
     const int flags = hex_value(rest[1]);
     if (flags < 0) return fail(error, "CAN FD flags digit is not hexadecimal");
-    if ((flags & ~(kCanFdBrs | kCanFdEsi)) != 0) return fail(error, "unknown CAN FD flags");
+    if ((flags & ~kCanFdKnownFlags) != 0) return fail(error, "unknown CAN FD flags");
     frame.flags = static_cast<std::uint8_t>(flags);
     if (!parse_data(rest.substr(2), frame, kCanFdMaxLen, error)) return false;
     if (!valid_fd_length(frame.len)) {

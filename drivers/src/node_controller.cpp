@@ -5,12 +5,18 @@ namespace {
 
 std::uint16_t emcy_code(VentReason reason) {
   switch (reason) {
-    case VentReason::kHostHeartbeatLost: return kEmcyHeartbeat;
-    case VentReason::kCommandTimeout: return kEmcyCommandTimeout;
-    case VentReason::kEstop: return kEmcyEstop;
-    case VentReason::kCommandIntegrity: return kEmcyCommandIntegrity;
-    case VentReason::kHostStop: return kEmcyHostStop;
-    default: return kEmcyErrorReset;
+    case VentReason::kHostHeartbeatLost:
+      return kEmcyHeartbeat;
+    case VentReason::kCommandTimeout:
+      return kEmcyCommandTimeout;
+    case VentReason::kEstop:
+      return kEmcyEstop;
+    case VentReason::kCommandIntegrity:
+      return kEmcyCommandIntegrity;
+    case VentReason::kHostStop:
+      return kEmcyHostStop;
+    default:
+      return kEmcyErrorReset;
   }
 }
 
@@ -79,8 +85,8 @@ void NodeController::on_nmt(const DecodedFrame& d, std::uint64_t now_us) {
   if (d.target_node != 0 && d.target_node != config_.protocol.node_id) return;
   switch (d.nmt) {
     case NmtCommand::kStart: {
-      const bool host_alive = host_seen_ && now_us - last_host_heartbeat_us_ <=
-                                                config_.watchdog_timeout_us;
+      const bool host_alive =
+          host_seen_ && now_us - last_host_heartbeat_us_ <= config_.watchdog_timeout_us;
       if (state_ != NodeState::kPreOperational || !host_alive) {
         if (state_ != NodeState::kOperational) ++counters_.enable_refused;
         return;

@@ -28,8 +28,8 @@ class SocketCanTransport final : public CanTransport {
     }
     fd_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
     if (fd_ < 0) {
-      throw TransportError("socketcan:" + interface + ": socket(PF_CAN): " +
-                           std::strerror(errno) + " (does this kernel have CAN support?)");
+      throw TransportError("socketcan:" + interface + ": socket(PF_CAN): " + std::strerror(errno) +
+                           " (does this kernel have CAN support?)");
     }
     ifreq ifr{};
     std::strncpy(ifr.ifr_name, interface.c_str(), IFNAMSIZ - 1);
@@ -37,8 +37,7 @@ class SocketCanTransport final : public CanTransport {
     const int index = ifr.ifr_ifindex;
     if (::ioctl(fd_, SIOCGIFMTU, &ifr) == 0) fd_capable_ = ifr.ifr_mtu == CANFD_MTU;
     const int on = 1;
-    if (fd_capable_ &&
-        ::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on) != 0) {
+    if (fd_capable_ && ::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on) != 0) {
       fail("CAN_RAW_FD_FRAMES");
     }
     const can_err_mask_t errors = CAN_ERR_MASK;
@@ -106,8 +105,7 @@ class SocketCanTransport final : public CanTransport {
     if (k.empty()) k.push_back({0, 0});
     if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, k.data(),
                      static_cast<socklen_t>(k.size() * sizeof(can_filter))) != 0) {
-      throw TransportError("socketcan:" + interface_ + ": CAN_RAW_FILTER: " +
-                           std::strerror(errno));
+      throw TransportError("socketcan:" + interface_ + ": CAN_RAW_FILTER: " + std::strerror(errno));
     }
   }
   int fd() const override { return fd_; }

@@ -18,7 +18,8 @@ namespace swimbench::drivers {
 namespace {
 
 int parse_port(const std::string& text, const std::string& spec) {
-  if (text.empty() || text.size() > 5 || text.find_first_not_of("0123456789") != std::string::npos) {
+  if (text.empty() || text.size() > 5 ||
+      text.find_first_not_of("0123456789") != std::string::npos) {
     throw TransportError("udp:" + spec + ": port '" + text + "' is not a number 1..65535");
   }
   const int port = std::stoi(text);

@@ -37,7 +37,8 @@ double max_sent_after(const SimBus& bus, std::uint64_t since) {
     if (t <= since) continue;
     const DecodedFrame d = bus.client.protocol().decode(f);
     if (d.kind != FrameKind::kCommand) continue;
-    for (unsigned k = 0; k < d.block.count; ++k) m = std::max(m, std::abs(from_raw(d.block.raw[k])));
+    for (unsigned k = 0; k < d.block.count; ++k)
+      m = std::max(m, std::abs(from_raw(d.block.raw[k])));
   }
   return m;
 }
@@ -196,7 +197,8 @@ TEST(ActuatorClient, AnEstopThatCannotBeQueuedIsRetriedEveryTick) {
 TEST(ActuatorEnvelope, RefusesAnEnvelopeWithoutTheSafeValue) {
   EXPECT_EQ(ActuatorEnvelope(4, {0.1, 0.8, 0.02}).validate(),
             "channel 0: range must contain the safe value 0");
-  EXPECT_EQ(ActuatorEnvelope(4, {-0.8, 0.8, 0.0}).validate(), "channel 0: max_step must be positive");
+  EXPECT_EQ(ActuatorEnvelope(4, {-0.8, 0.8, 0.0}).validate(),
+            "channel 0: max_step must be positive");
   EXPECT_EQ(ActuatorEnvelope(4, {-5, 0.8, 0.1}).validate(),
             "channel 0: range beyond what a setpoint can encode (+-3.2767)");
   EXPECT_EQ(ActuatorEnvelope(4, {-0.8, 0.8, 0.02}).validate(), "");

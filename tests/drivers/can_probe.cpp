@@ -26,7 +26,9 @@ using namespace swimbench::drivers;
 namespace {
 
 std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
+void on_signal(int) {
+  g_stop = true;
+}
 
 constexpr unsigned kChannels = 6;
 constexpr int kPatternPeriod = 16000;
@@ -37,7 +39,9 @@ int check(const char* name, bool ok, const std::string& detail) {
   return ok ? 0 : 1;
 }
 
-ProtocolConfig protocol(bool fd) { return {1, 127, static_cast<std::uint8_t>(fd ? 16 : kChannels), fd}; }
+ProtocolConfig protocol(bool fd) {
+  return {1, 127, static_cast<std::uint8_t>(fd ? 16 : kChannels), fd};
+}
 
 int run_node(const std::string& url, double seconds, bool fd) {
   auto transport = open_transport(url);
@@ -71,7 +75,8 @@ int run_node(const std::string& url, double seconds, bool fd) {
       last_value[slot] = value;
       last_counter[slot] = d.block.counter;
     }
-    for (unsigned c = 0; c < config.protocol.channels; ++c) node.set_measured(c, node.setpoint_raw(c));
+    for (unsigned c = 0; c < config.protocol.channels; ++c)
+      node.set_measured(c, node.setpoint_raw(c));
   };
   loop.before_tick = [&](std::uint64_t) {
     if (node.counters().vents != vents_reported) {
@@ -83,11 +88,12 @@ int run_node(const std::string& url, double seconds, bool fd) {
   };
   loop.run(g_stop, static_cast<std::uint64_t>(seconds * 1e6));
   const NodeCounters& c = node.counters();
-  std::printf("node accepted=%u lost=%u repeated=%u sequence=%u checksum=%u format=%u "
-              "order_errors=%llu state=%d reason=%s\n",
-              c.accepted, c.lost, c.rejected_repeated, c.rejected_sequence, c.rejected_checksum,
-              c.rejected_format, static_cast<unsigned long long>(order_errors),
-              static_cast<int>(node.state()), describe(node.vent_reason()));
+  std::printf(
+      "node accepted=%u lost=%u repeated=%u sequence=%u checksum=%u format=%u "
+      "order_errors=%llu state=%d reason=%s\n",
+      c.accepted, c.lost, c.rejected_repeated, c.rejected_sequence, c.rejected_checksum,
+      c.rejected_format, static_cast<unsigned long long>(order_errors),
+      static_cast<int>(node.state()), describe(node.vent_reason()));
   return 0;
 }
 
@@ -112,13 +118,14 @@ int run_host(const std::string& url, double seconds, double rate, bool fd) {
   client.enable(monotonic_now_us());
   loop.run(g_stop, static_cast<std::uint64_t>(seconds * 1e6));
   const ClientCounters& c = client.counters();
-  std::printf("host ticks=%llu overruns=%llu command_frames=%llu tx_dropped=%llu status=%llu "
-              "state=%s p50_us=%.0f p99_us=%.0f max_us=%u\n",
-              static_cast<unsigned long long>(c.ticks), static_cast<unsigned long long>(c.tick_overruns),
-              static_cast<unsigned long long>(c.command_frames_sent),
-              static_cast<unsigned long long>(c.tx_dropped),
-              static_cast<unsigned long long>(c.status_received), describe(client.state()),
-              loop.lateness().percentile(50), loop.lateness().percentile(99), loop.lateness().max());
+  std::printf(
+      "host ticks=%llu overruns=%llu command_frames=%llu tx_dropped=%llu status=%llu "
+      "state=%s p50_us=%.0f p99_us=%.0f max_us=%u\n",
+      static_cast<unsigned long long>(c.ticks), static_cast<unsigned long long>(c.tick_overruns),
+      static_cast<unsigned long long>(c.command_frames_sent),
+      static_cast<unsigned long long>(c.tx_dropped),
+      static_cast<unsigned long long>(c.status_received), describe(client.state()),
+      loop.lateness().percentile(50), loop.lateness().percentile(99), loop.lateness().max());
   return 0;
 }
 
@@ -137,8 +144,14 @@ int run_filters(const std::string& iface) {
   const ActuatorProtocol node1({1, 127, 6, false}), node2({2, 127, 6, false});
   const std::array<std::int16_t, kMaxChannels> raw{};
   const std::array<ChannelState, kMaxChannels> st{};
-  const CanFrame wanted[] = {node1.encode_status(0, 1, raw, st), node1.encode_node_heartbeat(NodeState::kOperational, VentReason::kNone), node1.encode_emcy({})};
-  const CanFrame unwanted[] = {node2.encode_status(0, 1, raw, st), node2.encode_node_heartbeat(NodeState::kOperational, VentReason::kNone), node1.encode_command(0, 0, raw)};
+  const CanFrame wanted[] = {
+      node1.encode_status(0, 1, raw, st),
+      node1.encode_node_heartbeat(NodeState::kOperational, VentReason::kNone),
+      node1.encode_emcy({})};
+  const CanFrame unwanted[] = {
+      node2.encode_status(0, 1, raw, st),
+      node2.encode_node_heartbeat(NodeState::kOperational, VentReason::kNone),
+      node1.encode_command(0, 0, raw)};
   const std::uint64_t before = realtime_now_us();
   for (const CanFrame& f : unwanted) sender->send(f);
   for (const CanFrame& f : wanted) sender->send(f);
@@ -147,16 +160,20 @@ int run_filters(const std::string& iface) {
   const auto all = collect(*other, 50);
   int failures = 0;
   bool only_wanted = got.size() == 3;
-  for (std::size_t i = 0; i < got.size() && i < 3; ++i) only_wanted = only_wanted && got[i].frame == wanted[i];
-  failures += check("kernel_filters", only_wanted && all.size() == 6,
-                    "filtered socket got " + std::to_string(got.size()) + " of 6 (want the 3 of node 1); unfiltered got " + std::to_string(all.size()));
+  for (std::size_t i = 0; i < got.size() && i < 3; ++i)
+    only_wanted = only_wanted && got[i].frame == wanted[i];
+  failures +=
+      check("kernel_filters", only_wanted && all.size() == 6,
+            "filtered socket got " + std::to_string(got.size()) +
+                " of 6 (want the 3 of node 1); unfiltered got " + std::to_string(all.size()));
   bool stamps = !got.empty();
   std::uint64_t worst = 0;
   for (const auto& r : got) {
     stamps = stamps && r.timestamp_us >= before && r.timestamp_us <= after + 1000;
     worst = std::max(worst, r.timestamp_us > before ? r.timestamp_us - before : 0);
   }
-  failures += check("receive_timestamps", stamps, "kernel stamps within the send window (+" + std::to_string(worst) + " us)");
+  failures += check("receive_timestamps", stamps,
+                    "kernel stamps within the send window (+" + std::to_string(worst) + " us)");
   return failures;
 }
 
@@ -175,11 +192,13 @@ int run_enobufs(const std::string& iface) {
     if (s == SendStatus::kQueueFull) ++full;
     if (s == SendStatus::kError) ++errors;
   }
-  return check("enobufs_nonblocking", full > 0 && errors == 0 && worst_call < 20000 &&
-                                          t->counters().queue_full == static_cast<std::uint64_t>(full),
-               "sent " + std::to_string(sent) + ", queue full " + std::to_string(full) + " (counted " +
-                   std::to_string(t->counters().queue_full) + "), errors " + std::to_string(errors) +
-                   ", slowest send call " + std::to_string(worst_call) + " us");
+  return check("enobufs_nonblocking",
+               full > 0 && errors == 0 && worst_call < 20000 &&
+                   t->counters().queue_full == static_cast<std::uint64_t>(full),
+               "sent " + std::to_string(sent) + ", queue full " + std::to_string(full) +
+                   " (counted " + std::to_string(t->counters().queue_full) + "), errors " +
+                   std::to_string(errors) + ", slowest send call " + std::to_string(worst_call) +
+                   " us");
 }
 
 int run_errframes(const std::string& iface) {
@@ -188,7 +207,8 @@ int run_errframes(const std::string& iface) {
   const CanFrame busoff = make_error_frame(kErrBusOff | kErrCounters, 0, 255, 0);
   const SendStatus s = sender->send_frame(busoff);
   if (s != SendStatus::kSent) {
-    std::printf("CHECK error_frames SKIP kernel refused an error frame from user space (%s)\n", sender->last_error().c_str());
+    std::printf("CHECK error_frames SKIP kernel refused an error frame from user space (%s)\n",
+                sender->last_error().c_str());
     return 0;
   }
   const auto got = collect(*listener, 200);
@@ -201,17 +221,21 @@ int run_errframes(const std::string& iface) {
     decoded = decoded || (e.bus_off && e.tx_errors == 255);
     client.on_frame(r.frame, 1000);
   }
-  return check("error_frames", decoded && client.state() == ClientState::kFault &&
-                                   client.health(1000).fault == FaultCause::kBusOff,
-               std::to_string(got.size()) + " frame(s) received, client " + describe(client.state()));
+  return check(
+      "error_frames",
+      decoded && client.state() == ClientState::kFault &&
+          client.health(1000).fault == FaultCause::kBusOff,
+      std::to_string(got.size()) + " frame(s) received, client " + describe(client.state()));
 }
 
 // Fixed traffic for the candump comparison: classic, extended, remote, FD and an error frame.
 int run_traffic(const std::string& url) {
   auto t = open_transport(url);
   int failures = 0;
-  for (const char* text : {"123#DEADBEEF", "12345678#00112233", "7FF#", "5A1#R", "5A1#R3", "081#3081000000000000",
-                           "123##1DEAD", "301##0112233445566778899AABBCCDDEEFF", "20000040#0000000000000000"}) {
+  for (const char* text :
+       {"123#DEADBEEF", "12345678#00112233", "7FF#", "5A1#R", "5A1#R3", "081#3081000000000000",
+        "123##1DEAD", "301##0112233445566778899AABBCCDDEEFF00", "302##5000102030405060708090A0B",
+        "20000040#0000000000000000"}) {
     CanFrame f;
     std::string error;
     parse_frame_text(text, f, error);
@@ -250,9 +274,11 @@ int main(int argc, char** argv) {
   const std::string cmd = argc > 1 ? argv[1] : "";
   const std::string arg = argc > 2 ? argv[2] : "";
   try {
-    if (cmd == "node" && argc >= 4) return run_node(arg, std::stod(argv[3]), argc > 4 && std::string(argv[4]) == "fd");
+    if (cmd == "node" && argc >= 4)
+      return run_node(arg, std::stod(argv[3]), argc > 4 && std::string(argv[4]) == "fd");
     if (cmd == "host" && argc >= 5) {
-      return run_host(arg, std::stod(argv[3]), std::stod(argv[4]), argc > 5 && std::string(argv[5]) == "fd");
+      return run_host(arg, std::stod(argv[3]), std::stod(argv[4]),
+                      argc > 5 && std::string(argv[5]) == "fd");
     }
     if (cmd == "filters") return run_filters(arg);
     if (cmd == "enobufs") return run_enobufs(arg);

@@ -57,9 +57,9 @@ TEST(FrameText, FormatsAsCanUtilsPrints) {
 
 TEST(FrameText, RejectsMalformedFramesWithAReason) {
   for (const char* text :
-       {"", "123", "12#00", "1234#00", "800#00", "12G#00", "123#0", "123#GG", "123#000102030405060708",
-        "123##", "123##G00", "123##400", "123##1000102030405060708090A", "123#R9", "123#RX",
-        "60000000#00", "20000004##100"}) {
+       {"", "123", "12#00", "1234#00", "800#00", "12G#00", "123#0", "123#GG",
+        "123#000102030405060708", "123##", "123##G00", "123##800", "123##1000102030405060708090A",
+        "123#R9", "123#RX", "60000000#00", "20000004##100"}) {
     CanFrame f;
     std::string error;
     EXPECT_FALSE(parse_frame_text(text, f, error)) << "accepted '" << text << "'";
@@ -144,8 +144,8 @@ TEST(LinuxCan, MapsOneToOneOntoKernelStructs) {
 TEST(Protocol, Crc8IsSaeJ1850) {
   // The CRC catalogue's check value for CRC-8/SAE-J1850 over "123456789" is 0x4B.
   const char* check = "123456789";
-  const auto crc = static_cast<std::uint8_t>(
-      crc8_j1850(reinterpret_cast<const std::uint8_t*>(check), 9) ^ 0xFF);
+  const auto crc =
+      static_cast<std::uint8_t>(crc8_j1850(reinterpret_cast<const std::uint8_t*>(check), 9) ^ 0xFF);
   EXPECT_EQ(crc, 0x4B);
 }
 

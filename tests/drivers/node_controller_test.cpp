@@ -112,7 +112,7 @@ TEST(NodeController, RefusesRepeatedAndOutOfSequenceCommands) {
   b.command(2000, 4);  // same counter: a stale copy
   EXPECT_EQ(b.node.setpoint_raw(0), 1000);
   EXPECT_EQ(b.node.counters().rejected_repeated, 2U);  // both groups
-  b.command(3000, 6);  // one tick lost: accepted, loss counted
+  b.command(3000, 6);                                  // one tick lost: accepted, loss counted
   EXPECT_EQ(b.node.setpoint_raw(0), 3000);
   EXPECT_EQ(b.node.counters().lost, 2U);
   b.command(4000, 15);  // jump of 9: out of sequence

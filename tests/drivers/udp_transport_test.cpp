@@ -47,7 +47,9 @@ class Peer {
   int fd_ = -1;
 };
 
-int base_port() { return 30000 + static_cast<int>(::getpid() % 10000) * 2; }
+int base_port() {
+  return 30000 + static_cast<int>(::getpid() % 10000) * 2;
+}
 
 CanFrame frame(const char* text) {
   CanFrame f;
@@ -62,8 +64,8 @@ TEST(UdpTransport, SendsByteExactCannelloniDatagrams) {
   auto t = open_transport("udp:127.0.0.1:" + std::to_string(theirs) + "@" + std::to_string(ours));
   ASSERT_EQ(t->send_frame(frame("123#DEADBEEF")), SendStatus::kSent);
   ASSERT_EQ(t->send_frame(frame("301##1AABB")), SendStatus::kSent);
-  EXPECT_EQ(peer.receive(), (std::vector<std::uint8_t>{2, 0, 0, 0, 1, 0, 0, 1, 0x23, 4, 0xDE,
-                                                       0xAD, 0xBE, 0xEF}));
+  EXPECT_EQ(peer.receive(),
+            (std::vector<std::uint8_t>{2, 0, 0, 0, 1, 0, 0, 1, 0x23, 4, 0xDE, 0xAD, 0xBE, 0xEF}));
   EXPECT_EQ(peer.receive(),
             (std::vector<std::uint8_t>{2, 0, 1, 0, 1, 0, 0, 3, 0x01, 0x82, 0x01, 0xAA, 0xBB}));
   EXPECT_EQ(t->counters().sent, 2U);
@@ -75,10 +77,10 @@ TEST(UdpTransport, ReceivesBatchesCountsMalformedAndAppliesFilters) {
   auto t = open_transport("udp:127.0.0.1:" + std::to_string(theirs) + "@" + std::to_string(ours));
   t->set_filters(node_filters(1));
   // Two frames in one datagram: node 1 status (passes) and node 2 heartbeat (filtered out).
-  peer.send_to(ours, {2, 0, 7, 0, 2, 0, 0, 0x01, 0x81, 8, 1, 2, 3, 4, 5, 6, 7, 8, 0, 0, 0x07,
-                      0x02, 1, 0x05});
-  peer.send_to(ours, {2, 0, 8, 0, 3, 0, 0, 0x07, 0x01, 2});  // truncated: promises 3 frames
-  peer.send_to(ours, {9, 9, 9});                             // not cannelloni at all
+  peer.send_to(ours, {2, 0, 7, 0, 2, 0, 0, 0x01, 0x81, 8,    1, 2,
+                      3, 4, 5, 6, 7, 8, 0, 0,    0x07, 0x02, 1, 0x05});
+  peer.send_to(ours, {2, 0, 8, 0, 3, 0, 0, 0x07, 0x01, 2});         // truncated: promises 3 frames
+  peer.send_to(ours, {9, 9, 9});                                    // not cannelloni at all
   peer.send_to(ours, {2, 0, 10, 0, 1, 0, 0, 0x07, 0x01, 1, 0x05});  // node 1 heartbeat
   std::vector<ReceivedFrame> rx;
   for (int i = 0; i < 20 && rx.size() < 2; ++i) ASSERT_TRUE(t->receive(rx, 50));

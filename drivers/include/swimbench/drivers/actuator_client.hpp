@@ -46,9 +46,9 @@ enum class ClientState {
   kWaitingForNode,  // no node heartbeat yet (or lost)
   kEnabling,        // NMT start sent, waiting for operational
   kStreaming,
-  kDisabled,        // the user has not asked to enable
-  kFault,           // bus or node fault; recovers by policy
-  kEstopped,        // only reset() leaves it
+  kDisabled,  // the user has not asked to enable
+  kFault,     // bus or node fault; recovers by policy
+  kEstopped,  // only reset() leaves it
 };
 const char* describe(ClientState state);
 
@@ -138,7 +138,7 @@ class ActuatorClient {
   VentReason node_reason_ = VentReason::kNone;
   std::uint8_t counter_ = 0;
   std::uint8_t estop_counter_ = 0;
-  std::uint64_t epoch_ = 0;         // bumped by every fault
+  std::uint64_t epoch_ = 0;              // bumped by every fault
   std::uint64_t targets_epoch_ = ~0ULL;  // epoch the held targets belong to
   std::array<double, kMaxChannels> targets_{};
   std::array<double, kMaxChannels> last_sent_{};

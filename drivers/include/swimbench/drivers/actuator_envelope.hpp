@@ -11,7 +11,7 @@
 namespace swimbench::drivers {
 
 struct ChannelLimits {
-  double min = -1.0;       // normalised command
+  double min = -1.0;  // normalised command
   double max = 1.0;
   double max_step = 0.05;  // per control tick
 };

@@ -45,10 +45,10 @@ enum class NodeState : std::uint8_t {
 };
 
 enum class NmtCommand : std::uint8_t {
-  kStart = 0x01,             // enable: go operational (needs the host heartbeat)
-  kStop = 0x02,              // vent and stop
+  kStart = 0x01,                // enable: go operational (needs the host heartbeat)
+  kStop = 0x02,                 // vent and stop
   kEnterPreOperational = 0x80,  // disable: vent, wait for the next enable
-  kResetNode = 0x81,         // clear a fault, back to pre-operational
+  kResetNode = 0x81,            // clear a fault, back to pre-operational
 };
 
 // Why the controller vented (heartbeat byte 1, EMCY reason byte).
@@ -94,10 +94,10 @@ std::uint8_t frame_crc(std::uint32_t id, const std::uint8_t* payload, unsigned l
 
 // A block of channel values carried by one command or status frame.
 struct ChannelBlock {
-  std::uint8_t counter = 0;        // 4 bits (CAN 2.0) or 8 bits (CAN FD)
-  std::uint8_t first_channel = 0;  // first channel index in this frame
-  std::uint8_t count = 0;          // channels in this frame
-  std::array<std::int16_t, kMaxChannels> raw{};  // scaled values, [0, count)
+  std::uint8_t counter = 0;                        // 4 bits (CAN 2.0) or 8 bits (CAN FD)
+  std::uint8_t first_channel = 0;                  // first channel index in this frame
+  std::uint8_t count = 0;                          // channels in this frame
+  std::array<std::int16_t, kMaxChannels> raw{};    // scaled values, [0, count)
   std::array<ChannelState, kMaxChannels> state{};  // status frames only
 };
 
@@ -132,9 +132,9 @@ const char* describe(DecodeError error);
 struct DecodedFrame {
   FrameKind kind = FrameKind::kOther;
   DecodeError error = DecodeError::kNone;
-  ChannelBlock block;  // kCommand, kStatus
-  EmcyMessage emcy;    // kEmcy
-  NodeState state = NodeState::kBoot;  // heartbeats
+  ChannelBlock block;                     // kCommand, kStatus
+  EmcyMessage emcy;                       // kEmcy
+  NodeState state = NodeState::kBoot;     // heartbeats
   VentReason reason = VentReason::kNone;  // node heartbeat
   NmtCommand nmt = NmtCommand::kStart;    // kNmt
   std::uint8_t target_node = 0;           // kNmt, kEstop (0 = all)
@@ -173,6 +173,8 @@ class ActuatorProtocol {
 
 // Normalised command <-> int16 counts, saturating at the int16 range.
 std::int16_t to_raw(double value);
-constexpr double from_raw(std::int16_t raw) { return raw * kSetpointScale; }
+constexpr double from_raw(std::int16_t raw) {
+  return raw * kSetpointScale;
+}
 
 }  // namespace swimbench::drivers

@@ -15,12 +15,15 @@ inline constexpr std::uint32_t kCanSffMask = 0x000007FFU;
 inline constexpr std::uint32_t kCanEffMask = 0x1FFFFFFFU;
 inline constexpr std::uint8_t kCanFdBrs = 0x01;  // bit rate switch
 inline constexpr std::uint8_t kCanFdEsi = 0x02;  // error state indicator
+// Set by Linux >= 5.14 on every received CAN FD frame (CANFD_FDF); harmless when sent.
+inline constexpr std::uint8_t kCanFdFdf = 0x04;
+inline constexpr std::uint8_t kCanFdKnownFlags = kCanFdBrs | kCanFdEsi | kCanFdFdf;
 inline constexpr std::uint8_t kCanMaxLen = 8;
 inline constexpr std::uint8_t kCanFdMaxLen = 64;
 
 struct CanFrame {
-  std::uint32_t id = 0;  // identifier plus kCan*Flag bits, as can_frame::can_id
-  std::uint8_t len = 0;  // payload length in bytes (for RTR: the requested DLC)
+  std::uint32_t id = 0;    // identifier plus kCan*Flag bits, as can_frame::can_id
+  std::uint8_t len = 0;    // payload length in bytes (for RTR: the requested DLC)
   std::uint8_t flags = 0;  // CAN FD flags (BRS, ESI); zero for classic frames
   bool fd = false;         // a CAN FD frame (canfd_frame), else classic CAN 2.0
   std::array<std::uint8_t, kCanFdMaxLen> data{};

@@ -32,7 +32,7 @@ struct TransportCounters {
   std::uint64_t queue_full = 0;   // ENOBUFS / EAGAIN: dropped
   std::uint64_t send_errors = 0;  // anything else (interface down, frame too long for MTU, ...)
   std::uint64_t received = 0;
-  std::uint64_t rejected = 0;     // malformed input (bad datagram, short read), counted not used
+  std::uint64_t rejected = 0;       // malformed input (bad datagram, short read), counted not used
   std::uint64_t sequence_gaps = 0;  // UDP: datagrams missing by sequence number
 };
 

@@ -28,12 +28,12 @@ void encode_cannelloni(std::span<const CanFrame> frames, std::uint8_t sequence,
 
 enum class CannelloniError {
   kNone,
-  kTooShort,     // shorter than the header
-  kVersion,      // version byte is not 2
-  kOpCode,       // not a DATA datagram
-  kTruncated,    // the frame count promises more bytes than there are
-  kBadLength,    // classic length > 8 or FD length not a valid FD size
-  kTrailing,     // bytes left after the promised frames
+  kTooShort,   // shorter than the header
+  kVersion,    // version byte is not 2
+  kOpCode,     // not a DATA datagram
+  kTruncated,  // the frame count promises more bytes than there are
+  kBadLength,  // classic length > 8 or FD length not a valid FD size
+  kTrailing,   // bytes left after the promised frames
 };
 const char* describe(CannelloniError error);
 

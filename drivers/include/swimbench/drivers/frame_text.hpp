@@ -17,7 +17,7 @@ std::string format_frame_text(const CanFrame& frame);
 bool parse_frame_text(std::string_view text, CanFrame& frame, std::string& error);
 
 struct CandumpRecord {
-  std::int64_t seconds = 0;       // receive time, seconds since the epoch
+  std::int64_t seconds = 0;        // receive time, seconds since the epoch
   std::uint32_t microseconds = 0;  // 0..999999
   std::string interface;           // can0, vcan0, udp, ...
   CanFrame frame;

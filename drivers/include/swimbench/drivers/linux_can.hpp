@@ -7,7 +7,8 @@
 namespace swimbench::drivers {
 
 static_assert(kCanEffFlag == CAN_EFF_FLAG && kCanRtrFlag == CAN_RTR_FLAG &&
-              kCanErrFlag == CAN_ERR_FLAG && kCanFdBrs == CANFD_BRS && kCanFdEsi == CANFD_ESI);
+              kCanErrFlag == CAN_ERR_FLAG && kCanFdBrs == CANFD_BRS && kCanFdEsi == CANFD_ESI &&
+              kCanFdFdf == CANFD_FDF);
 
 void to_linux(const CanFrame& in, can_frame& out);
 void to_linux(const CanFrame& in, canfd_frame& out);

@@ -24,20 +24,20 @@ struct NodeControllerConfig {
   std::uint32_t status_period_us = 10000;
   std::int16_t max_raw = 10000;  // the board's own limit on |setpoint| (1.0 normalised)
   std::array<std::int16_t, kMaxChannels> safe_raw{};  // vent values
-  std::uint8_t crc_error_limit = 5;  // consecutive bad frames that count as a fault
+  std::uint8_t crc_error_limit = 5;    // consecutive bad frames that count as a fault
   std::uint8_t max_counter_delta = 3;  // counter jumps above this are out of sequence
 };
 
 struct NodeCounters {
-  std::uint32_t accepted = 0;          // command frames applied
+  std::uint32_t accepted = 0;  // command frames applied
   std::uint32_t rejected_checksum = 0;
   std::uint32_t rejected_repeated = 0;  // same counter as the last accepted frame: stale
   std::uint32_t rejected_sequence = 0;  // counter jumped too far: out of sequence
   std::uint32_t rejected_format = 0;    // wrong length, format or range
   std::uint32_t rejected_not_operational = 0;
-  std::uint32_t lost = 0;               // frames missing between accepted ones
-  std::uint32_t clamped = 0;            // setpoints beyond max_raw
-  std::uint32_t enable_refused = 0;     // NMT start without a live host heartbeat, or in fault
+  std::uint32_t lost = 0;            // frames missing between accepted ones
+  std::uint32_t clamped = 0;         // setpoints beyond max_raw
+  std::uint32_t enable_refused = 0;  // NMT start without a live host heartbeat, or in fault
   std::uint32_t vents = 0;
   std::uint32_t outbox_overflow = 0;
 };
