@@ -1,6 +1,7 @@
 # The bench: for now the command line over the model; trials, nodes and the simulated plant
 # come with their issues (see README.md in this folder).
 add_library(swimbench_cli STATIC
+  src/cli/can_command.cpp
   src/cli/evaluate_command.cpp
   src/cli/examples_command.cpp
   src/cli/report_format.cpp
@@ -12,7 +13,7 @@ add_library(swimbench_cli STATIC
 target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                                  SWIMBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer CLI11::CLI11
+target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers CLI11::CLI11
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
 
 add_executable(swimbench src/cli/main.cpp)

@@ -9,6 +9,7 @@ add_library(swimbench_drivers STATIC
   src/can_transport.cpp
   src/cannelloni.cpp
   src/control_loops.cpp
+  src/frame_description.cpp
   src/frame_text.cpp
   src/linux_can.cpp
   src/node_controller.cpp

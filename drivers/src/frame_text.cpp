@@ -91,9 +91,13 @@ bool parse_frame_text(std::string_view text, CanFrame& frame, std::string& error
     if (id > kCanSffMask) return fail(error, "standard identifier above 7FF");
     frame.id = id;
   } else {
-    // As can-utils: an 8-digit identifier is extended unless it is an error frame.
+    // As can-utils: an 8-digit identifier is extended unless it is an error frame. Only the
+    // error flag may be spelled in the digits; EFF is implied, RTR is written as #R.
+    if ((id & (kCanEffFlag | kCanRtrFlag)) != 0) {
+      return fail(error,
+                  "extended identifier above 1FFFFFFF (only the error flag 20000000 may be set)");
+    }
     if ((id & kCanErrFlag) == 0) id |= kCanEffFlag;
-    if ((id & kCanRtrFlag) != 0) return fail(error, "RTR is written as #R, not in the identifier");
     frame.id = id;
   }
   std::string_view rest = text.substr(hash + 1);

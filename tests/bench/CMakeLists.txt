@@ -1,3 +1,5 @@
 set(SWIMBENCH_TEST_LIBS swimbench_cli)
 swimbench_test(cli_tests integration cli_test.cpp)
 add_dependencies(cli_tests swimbench)
+swimbench_test(can_cli_tests integration can_cli_test.cpp)
+add_dependencies(can_cli_tests swimbench)

@@ -15,12 +15,21 @@ endif()
 swimbench_test(drivers_udp_tests integration udp_transport_test.cpp)
 add_test(NAME drivers_udp_loop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/udp_loop_test.sh
                                        $<TARGET_FILE:can_probe>)
-set_tests_properties(drivers_udp_loop PROPERTIES LABELS integration TIMEOUT 60)
+set_tests_properties(drivers_udp_loop PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE)
 
 # The real SocketCAN path, in Debian's stock kernel under qemu (see kernel/run_kernel_tests.sh).
 # Needs the static can_probe, so not in sanitizer builds.
 if(NOT SWIMBENCH_SANITIZE)
   add_test(NAME drivers_kernel_vcan
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernel/run_kernel_tests.sh $<TARGET_FILE:can_probe>)
-  set_tests_properties(drivers_kernel_vcan PROPERTIES LABELS kernel TIMEOUT 180)
+  set_tests_properties(drivers_kernel_vcan PROPERTIES LABELS kernel TIMEOUT 180 RUN_SERIAL TRUE)
+endif()
+
+# libFuzzer targets for every decoder, 20 s each. They bring their own ASan + UBSan (clang), so
+# they run once, in the non-sanitizer build.
+if(NOT SWIMBENCH_SANITIZE)
+  add_test(NAME drivers_fuzz
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR} 20
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  set_tests_properties(drivers_fuzz PROPERTIES LABELS slow TIMEOUT 300)
 endif()

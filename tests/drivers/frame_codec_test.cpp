@@ -59,7 +59,7 @@ TEST(FrameText, RejectsMalformedFramesWithAReason) {
   for (const char* text :
        {"", "123", "12#00", "1234#00", "800#00", "12G#00", "123#0", "123#GG",
         "123#000102030405060708", "123##", "123##G00", "123##800", "123##1000102030405060708090A",
-        "123#R9", "123#RX", "60000000#00", "20000004##100"}) {
+        "123#R9", "123#RX", "60000000#00", "20000004##100", "ACC1C3CC#", "80000001#00"}) {
     CanFrame f;
     std::string error;
     EXPECT_FALSE(parse_frame_text(text, f, error)) << "accepted '" << text << "'";

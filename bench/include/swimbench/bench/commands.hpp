@@ -9,5 +9,6 @@ void add_evaluate_command(CLI::App& app, int& status);
 void add_examples_command(CLI::App& app, int& status);
 void add_optimize_command(CLI::App& app, int& status);
 void add_reproduce_command(CLI::App& app, int& status);
+void add_can_command(CLI::App& app, int& status);
 
 }  // namespace swimbench::bench
