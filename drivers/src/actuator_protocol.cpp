@@ -77,14 +77,25 @@ const char* validate(const ProtocolConfig& c) {
   return "";
 }
 
-std::uint8_t crc8_j1850(const std::uint8_t* data, unsigned len, std::uint8_t crc) {
-  for (unsigned i = 0; i < len; ++i) {
-    crc = static_cast<std::uint8_t>(crc ^ data[i]);
+namespace {
+// Byte-at-a-time table for polynomial 0x1D, built at compile time (256 bytes of flash on a board).
+constexpr std::array<std::uint8_t, 256> make_crc8_table() {
+  std::array<std::uint8_t, 256> t{};
+  for (unsigned i = 0; i < 256; ++i) {
+    auto c = static_cast<std::uint8_t>(i);
     for (int b = 0; b < 8; ++b) {
-      crc = (crc & 0x80) ? static_cast<std::uint8_t>((crc << 1) ^ 0x1D)
-                         : static_cast<std::uint8_t>(crc << 1);
+      c = (c & 0x80) ? static_cast<std::uint8_t>((c << 1) ^ 0x1D)
+                     : static_cast<std::uint8_t>(c << 1);
     }
+    t[i] = c;
   }
+  return t;
+}
+constexpr std::array<std::uint8_t, 256> kCrc8Table = make_crc8_table();
+}  // namespace
+
+std::uint8_t crc8_j1850(const std::uint8_t* data, unsigned len, std::uint8_t crc) {
+  for (unsigned i = 0; i < len; ++i) crc = kCrc8Table[crc ^ data[i]];
   return crc;
 }
 

@@ -55,6 +55,12 @@ TEST(CanCli, BadInputIsRefusedWithTheReason) {
   r = run("can send udp:127.0.0.1:" + port(2) + "@" + port(3) + " 123##1AABBCCDDEEFF001122");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("CAN FD length 9"), std::string::npos) << r.err;
+  // Raw setpoints would bypass the safety envelope: refused for every node, classic and FD.
+  for (const char* frame : {"201#10E803D007B80BAA", "27F#00", "301##1AABB"}) {
+    r = run("can send udp:127.0.0.1:" + port(2) + "@" + port(3) + " " + frame);
+    EXPECT_EQ(r.status, 2) << frame;
+    EXPECT_NE(r.err.find("actuator command frame"), std::string::npos) << r.err;
+  }
   r = run("can dump tcp:localhost:1 --count 1");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown CAN transport URL"), std::string::npos);

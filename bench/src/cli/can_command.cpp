@@ -95,6 +95,18 @@ int run_send(const std::string& url, const std::vector<std::string>& frames) {
       std::cerr << "swimbench can send: '" << text << "': " << error << "\n";
       return 2;
     }
+    // Setpoints reach the actuators only through the client's envelope; a hand-typed frame
+    // would bypass it, so the command identifiers of every node are refused here.
+    const std::uint32_t id = f.arbitration_id();
+    const bool command = !f.extended() && !f.error() &&
+                         ((id > drv::kCommandBase && id < drv::kCommandBase + 0x80) ||
+                          (id > drv::kCommandFdBase && id < drv::kCommandFdBase + 0x80));
+    if (command) {
+      std::cerr << "swimbench can send: '" << text
+                << "' is an actuator command frame; setpoints go through the safety envelope "
+                   "(the actuator client), never raw\n";
+      return 2;
+    }
     parsed.push_back(f);
   }
   auto transport = drv::open_transport(url);
