@@ -46,6 +46,19 @@ TEST(CanCli, DumpPrintsCandumpLinesAndDecodesTheProtocol) {
   swimbench::test::fs::remove(log);
 }
 
+TEST(CanCli, EstopSendsAFrameTheControllerAccepts) {
+  const std::string dump_url = "udp:127.0.0.1:" + port(5) + "@" + port(4);
+  auto dumped = std::async(std::launch::async, [&] {
+    return run("can dump " + dump_url + " --count 1 --seconds 10 --decode --node 3");
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const auto sent = run("can estop udp:127.0.0.1:" + port(4) + "@" + port(5) + " --node 3");
+  ASSERT_EQ(sent.status, 0) << sent.err;
+  EXPECT_NE(sent.out.find("e-stop sent to node 3: 001#E50300"), std::string::npos) << sent.out;
+  const auto r = dumped.get();
+  EXPECT_NE(r.out.find("-- E-STOP -> node 3 counter 0"), std::string::npos) << r.out;
+}
+
 TEST(CanCli, BadInputIsRefusedWithTheReason) {
   auto r = run("can send udp:127.0.0.1:" + port(2) + "@" + port(3) + " 12#00");
   EXPECT_EQ(r.status, 2);

@@ -137,6 +137,23 @@ int guarded(const std::function<int()>& body) {
   }
 }
 
+// The operator's e-stop: vents the node(s) at once; only an NMT reset brings them back.
+int run_estop(const std::string& url, int node) {
+  auto transport = drv::open_transport(url);
+  const drv::CanFrame f = drv::ActuatorProtocol::encode_estop(static_cast<std::uint8_t>(node), 0);
+  // Sent three times: the node needs one, the bus may lose one to a transient error.
+  int sent = 0;
+  for (int i = 0; i < 3; ++i) sent += transport->send_frame(f) == drv::SendStatus::kSent ? 1 : 0;
+  if (sent == 0) {
+    std::cerr << "swimbench can estop: not sent: " << transport->last_error() << "\n";
+    return 1;
+  }
+  std::cout << "e-stop sent to "
+            << (node == 0 ? std::string("all nodes") : "node " + std::to_string(node)) << ": "
+            << drv::format_frame_text(f) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 void add_can_command(CLI::App& app, int& status) {
@@ -163,6 +180,16 @@ void add_can_command(CLI::App& app, int& status) {
   s->add_option("frame", *frames, "123#DEADBEEF, 12345678#00, 123#R, 123##1DEAD")->required();
   s->callback(
       [url, frames, &status] { status = guarded([&] { return run_send(*url, *frames); }); });
+
+  auto estop_url = std::make_shared<std::string>();
+  auto estop_node = std::make_shared<int>(0);
+  CLI::App* e = can->add_subcommand("estop", "Send the e-stop frame: vent now, until an NMT reset");
+  e->add_option("url", *estop_url, "socketcan:IFACE or udp:HOST:PORT@LOCALPORT")->required();
+  e->add_option("--node", *estop_node, "node id, 0 = every node (default)")
+      ->check(CLI::Range(0, 127));
+  e->callback([estop_url, estop_node, &status] {
+    status = guarded([&] { return run_estop(*estop_url, *estop_node); });
+  });
 }
 
 }  // namespace swimbench::bench
