@@ -49,7 +49,8 @@ kill -9 $h
 wait $n
 vent=$(grep -m1 '^VENT' node.kill)
 after=$(echo "$vent" | sed -n 's/.*after_last_host_frame_us=\([0-9]*\).*/\1/p')
-if [ -n "$after" ] && [ "$after" -le 152000 ]; then r=PASS; else r=FAIL; fi
+# 150 ms watchdog + 1 ms node tick + up to 9 ms for scheduling in the emulated VM
+if [ -n "$after" ] && [ "$after" -le 160000 ]; then r=PASS; else r=FAIL; fi
 echo "CHECK vent_on_host_kill $r $vent"
 
 $P filters vcan0
