@@ -47,12 +47,20 @@ endforeach()
 add_library(swimbench_opencv_draw INTERFACE)
 target_include_directories(swimbench_opencv_draw SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(swimbench_opencv_draw INTERFACE ${OPENCV_DRAW_LIBRARIES})
+# Vision needs more: calibration (calib3d, aruco from contrib), cameras and video files (videoio),
+# the --show window (highgui).
+foreach(component calib3d aruco videoio highgui)
+  find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
+  list(APPEND OPENCV_VISION_LIBRARIES ${OPENCV_${component}_LIBRARY})
+endforeach()
+add_library(swimbench_opencv_vision INTERFACE)
+target_link_libraries(swimbench_opencv_vision INTERFACE swimbench_opencv_draw ${OPENCV_VISION_LIBRARIES})
 
 set(SWIMBENCH_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples")
 
 add_subdirectory(optimizer)
 add_subdirectory(drivers)
-# vision/ is added here once it holds code (see its README).
+add_subdirectory(vision)
 add_subdirectory(bench)
 
 if(SWIMBENCH_BUILD_TESTS)

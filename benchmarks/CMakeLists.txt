@@ -6,3 +6,6 @@ set_target_properties(bench_evaluate PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAK
 add_executable(bench_can bench_can.cpp)
 target_link_libraries(bench_can PRIVATE swimbench::drivers benchmark::benchmark swimbench_flags)
 set_target_properties(bench_can PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/benchmarks")
+add_executable(bench_track bench_track.cpp)
+target_link_libraries(bench_track PRIVATE swimbench::vision swimbench_flags)
+set_target_properties(bench_track PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/benchmarks")

@@ -1,0 +1,82 @@
+#pragma once
+// Tracks the robot's body curve in one overhead grayscale frame: background difference,
+// segmentation, the body's outline, its two-sided midline (as worm trackers take it), tail-to-head
+// order from the bright head marker (temporal continuity when the marker is not seen), M points
+// evenly spaced in arclength in tank metres, signed curvature, centre and mean heading.
+// A frame it cannot trust is returned invalid with the reason; none is dropped.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "swimbench/vision/body_curve.hpp"
+#include "swimbench/vision/camera_calibration.hpp"
+
+namespace swimbench::vision {
+
+struct TrackerOptions {
+  double body_length = 0.3;        // metres, known from the robot
+  double max_half_width = 0.012;   // metres, the body's widest half-width (for the expected area)
+  double marker_radius = 0.005;    // metres, the head marker's radius
+  int points = 50;                 // backbone points, tail to head
+  bool dark_body = true;           // false: a bright body on a dark background
+  double length_tolerance = 0.10;  // relative: a longer or shorter curve is not the body
+  double curvature_smoothing = 1.5;  // Gaussian sigma on the tangent angle, in backbone points
+  double min_contrast = 25;        // grey levels: differences below are never the body
+};
+
+enum class TrackFailure {
+  kNone,
+  kBadFrame,       // empty, wrong size or type
+  kNoBody,         // nothing body-sized
+  kSeveralBodies,  // more than one body-sized candidate
+  kCoiled,         // touching itself (a hole in the silhouette) or ends too close together
+  kLength,         // curve length off the known body length by more than the tolerance
+  kHeadUnknown,    // no marker and no earlier frame to continue from
+  kFlip,           // the marker puts the head at the end that was the tail a frame ago
+};
+const char* describe(TrackFailure failure);
+
+struct TrackedFrame {
+  long frame = 0;
+  double t = 0;
+  bool valid = false;
+  TrackFailure failure = TrackFailure::kNoBody;
+  std::string detail;  // numbers behind the failure
+  BodyFrame body;      // centre (metres) and heading (radians)
+  std::vector<cv::Point2d> backbone;  // tail to head, metres
+  std::vector<double> curvature;      // 1/m at the backbone points
+  double length = 0;                  // measured curve length, metres
+  double residual_px = 0;             // RMS of the midline about its smoothed curve, pixels
+  bool head_from_marker = false;
+  std::vector<cv::Point2f> midline_px;  // for drawing
+};
+
+class BodyTracker {
+ public:
+  BodyTracker(const CameraCalibration& calibration, const TrackerOptions& options);
+
+  // A background frame (no robot in view), or the per-pixel median of several.
+  void set_background(const cv::Mat& gray);
+  void learn_background(const std::vector<cv::Mat>& frames);
+  bool has_background() const { return !background_.empty(); }
+
+  TrackedFrame track(const cv::Mat& frame, long index, double t);
+
+ private:
+  cv::Mat estimate_background(const cv::Mat& gray) const;
+
+  CameraCalibration calibration_;
+  TrackerOptions options_;
+  cv::Mat background_;
+  double metres_per_pixel_;
+  std::optional<cv::Point2f> last_head_px_;
+  cv::Rect last_box_;  // the body's bounding box in the last valid frame
+  // Per-frame buffers kept between frames: reallocating them costs more than using them.
+  cv::Mat body_diff_, marker_diff_, body_mask_, marker_mask_, dark_mask_, marker_grown_;
+  cv::Mat labels_, stats_, centroids_;
+  std::optional<cv::Point2f> last_tail_px_;
+};
+
+}  // namespace swimbench::vision

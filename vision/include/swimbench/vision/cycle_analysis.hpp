@@ -1,0 +1,35 @@
+#pragma once
+// What the bench needs from a window of tracked frames and the commanded gait period: the
+// phase-averaged measured curvature field kappa(s, phase) and the displacement per cycle in the
+// reported frame of conventions.md (g(t0)^-1 g(t0 + T), as x forward, y left, theta).
+#include <string>
+#include <vector>
+
+#include "swimbench/vision/body_tracker.hpp"
+
+namespace swimbench::vision {
+
+struct MeasuredCurvatureField {
+  int s_points = 0;    // along the body, tail to head
+  int phase_bins = 0;  // phase in [0, 1) of the period
+  std::vector<double> kappa;  // [bin * s_points + i], 1/m; NaN where no valid frame fell
+  std::vector<int> frames;    // valid frames per bin
+  double at(int bin, int i) const { return kappa[static_cast<std::size_t>(bin * s_points + i)]; }
+};
+
+MeasuredCurvatureField phase_averaged_curvature(const std::vector<TrackedFrame>& frames,
+                                                double period, double t0, int phase_bins);
+
+struct CycleDisplacement {
+  bool valid = false;
+  std::string reason;  // why not, when not valid
+  int cycles = 0;      // whole cycles averaged
+  double x = 0, y = 0, theta = 0;  // metres, metres, radians per cycle
+};
+
+// Averages g(t)^-1 g(t + T) over the whole cycles from t0 in the window; the body frame at a
+// given time is interpolated between the nearest valid frames (none further than `max_gap` s).
+CycleDisplacement displacement_per_cycle(const std::vector<TrackedFrame>& frames, double period,
+                                         double t0, double max_gap);
+
+}  // namespace swimbench::vision

@@ -1,0 +1,374 @@
+#include "swimbench/vision/body_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <opencv2/imgproc.hpp>
+
+#include "swimbench/vision/frame_renderer.hpp"
+
+namespace swimbench::vision {
+namespace {
+
+// Circular Gaussian smoothing of a closed contour (sigma in points).
+std::vector<cv::Point2f> smooth_closed(const std::vector<cv::Point>& c, double sigma) {
+  const int n = static_cast<int>(c.size());
+  const int r = std::min(n / 2, static_cast<int>(std::ceil(3 * sigma)));
+  std::vector<double> w(2 * r + 1);
+  double norm = 0;
+  for (int k = -r; k <= r; ++k) norm += w[k + r] = std::exp(-0.5 * k * k / (sigma * sigma));
+  std::vector<cv::Point2f> out(n);
+  for (int i = 0; i < n; ++i) {
+    double x = 0, y = 0;
+    for (int k = -r; k <= r; ++k) {
+      const cv::Point& p = c[((i + k) % n + n) % n];
+      x += w[k + r] * p.x;
+      y += w[k + r] * p.y;
+    }
+    out[i] = cv::Point2f(static_cast<float>(x / norm), static_cast<float>(y / norm));
+  }
+  return out;
+}
+
+// Turning angle at each contour point over a span of k points on either side.
+std::vector<double> turning(const std::vector<cv::Point2f>& c, int k) {
+  const int n = static_cast<int>(c.size());
+  std::vector<double> t(n);
+  for (int i = 0; i < n; ++i) {
+    const cv::Point2f a = c[i] - c[((i - k) % n + n) % n];
+    const cv::Point2f b = c[(i + k) % n] - c[i];
+    t[i] = std::abs(std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y));
+  }
+  return t;
+}
+
+// The arc of a closed contour from index a forward to index b, inclusive.
+std::vector<cv::Point2d> arc(const std::vector<cv::Point2f>& c, int a, int b) {
+  const int n = static_cast<int>(c.size());
+  std::vector<cv::Point2d> out;
+  for (int i = a;; i = (i + 1) % n) {
+    out.emplace_back(c[i]);
+    if (i == b) break;
+  }
+  return out;
+}
+
+// Arclength along the polyline of the point nearest to q.
+double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s, cv::Point2d q) {
+  double best = 1e300, at = 0;
+  for (std::size_t j = 1; j < line.size(); ++j) {
+    const cv::Point2d d = line[j] - line[j - 1];
+    const double dd = d.dot(d);
+    const double u = dd > 0 ? std::clamp((q - line[j - 1]).dot(d) / dd, 0.0, 1.0) : 0.0;
+    const cv::Point2d e = line[j - 1] + d * u - q;
+    const double dist = e.dot(e);
+    if (dist < best) {
+      best = dist;
+      at = s[j - 1] + u * (s[j] - s[j - 1]);
+    }
+  }
+  return at;
+}
+
+// The side's position at midline arclength `target`, from its points sorted by projected arclength.
+cv::Point2d side_at(const std::vector<std::pair<double, cv::Point2d>>& side, double target) {
+  if (target <= side.front().first) return side.front().second;
+  if (target >= side.back().first) return side.back().second;
+  const auto it = std::lower_bound(side.begin(), side.end(), target,
+                                   [](const auto& e, double v) { return e.first < v; });
+  const auto& hi = *it;
+  const auto& lo = *(it - 1);
+  const double u = hi.first > lo.first ? (target - lo.first) / (hi.first - lo.first) : 0.0;
+  return lo.second + (hi.second - lo.second) * u;
+}
+
+// Re-pairs the two sides by where they project onto the current midline, so that each pair is a
+// cross-section of the body. Pairing by arclength fraction alone drifts where the bend changes
+// sign (the inner side is the shorter one).
+void pair_by_projection(std::vector<cv::Point2f>& mid, const std::vector<cv::Point2d>& a,
+                        const std::vector<cv::Point2d>& b) {
+  const std::vector<cv::Point2d> line(mid.begin(), mid.end());
+  std::vector<double> s(line.size(), 0.0);
+  for (std::size_t j = 1; j < line.size(); ++j) s[j] = s[j - 1] + cv::norm(line[j] - line[j - 1]);
+  auto project = [&](const std::vector<cv::Point2d>& side) {
+    std::vector<std::pair<double, cv::Point2d>> out;
+    for (const auto& p : side) out.emplace_back(project_arclength(line, s, p), p);
+    std::stable_sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    return out;
+  };
+  const auto pa = project(a), pb = project(b);
+  for (std::size_t k = 1; k + 1 < mid.size(); ++k) {
+    const cv::Point2d m = 0.5 * (side_at(pa, s[k]) + side_at(pb, s[k]));
+    mid[k] = cv::Point2f(static_cast<float>(m.x), static_cast<float>(m.y));
+  }
+}
+
+}  // namespace
+
+const char* describe(TrackFailure f) {
+  switch (f) {
+    case TrackFailure::kNone: return "ok";
+    case TrackFailure::kBadFrame: return "bad frame";
+    case TrackFailure::kNoBody: return "body not found";
+    case TrackFailure::kSeveralBodies: return "more than one candidate body";
+    case TrackFailure::kCoiled: return "body coiled or touching itself";
+    case TrackFailure::kLength: return "length off the known body length";
+    case TrackFailure::kHeadUnknown: return "head end unknown (no marker, no earlier frame)";
+    case TrackFailure::kFlip: return "sudden head-tail flip";
+  }
+  return "unknown";
+}
+
+BodyTracker::BodyTracker(const CameraCalibration& calibration, const TrackerOptions& options)
+    : calibration_(calibration), options_(options), metres_per_pixel_(calibration.metres_per_pixel()) {}
+
+void BodyTracker::set_background(const cv::Mat& gray) { gray.copyTo(background_); }
+
+void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
+  if (frames.empty()) return;
+  const int n = static_cast<int>(frames.size());
+  cv::Mat bg(frames[0].size(), CV_8U);
+  std::vector<std::uint8_t> v(n);
+  for (int y = 0; y < bg.rows; ++y) {
+    for (int x = 0; x < bg.cols; ++x) {
+      for (int i = 0; i < n; ++i) v[i] = frames[i].at<std::uint8_t>(y, x);
+      std::nth_element(v.begin(), v.begin() + n / 2, v.end());
+      bg.at<std::uint8_t>(y, x) = v[n / 2];
+    }
+  }
+  background_ = bg;
+}
+
+// Without a learned background: a grey closing (dark body) or opening (bright body) wider than
+// the body removes it and keeps the slow lighting, at half resolution for speed.
+cv::Mat BodyTracker::estimate_background(const cv::Mat& gray) const {
+  cv::Mat small, bg;
+  cv::pyrDown(gray, small);
+  const double width_px = 2 * options_.max_half_width / metres_per_pixel_ / 2;  // at half size
+  const int k = std::max(3, static_cast<int>(std::ceil(width_px * 2.5)) | 1);
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k));
+  cv::morphologyEx(small, bg, options_.dark_body ? cv::MORPH_CLOSE : cv::MORPH_OPEN, kernel);
+  cv::resize(bg, bg, gray.size(), 0, 0, cv::INTER_LINEAR);
+  return bg;
+}
+
+TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
+  TrackedFrame out;
+  out.frame = index;
+  out.t = t;
+  auto fail = [&](TrackFailure f, std::string detail) {
+    out.valid = false;
+    out.failure = f;
+    out.detail = std::move(detail);
+    return out;
+  };
+  if (input.empty() || input.cols != calibration_.image_width || input.rows != calibration_.image_height) {
+    return fail(TrackFailure::kBadFrame, "frame is empty or not " + std::to_string(calibration_.image_width) +
+                                              "x" + std::to_string(calibration_.image_height));
+  }
+  cv::Mat gray;
+  if (input.type() == CV_8UC1) {
+    gray = input;
+  } else if (input.type() == CV_8UC3) {
+    cv::cvtColor(input, gray, cv::COLOR_BGR2GRAY);
+  } else {
+    return fail(TrackFailure::kBadFrame, "frame is not 8-bit grey or BGR");
+  }
+  const cv::Mat bg = background_.empty() ? estimate_background(gray) : background_;
+  const double length_px = options_.body_length / metres_per_pixel_;
+  double mean_hw = 0;
+  for (int i = 0; i <= 100; ++i) mean_hw += half_width_fraction(i / 100.0) / 101.0;
+  const double expected_area = 2 * mean_hw * options_.max_half_width * options_.body_length /
+                               (metres_per_pixel_ * metres_per_pixel_);
+  const cv::Rect full(0, 0, gray.cols, gray.rows);
+  // Search near the last body first (a third of a body length around it): most of the cost is
+  // per pixel, and the robot moves far less than that between frames. The whole frame if lost.
+  cv::Rect window = full;
+  if (last_box_.area() > 0) {
+    const int grow = static_cast<int>(length_px / 3);
+    window = cv::Rect(last_box_.x - grow, last_box_.y - grow, last_box_.width + 2 * grow,
+                      last_box_.height + 2 * grow) & full;
+  }
+  std::vector<int> candidates;
+  int largest = 0;
+  cv::Mat& body_mask = body_mask_;
+  cv::Mat& marker_mask = marker_mask_;
+  cv::Mat& labels = labels_;
+  cv::Mat& stats = stats_;
+  for (;;) {
+    const cv::Mat g = gray(window), b = bg(window);
+    // Body: darker than the background (or brighter, by polarity). Marker: the opposite sign.
+    if (options_.dark_body) {
+      cv::subtract(b, g, body_diff_);
+      cv::subtract(g, b, marker_diff_);
+    } else {
+      cv::subtract(g, b, body_diff_);
+      cv::subtract(b, g, marker_diff_);
+    }
+    const double otsu =
+        cv::threshold(body_diff_, body_mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+    const double level = std::max(otsu, options_.min_contrast);
+    cv::threshold(body_diff_, body_mask, level, 255, cv::THRESH_BINARY);
+    // The marker is less contrasted against the background than the body (it is bright on a
+    // light tank), so it gets a lower bar, still above the noise.
+    cv::threshold(marker_diff_, marker_mask, std::max(options_.min_contrast, 0.4 * level), 255,
+                  cv::THRESH_BINARY);
+    // The marker belongs to the body's silhouette (it may cut it in two otherwise); a bright
+    // spot on its own is refused below because a body is mostly dark. Its antialiased rim is
+    // neither dark nor bright, so it is grown by two pixels first.
+    body_mask.copyTo(dark_mask_);
+    cv::dilate(marker_mask, marker_grown_, cv::Mat(), cv::Point(-1, -1), 2);
+    body_mask |= marker_grown_;
+    const int n = cv::connectedComponentsWithStats(body_mask, labels, stats, centroids_, 8, CV_32S);
+    candidates.clear();
+    largest = 0;
+    for (int i = 1; i < n; ++i) {
+      const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+      largest = std::max(largest, area);
+      if (area < 0.4 * expected_area || area > 2.5 * expected_area) continue;
+      const cv::Rect r(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+      const int dark = cv::countNonZero((labels(r) == i) & dark_mask_(r));
+      if (dark >= 0.6 * area) candidates.push_back(i);
+    }
+    if (candidates.size() == 1 || window == full) break;
+    window = full;
+  }
+  last_box_ = cv::Rect();
+  if (candidates.empty()) {
+    return fail(TrackFailure::kNoBody, "largest dark region " + std::to_string(largest) +
+                                           " px, expected about " +
+                                           std::to_string(static_cast<int>(expected_area)) + " px");
+  }
+  if (candidates.size() > 1) {
+    return fail(TrackFailure::kSeveralBodies, std::to_string(candidates.size()) + " body-sized regions");
+  }
+  const int id = candidates[0];
+  const cv::Rect box(stats.at<int>(id, cv::CC_STAT_LEFT), stats.at<int>(id, cv::CC_STAT_TOP),
+                     stats.at<int>(id, cv::CC_STAT_WIDTH), stats.at<int>(id, cv::CC_STAT_HEIGHT));
+  const cv::Rect roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, window.width, window.height);
+  cv::Mat region = (labels(roi) == id);
+  const cv::Point offset = roi.tl() + window.tl();  // roi is inside the search window
+
+  // Holes: the marker (bright, small) is filled; anything larger is the body touching itself.
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(region, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  int outer = -1;
+  double outer_area = 0;
+  for (std::size_t i = 0; i < contours.size(); ++i) {
+    if (hierarchy[i][3] < 0) {
+      const double a = cv::contourArea(contours[i]);
+      if (a > outer_area) {
+        outer_area = a;
+        outer = static_cast<int>(i);
+      }
+    }
+  }
+  if (outer < 0 || contours[outer].size() < 20) return fail(TrackFailure::kNoBody, "no outline");
+  const double marker_radius_px = options_.marker_radius / metres_per_pixel_;
+  const double marker_area_px = 3.0 * CV_PI * marker_radius_px * marker_radius_px + 20;
+  for (std::size_t i = 0; i < contours.size(); ++i) {
+    if (hierarchy[i][3] == outer && cv::contourArea(contours[i]) > marker_area_px) {
+      return fail(TrackFailure::kCoiled, "a hole of " + std::to_string(static_cast<int>(cv::contourArea(contours[i]))) +
+                                              " px in the silhouette");
+    }
+  }
+  for (auto& p : contours[outer]) p += offset;
+
+  // Ends: the two sharpest turns of the smoothed outline, at least a third of it apart.
+  const std::vector<cv::Point2f> c = smooth_closed(contours[outer], 1.5);
+  const int m = static_cast<int>(c.size());
+  const double width_px = 2 * options_.max_half_width / metres_per_pixel_;
+  const int span = std::max(3, static_cast<int>(std::lround(width_px * 0.8)));
+  const std::vector<double> turn = turning(c, span);
+  const int tip1 = static_cast<int>(std::max_element(turn.begin(), turn.end()) - turn.begin());
+  int tip2 = -1;
+  double best = -1;
+  for (int i = 0; i < m; ++i) {
+    const int d = std::abs(i - tip1);
+    if (std::min(d, m - d) < m / 3) continue;
+    if (turn[i] > best) {
+      best = turn[i];
+      tip2 = i;
+    }
+  }
+  if (tip2 < 0) return fail(TrackFailure::kNoBody, "outline has no two ends");
+
+  // Two-sided midline: both sides from tip1 to tip2 resampled alike, averaged point by point.
+  const int k = std::max(40, options_.points * 2);
+  std::vector<cv::Point2d> side_a = resample_by_arclength(arc(c, tip1, tip2), k);
+  std::vector<cv::Point2d> side_b = resample_by_arclength(arc(c, tip2, tip1), k);
+  std::reverse(side_b.begin(), side_b.end());
+  std::vector<cv::Point2f> mid(k);
+  for (int i = 0; i < k; ++i) mid[i] = cv::Point2f(0.5f * static_cast<float>(side_a[i].x + side_b[i].x),
+                                                   0.5f * static_cast<float>(side_a[i].y + side_b[i].y));
+  pair_by_projection(mid, side_a, side_b);
+  const float tip_distance = static_cast<float>(cv::norm(mid.front() - mid.back()));
+  if (tip_distance < 0.25 * length_px) {
+    return fail(TrackFailure::kCoiled, "ends " + std::to_string(static_cast<int>(tip_distance)) + " px apart");
+  }
+
+  // Tail to head: the marker if seen on the body, else the end nearest the last head.
+  cv::Mat marker_here = marker_mask(roi).clone();
+  cv::Mat grown;
+  cv::dilate(region, grown, cv::Mat(), cv::Point(-1, -1), 2);
+  marker_here &= grown;
+  const cv::Moments mm = cv::moments(marker_here, true);
+  bool reversed = false;
+  bool from_marker = false;
+  if (mm.m00 >= 4) {
+    const cv::Point2f marker(static_cast<float>(mm.m10 / mm.m00) + static_cast<float>(offset.x),
+                             static_cast<float>(mm.m01 / mm.m00) + static_cast<float>(offset.y));
+    reversed = cv::norm(marker - mid.front()) < cv::norm(marker - mid.back());
+    from_marker = true;
+  }
+  if (last_head_px_) {
+    const cv::Point2f& h = *last_head_px_;
+    const bool continuity_reversed = cv::norm(h - mid.front()) < cv::norm(h - mid.back());
+    const bool ends_moved_little =
+        std::min(cv::norm(h - mid.front()), cv::norm(h - mid.back())) < 0.25 * length_px;
+    if (from_marker && continuity_reversed != reversed && ends_moved_little) {
+      return fail(TrackFailure::kFlip, "marker at the end that was the tail in the last frame");
+    }
+    if (!from_marker) reversed = continuity_reversed;
+  } else if (!from_marker) {
+    return fail(TrackFailure::kHeadUnknown, "no head marker seen yet");
+  }
+  if (reversed) std::reverse(mid.begin(), mid.end());
+
+  // Into the tank plane, evenly resampled, curvature.
+  const std::vector<cv::Point2d> tank = calibration_.pixels_to_tank(mid);
+  out.length = curve_length(tank);
+  const double rel = std::abs(out.length - options_.body_length) / options_.body_length;
+  if (rel > options_.length_tolerance) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "length %.4f m, known %.4f m (%.0f %% off)", out.length,
+                  options_.body_length, 100 * rel);
+    return fail(TrackFailure::kLength, buf);
+  }
+  out.backbone = resample_by_arclength(tank, options_.points);
+  out.curvature = signed_curvature(out.backbone, options_.curvature_smoothing);
+  out.body = body_frame(out.backbone);
+  // Residual: the raw midline about a smoothed copy of itself, in pixels.
+  std::vector<double> xs(k), ys(k);
+  for (int i = 0; i < k; ++i) {
+    xs[i] = mid[i].x;
+    ys[i] = mid[i].y;
+  }
+  const auto sx = smooth_sequence(xs, 2.0), sy = smooth_sequence(ys, 2.0);
+  double r2 = 0;
+  for (int i = 0; i < k; ++i) r2 += (xs[i] - sx[i]) * (xs[i] - sx[i]) + (ys[i] - sy[i]) * (ys[i] - sy[i]);
+  out.residual_px = std::sqrt(r2 / k);
+  out.midline_px = mid;
+  out.head_from_marker = from_marker;
+  out.valid = true;
+  out.failure = TrackFailure::kNone;
+  last_head_px_ = mid.back();
+  last_box_ = box + window.tl();
+  last_tail_px_ = mid.front();
+  return out;
+}
+
+}  // namespace swimbench::vision
