@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const std::vector<cv::Point2d> tb = resample_by_arclength(truth, options.points);
-    const std::vector<double> tk = signed_curvature(tb, 0);
+    const std::vector<double> tk = swimmer.curvature(t, options.points);  // the wave itself
     const BodyFrame g = body_frame(tb);
     centre_err.push_back(cv::norm(g.centre - out.body.centre) / swimmer.length);
     double peak = 0, se = 0, se_end = 0;

@@ -15,6 +15,7 @@ endfunction()
 
 add_subdirectory(optimizer)
 add_subdirectory(drivers)
+add_subdirectory(vision)
 add_subdirectory(bench)
 
 # The code follows .clang-format (checked, not rewritten).
@@ -24,6 +25,7 @@ if(CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/optimizer/*.cpp ${PROJECT_SOURCE_DIR}/optimizer/*.hpp
        ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.hpp
        ${PROJECT_SOURCE_DIR}/drivers/*.cpp ${PROJECT_SOURCE_DIR}/drivers/*.hpp
+       ${PROJECT_SOURCE_DIR}/vision/*.cpp ${PROJECT_SOURCE_DIR}/vision/*.hpp
        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
        ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${SWIMBENCH_SOURCES})

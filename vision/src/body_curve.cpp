@@ -32,14 +32,22 @@ std::vector<double> tangent_angles(const std::vector<cv::Point2d>& p) {
   const std::size_t n = p.size();
   std::vector<double> a(n, 0.0);
   if (n < 2) return a;
-  for (std::size_t i = 0; i < n; ++i) {
-    const cv::Point2d d = p[std::min(i + 1, n - 1)] - p[i == 0 ? 0 : i - 1];
-    a[i] = std::atan2(d.y, d.x);
+  // Segment directions, unwrapped; a point takes the mean of its two segments (the chord angle,
+  // exact on an arc) and the end points extrapolate linearly, which a one-sided difference would
+  // get wrong by half a step of turning.
+  std::vector<double> phi(n - 1);
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const cv::Point2d d = p[j + 1] - p[j];
+    phi[j] = std::atan2(d.y, d.x);
+    if (j > 0) {
+      while (phi[j] - phi[j - 1] > std::numbers::pi) phi[j] -= 2 * std::numbers::pi;
+      while (phi[j] - phi[j - 1] < -std::numbers::pi) phi[j] += 2 * std::numbers::pi;
+    }
   }
-  for (std::size_t i = 1; i < n; ++i) {
-    while (a[i] - a[i - 1] > std::numbers::pi) a[i] -= 2 * std::numbers::pi;
-    while (a[i] - a[i - 1] < -std::numbers::pi) a[i] += 2 * std::numbers::pi;
-  }
+  if (n == 2) return {phi[0], phi[0]};
+  for (std::size_t i = 1; i + 1 < n; ++i) a[i] = 0.5 * (phi[i - 1] + phi[i]);
+  a[0] = 1.5 * phi[0] - 0.5 * phi[1];
+  a[n - 1] = 1.5 * phi[n - 2] - 0.5 * phi[n - 3];
   return a;
 }
 
@@ -67,12 +75,24 @@ std::vector<double> smooth_sequence(const std::vector<double>& v, double sigma) 
   return out;
 }
 
-std::vector<double> signed_curvature(const std::vector<cv::Point2d>& p, double smoothing) {
+std::vector<double> signed_curvature(const std::vector<cv::Point2d>& p, double smoothing,
+                                     int untrusted_ends) {
   const std::size_t n = p.size();
   std::vector<double> k(n, 0.0);
   if (n < 3) return k;
   const double ds = curve_length(p) / static_cast<double>(n - 1);
-  const std::vector<double> a = smooth_sequence(tangent_angles(p), smoothing);
+  std::vector<double> raw = tangent_angles(p);
+  const int e = std::min(untrusted_ends, static_cast<int>(n) / 4);
+  if (e > 0) {
+    // Extrapolate with the slope (curvature) of the next few trusted points.
+    const int m = static_cast<int>(n);
+    const double head_slope = (raw[e + 3] - raw[e]) / 3.0, tail_slope = (raw[m - 1 - e] - raw[m - 4 - e]) / 3.0;
+    for (int i = 0; i < e; ++i) {
+      raw[i] = raw[e] - head_slope * (e - i);
+      raw[m - 1 - i] = raw[m - 1 - e] + tail_slope * (e - i);
+    }
+  }
+  const std::vector<double> a = smooth_sequence(raw, smoothing);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t lo = i == 0 ? 0 : i - 1, hi = std::min(i + 1, n - 1);
     k[i] = (a[hi] - a[lo]) / (static_cast<double>(hi - lo) * ds);

@@ -181,6 +181,8 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   for (int i = 0; i <= 100; ++i) mean_hw += half_width_fraction(i / 100.0) / 101.0;
   const double expected_area = 2 * mean_hw * options_.max_half_width * options_.body_length /
                                (metres_per_pixel_ * metres_per_pixel_);
+  const double marker_radius_px = options_.marker_radius / metres_per_pixel_;
+  const double marker_area_px = 3.0 * CV_PI * marker_radius_px * marker_radius_px + 20;
   const cv::Rect full(0, 0, gray.cols, gray.rows);
   // Search near the last body first (a third of a body length around it): most of the cost is
   // per pixel, and the robot moves far less than that between frames. The whole frame if lost.
@@ -218,6 +220,17 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
     // spot on its own is refused below because a body is mostly dark. Its antialiased rim is
     // neither dark nor bright, so it is grown by two pixels first.
     body_mask.copyTo(dark_mask_);
+    // Bright regions larger than a marker (reflections, glare) never join the silhouette.
+    {
+      cv::Mat bright_labels, bright_stats, bright_centroids;
+      const int nb = cv::connectedComponentsWithStats(marker_mask, bright_labels, bright_stats,
+                                                      bright_centroids, 8, CV_32S);
+      for (int i = 1; i < nb; ++i) {
+        if (bright_stats.at<int>(i, cv::CC_STAT_AREA) > marker_area_px) {
+          marker_mask.setTo(0, bright_labels == i);
+        }
+      }
+    }
     cv::dilate(marker_mask, marker_grown_, cv::Mat(), cv::Point(-1, -1), 2);
     body_mask |= marker_grown_;
     const int n = cv::connectedComponentsWithStats(body_mask, labels, stats, centroids_, 8, CV_32S);
@@ -267,8 +280,6 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
     }
   }
   if (outer < 0 || contours[outer].size() < 20) return fail(TrackFailure::kNoBody, "no outline");
-  const double marker_radius_px = options_.marker_radius / metres_per_pixel_;
-  const double marker_area_px = 3.0 * CV_PI * marker_radius_px * marker_radius_px + 20;
   for (std::size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] == outer && cv::contourArea(contours[i]) > marker_area_px) {
       return fail(TrackFailure::kCoiled, "a hole of " + std::to_string(static_cast<int>(cv::contourArea(contours[i]))) +
@@ -349,7 +360,9 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
     return fail(TrackFailure::kLength, buf);
   }
   out.backbone = resample_by_arclength(tank, options_.points);
-  out.curvature = signed_curvature(out.backbone, options_.curvature_smoothing);
+  out.curvature = signed_curvature(
+      out.backbone, options_.curvature_smoothing,
+      static_cast<int>(std::lround(options_.untrusted_tips * options_.points)));
   out.body = body_frame(out.backbone);
   // Residual: the raw midline about a smoothed copy of itself, in pixels.
   std::vector<double> xs(k), ys(k);

@@ -4,10 +4,12 @@
 
 namespace swimbench::vision {
 
-std::vector<double> SyntheticSwimmer::curvature(double t) const {
-  std::vector<double> k(samples);
-  for (int i = 0; i < samples; ++i) {
-    const double s = static_cast<double>(i) / (samples - 1);
+std::vector<double> SyntheticSwimmer::curvature(double t) const { return curvature(t, samples); }
+
+std::vector<double> SyntheticSwimmer::curvature(double t, int points) const {
+  std::vector<double> k(points);
+  for (int i = 0; i < points; ++i) {
+    const double s = static_cast<double>(i) / (points - 1);
     k[i] = amplitude * std::cos(2 * M_PI * (waves * s - t / period));
   }
   return k;

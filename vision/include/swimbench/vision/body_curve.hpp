@@ -20,8 +20,11 @@ std::vector<cv::Point2d> resample_by_arclength(const std::vector<cv::Point2d>& p
 // Tangent angle at each point (central differences, one-sided at the ends), unwrapped.
 std::vector<double> tangent_angles(const std::vector<cv::Point2d>& points);
 // Signed curvature (1/m, positive = turning left going tail to head) of evenly spaced points,
-// from the tangent angle smoothed with a Gaussian of `smoothing` points (0: none).
-std::vector<double> signed_curvature(const std::vector<cv::Point2d>& points, double smoothing);
+// from the tangent angle smoothed with a Gaussian of `smoothing` points (0: none). The tangent
+// angles of the first and last `untrusted_ends` points are replaced by linear extrapolation from
+// their neighbours first (a tracked midline is least reliable at the tips).
+std::vector<double> signed_curvature(const std::vector<cv::Point2d>& points, double smoothing,
+                                     int untrusted_ends = 0);
 // The reported frame of evenly spaced backbone points.
 BodyFrame body_frame(const std::vector<cv::Point2d>& points);
 

@@ -23,6 +23,7 @@ struct TrackerOptions {
   bool dark_body = true;           // false: a bright body on a dark background
   double length_tolerance = 0.10;  // relative: a longer or shorter curve is not the body
   double curvature_smoothing = 1.5;  // Gaussian sigma on the tangent angle, in backbone points
+  double untrusted_tips = 0.04;      // fraction of the points at each tip whose angle is extrapolated
   double min_contrast = 25;        // grey levels: differences below are never the body
 };
 

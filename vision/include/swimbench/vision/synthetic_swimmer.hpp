@@ -19,6 +19,7 @@ struct SyntheticSwimmer {
   int samples = 201;        // truth resolution along the body
 
   std::vector<double> curvature(double t) const;  // at `samples` points
+  std::vector<double> curvature(double t, int points) const;  // at `points` evenly spaced points
   BodyFrame frame(double t) const;
   std::vector<cv::Point2d> backbone(double t) const;
 };

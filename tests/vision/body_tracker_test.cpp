@@ -1,0 +1,177 @@
+// The tracker on rendered frames with known truth: accuracy through perspective and lens
+// distortion, and every failure case the tank produces, each flagged with its reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "swimbench/vision/body_tracker.hpp"
+#include "swimbench/vision/frame_renderer.hpp"
+#include "swimbench/vision/synthetic_swimmer.hpp"
+
+namespace swimbench::vision {
+namespace {
+
+CameraCalibration camera() {
+  CameraCalibration c = ideal_camera(640, 480, 1000, {320, 240});
+  c.has_intrinsics = true;
+  c.camera_matrix = cv::Matx33d(610, 0, 318, 0, 612, 243, 0, 0, 1);
+  c.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
+  return c;
+}
+
+struct Scene {
+  CameraCalibration cal = camera();
+  SyntheticSwimmer swimmer;
+  BodyAppearance body;
+  SceneEffects effects;
+  TrackerOptions options;
+  std::mt19937 rng{3};
+  BodyTracker tracker{cal, options};
+  Scene() {
+    swimmer.start = {{0.0, 0.0}, 0.4};
+    tracker.set_background(render_background(cal, body, effects));
+  }
+  TrackedFrame frame(double t, long index = 0) {
+    return tracker.track(render_frame(cal, swimmer.backbone(t), body, effects, rng), index, t);
+  }
+};
+
+TEST(BodyTracker, FollowsASwimmingBodyThroughALensAndPerspective) {
+  Scene s;
+  double worst_centre = 0, worst_kappa = 0;
+  for (int f = 0; f < 60; ++f) {
+    const double t = f / 60.0;
+    const TrackedFrame out = s.frame(t, f);
+    ASSERT_TRUE(out.valid) << f << ": " << describe(out.failure) << " " << out.detail;
+    const auto truth = resample_by_arclength(s.swimmer.backbone(t), 50);
+    const auto tk = s.swimmer.curvature(t, 50);
+    const BodyFrame g = body_frame(truth);
+    worst_centre = std::max(worst_centre, cv::norm(g.centre - out.body.centre) / 0.3);
+    EXPECT_NEAR(out.body.heading, g.heading, 0.03);
+    EXPECT_LT(cv::norm(out.backbone.back() - truth.back()), 0.01) << "head end, frame " << f;
+    double se = 0;
+    for (int i = 3; i <= 46; ++i) se += std::pow(out.curvature[i] - tk[i], 2);
+    worst_kappa = std::max(worst_kappa, std::sqrt(se / 44) / 21.7);
+    EXPECT_NEAR(out.length, 0.3, 0.015);
+  }
+  EXPECT_LT(worst_centre, 0.004);  // 0.4 % of L in the worst of 60 frames
+  EXPECT_LT(worst_kappa, 0.10);    // 10 % of peak in the worst frame (medians: bench_track)
+}
+
+TEST(BodyTracker, BrightBodyOnDarkBackgroundWithTheOtherPolarity) {
+  Scene s;
+  s.body.dark_body = false;
+  s.body.body_level = 60;  // background level for a bright body: swapped in the renderer
+  s.options.dark_body = false;
+  BodyTracker tracker(s.cal, s.options);
+  tracker.set_background(render_background(s.cal, s.body, s.effects));
+  const auto img = render_frame(s.cal, s.swimmer.backbone(0.2), s.body, s.effects, s.rng);
+  const TrackedFrame out = tracker.track(img, 0, 0.2);
+  ASSERT_TRUE(out.valid) << describe(out.failure) << " " << out.detail;
+  EXPECT_LT(cv::norm(out.body.centre - body_frame(s.swimmer.backbone(0.2)).centre), 0.002);
+}
+
+TEST(BodyTracker, WorksWithoutALearnedBackground) {
+  Scene s;
+  BodyTracker tracker(s.cal, s.options);  // background estimated in every frame
+  const auto img = render_frame(s.cal, s.swimmer.backbone(0.5), s.body, s.effects, s.rng);
+  const TrackedFrame out = tracker.track(img, 0, 0.5);
+  ASSERT_TRUE(out.valid) << describe(out.failure) << " " << out.detail;
+  EXPECT_LT(cv::norm(out.body.centre - body_frame(s.swimmer.backbone(0.5)).centre), 0.003);
+}
+
+TEST(BodyTracker, FrameWithoutTheBodyOrBrokenFramesAreInvalid) {
+  Scene s;
+  std::mt19937 rng(5);
+  const cv::Mat empty_tank = render_frame(s.cal, {}, s.body, s.effects, rng);
+  TrackedFrame out = s.tracker.track(empty_tank, 0, 0);
+  EXPECT_FALSE(out.valid);
+  EXPECT_EQ(out.failure, TrackFailure::kNoBody);
+  out = s.tracker.track(cv::Mat(), 1, 0);
+  EXPECT_EQ(out.failure, TrackFailure::kBadFrame);
+  out = s.tracker.track(cv::Mat(100, 100, CV_8U, cv::Scalar(128)), 2, 0);
+  EXPECT_EQ(out.failure, TrackFailure::kBadFrame);
+  out = s.tracker.track(cv::Mat(480, 640, CV_32F, cv::Scalar(0.5)), 3, 0);
+  EXPECT_EQ(out.failure, TrackFailure::kBadFrame);
+  // A colour frame is fine.
+  cv::Mat colour;
+  cv::cvtColor(render_frame(s.cal, s.swimmer.backbone(0), s.body, s.effects, rng), colour, cv::COLOR_GRAY2BGR);
+  EXPECT_TRUE(s.tracker.track(colour, 4, 0).valid);
+}
+
+TEST(BodyTracker, AReflectionIsNeverTheBody) {
+  Scene s;
+  const BodyFrame g = body_frame(s.swimmer.backbone(0.3));
+  // One reflection close beside the body (not on it), one far away.
+  s.effects.bright_spots = {g.centre + cv::Point2d(-std::sin(g.heading), std::cos(g.heading)) * 0.075,
+                            {0.2, -0.15}};
+  s.effects.bright_spot_radius = 0.015;
+  const TrackedFrame out = s.frame(0.3);
+  ASSERT_TRUE(out.valid) << describe(out.failure) << " " << out.detail;
+  EXPECT_LT(cv::norm(out.body.centre - g.centre), 0.002);
+  // Only the reflection in view: no body.
+  std::mt19937 rng(1);
+  const TrackedFrame alone = s.tracker.track(render_frame(s.cal, {}, s.body, s.effects, rng), 1, 0);
+  EXPECT_EQ(alone.failure, TrackFailure::kNoBody);
+}
+
+TEST(BodyTracker, PartialOcclusionIsFlaggedNotMeasured) {
+  Scene s;
+  const BodyFrame g = body_frame(s.swimmer.backbone(0.3));
+  s.effects.occluders = {cv::Rect2d(g.centre.x - 0.03, g.centre.y - 0.2, 0.06, 0.4)};
+  const TrackedFrame out = s.frame(0.3);
+  EXPECT_FALSE(out.valid);
+  EXPECT_TRUE(out.failure == TrackFailure::kNoBody || out.failure == TrackFailure::kLength ||
+              out.failure == TrackFailure::kSeveralBodies)
+      << describe(out.failure);
+}
+
+TEST(BodyTracker, CoiledBodyIsFlagged) {
+  Scene s;
+  s.swimmer.amplitude = 60;  // curls into a loop that touches itself
+  const TrackedFrame out = s.frame(0.1);
+  EXPECT_FALSE(out.valid);
+  EXPECT_TRUE(out.failure == TrackFailure::kCoiled || out.failure == TrackFailure::kLength) << describe(out.failure) << " " << out.detail;
+}
+
+TEST(BodyTracker, TwoBodiesAreTwoCandidates) {
+  Scene s;
+  SyntheticSwimmer other = s.swimmer;
+  other.start = {{-0.15, -0.15}, -1.0};
+  s.effects.other_bodies = {other.backbone(0)};
+  const TrackedFrame out = s.frame(0.0);
+  EXPECT_EQ(out.failure, TrackFailure::kSeveralBodies) << describe(out.failure);
+}
+
+TEST(BodyTracker, MissingMarkerIsBridgedByContinuityButNotAtTheStart) {
+  Scene s;
+  s.effects.show_marker = false;
+  EXPECT_EQ(s.frame(0.0).failure, TrackFailure::kHeadUnknown);
+  s.effects.show_marker = true;
+  ASSERT_TRUE(s.frame(0.0).valid);
+  s.effects.show_marker = false;
+  for (int f = 1; f <= 10; ++f) {
+    const double t = f / 60.0;
+    const TrackedFrame out = s.frame(t, f);
+    ASSERT_TRUE(out.valid) << describe(out.failure);
+    EXPECT_FALSE(out.head_from_marker);
+    const auto truth = s.swimmer.backbone(t);
+    EXPECT_LT(cv::norm(out.backbone.back() - truth.back()), 0.01) << "head kept, frame " << f;
+  }
+}
+
+TEST(BodyTracker, ASuddenHeadTailFlipIsFlagged) {
+  Scene s;
+  ASSERT_TRUE(s.frame(0.0).valid);
+  // The marker now shows at the tail end (say a reflection on the tail, the real marker hidden).
+  auto reversed = s.swimmer.backbone(1.0 / 60);
+  std::reverse(reversed.begin(), reversed.end());
+  const TrackedFrame out = s.tracker.track(render_frame(s.cal, reversed, s.body, s.effects, s.rng), 1, 1.0 / 60);
+  EXPECT_FALSE(out.valid);
+  EXPECT_EQ(out.failure, TrackFailure::kFlip);
+}
+
+}  // namespace
+}  // namespace swimbench::vision

@@ -1,0 +1,89 @@
+// The calibration file (formats.md): round trips in YAML and JSON, OpenCV-compatible fields,
+// malformed files named by field, and the pixel <-> tank maps with lens distortion.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "swimbench/vision/camera_calibration.hpp"
+
+namespace swimbench::vision {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("sb-calib-" + std::to_string(::getpid()) + "-" + name);
+}
+
+CameraCalibration distorted() {
+  CameraCalibration c = ideal_camera(640, 480, 1000, {320, 240});
+  c.has_intrinsics = true;
+  c.camera_matrix = cv::Matx33d(610, 0, 318, 0, 612, 243, 0, 0, 1);
+  c.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
+  return c;
+}
+
+TEST(Calibration, RoundTripsInYamlAndJson) {
+  for (const char* ext : {".yaml", ".json"}) {
+    const fs::path p = temp(std::string("rt") + ext);
+    write_calibration(p.string(), distorted());
+    const CameraCalibration c = read_calibration(p.string());
+    EXPECT_EQ(c.image_width, 640);
+    EXPECT_TRUE(c.has_intrinsics);
+    EXPECT_EQ(c.distortion.size(), 5U);
+    EXPECT_DOUBLE_EQ(c.camera_matrix(1, 2), 243);
+    EXPECT_DOUBLE_EQ(c.tank_homography(0, 0), 1e-3);
+    // What OpenCV's own tools read: the standard node names.
+    cv::FileStorage fsr(p.string(), cv::FileStorage::READ);
+    cv::Mat k;
+    fsr["camera_matrix"] >> k;
+    EXPECT_EQ(k.rows, 3);
+    fs::remove(p);
+  }
+}
+
+TEST(Calibration, PixelsToTankAndBackWithDistortion) {
+  const CameraCalibration c = distorted();
+  std::vector<cv::Point2d> tank = {{0, 0}, {0.25, 0.18}, {-0.28, -0.2}, {0.1, -0.05}};
+  const auto px = c.tank_to_pixels(tank);
+  const auto back = c.pixels_to_tank(px);
+  for (std::size_t i = 0; i < tank.size(); ++i) EXPECT_NEAR(cv::norm(back[i] - tank[i]), 0, 2e-6);
+  // Barrel distortion pulls the corners towards the centre.
+  const auto ideal = ideal_camera(640, 480, 1000, {320, 240}).tank_to_pixels({{0.25, 0.18}});
+  EXPECT_LT(cv::norm(px[1] - cv::Point2f(318, 243)), cv::norm(ideal[0] - cv::Point2f(320, 240)));
+  EXPECT_NEAR(ideal_camera(640, 480, 1000, {320, 240}).metres_per_pixel(), 1e-3, 1e-12);
+}
+
+TEST(Calibration, MalformedFilesNameTheField) {
+  struct Case {
+    const char* text;
+    const char* field;
+  };
+  const Case cases[] = {
+      {"%YAML:1.0\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\n", "image_width"},
+      {"%YAML:1.0\nimage_width: -5\nimage_height: 480\n", "image_width"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\n", "tank_homography"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 2\n  cols: 2\n  dt: d\n  data: [1,0,0,1]\n", "tank_homography"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [0,0,0,0,0,0,0,0,0]\n", "tank_homography"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\ncamera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [600,0,320,0,600,240,0,0,1]\n", "distortion_coefficients"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\ncamera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [600,0,320,0,600,240,0,0,1]\ndistortion_coefficients: !!opencv-matrix\n  rows: 1\n  cols: 3\n  dt: d\n  data: [0,0,0]\n", "distortion_coefficients"},
+      {"this is not a calibration", "file"},
+  };
+  for (const Case& c : cases) {
+    const fs::path p = temp("bad.yaml");
+    std::ofstream(p) << c.text;
+    try {
+      read_calibration(p.string());
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const CalibrationError& e) {
+      EXPECT_EQ(e.field(), c.field) << e.what();
+      EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos);
+    }
+    fs::remove(p);
+  }
+  EXPECT_THROW(read_calibration("/nonexistent/calibration.yaml"), CalibrationError);
+}
+
+}  // namespace
+}  // namespace swimbench::vision
