@@ -1,0 +1,48 @@
+#pragma once
+// Where frames come from, behind one interface so that the LCM camera channel plugs in later:
+// a V4L2 camera (resolution, frame rate, exposure settable), a video file, or a folder of images.
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace swimbench::vision {
+
+class FrameSourceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Frame {
+  cv::Mat image;
+  long index = 0;
+  double t = 0;  // seconds from the first frame
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  // The next frame, or nothing at the end. A frame the source could not read is returned with an
+  // empty image (the tracker reports it invalid; the stream goes on).
+  virtual std::optional<Frame> next() = 0;
+  virtual std::string describe() const = 0;
+  long lost_frames() const { return lost_; }
+
+ protected:
+  long lost_ = 0;
+};
+
+struct CameraSettings {
+  int width = 0, height = 0;  // 0: leave as the device has it
+  double fps = 0;
+  double exposure = 0;        // 0: automatic; else the driver's exposure units
+};
+
+// SOURCE: /dev/videoN or an integer (camera), a directory (images in name order, at `fps`), or a
+// video file. Throws FrameSourceError saying why it cannot open.
+std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const CameraSettings& camera,
+                                               double folder_fps);
+
+}  // namespace swimbench::vision

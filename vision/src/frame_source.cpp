@@ -1,0 +1,120 @@
+#include "swimbench/vision/frame_source.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace swimbench::vision {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FolderSource final : public FrameSource {
+ public:
+  FolderSource(const fs::path& dir, double fps) : fps_(fps) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      std::string ext = e.path().extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff" || ext == ".pgm") {
+        files_.push_back(e.path());
+      }
+    }
+    std::sort(files_.begin(), files_.end());
+    if (files_.empty()) throw FrameSourceError(dir.string() + ": no images (png, jpg, bmp, tif, pgm) in the folder");
+    name_ = dir.string() + " (" + std::to_string(files_.size()) + " images at " + std::to_string(fps) + " frames/s)";
+  }
+  std::optional<Frame> next() override {
+    if (at_ >= files_.size()) return std::nullopt;
+    Frame f;
+    f.index = static_cast<long>(at_);
+    f.t = static_cast<double>(at_) / fps_;
+    f.image = cv::imread(files_[at_].string(), cv::IMREAD_GRAYSCALE);
+    if (f.image.empty()) ++lost_;
+    ++at_;
+    return f;
+  }
+  std::string describe() const override { return name_; }
+
+ private:
+  std::vector<fs::path> files_;
+  std::size_t at_ = 0;
+  double fps_;
+  std::string name_;
+};
+
+class CaptureSource final : public FrameSource {
+ public:
+  CaptureSource(cv::VideoCapture capture, std::string name, bool live)
+      : capture_(std::move(capture)), name_(std::move(name)), live_(live) {
+    fps_ = capture_.get(cv::CAP_PROP_FPS);
+    if (!(fps_ > 0)) fps_ = 30;
+  }
+  std::optional<Frame> next() override {
+    Frame f;
+    f.index = index_++;
+    if (!capture_.grab()) {
+      // A file ends; a camera that stops delivering is a lost frame, counted, until it recovers
+      // or the caller gives up.
+      if (!live_) return std::nullopt;
+      ++lost_;
+      if (++consecutive_lost_ > 30) return std::nullopt;
+      return f;
+    }
+    consecutive_lost_ = 0;
+    cv::Mat img;
+    if (!capture_.retrieve(img) || img.empty()) {
+      ++lost_;
+      return f;
+    }
+    const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
+    f.t = live_ || !(ms > 0) ? static_cast<double>(f.index) / fps_ : ms / 1000.0;
+    if (live_) {
+      const double now = static_cast<double>(cv::getTickCount()) / cv::getTickFrequency();
+      if (start_ < 0) start_ = now;
+      f.t = now - start_;
+    }
+    f.image = img;
+    return f;
+  }
+  std::string describe() const override { return name_; }
+
+ private:
+  cv::VideoCapture capture_;
+  std::string name_;
+  bool live_;
+  double fps_ = 30;
+  long index_ = 0;
+  int consecutive_lost_ = 0;
+  double start_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const CameraSettings& cam,
+                                               double folder_fps) {
+  const bool is_index = !source.empty() && source.find_first_not_of("0123456789") == std::string::npos;
+  if (is_index || source.rfind("/dev/video", 0) == 0) {
+    cv::VideoCapture cap;
+    const bool ok = is_index ? cap.open(std::stoi(source), cv::CAP_V4L2) : cap.open(source, cv::CAP_V4L2);
+    if (!ok) throw FrameSourceError(source + ": cannot open the camera (V4L2)");
+    if (cam.width > 0) cap.set(cv::CAP_PROP_FRAME_WIDTH, cam.width);
+    if (cam.height > 0) cap.set(cv::CAP_PROP_FRAME_HEIGHT, cam.height);
+    if (cam.fps > 0) cap.set(cv::CAP_PROP_FPS, cam.fps);
+    if (cam.exposure > 0) {
+      cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);  // V4L2: 1 = manual
+      cap.set(cv::CAP_PROP_EXPOSURE, cam.exposure);
+    }
+    return std::make_unique<CaptureSource>(std::move(cap), source + " (camera)", true);
+  }
+  const fs::path p(source);
+  if (fs::is_directory(p)) return std::make_unique<FolderSource>(p, folder_fps);
+  if (!fs::exists(p)) throw FrameSourceError(source + ": no such file, folder or camera");
+  cv::VideoCapture cap(source);
+  if (!cap.isOpened()) throw FrameSourceError(source + ": not a video OpenCV can read");
+  return std::make_unique<CaptureSource>(std::move(cap), source + " (video file)", false);
+}
+
+}  // namespace swimbench::vision
