@@ -1,6 +1,7 @@
 # The bench: for now the command line over the model; trials, nodes and the simulated plant
 # come with their issues (see README.md in this folder).
 add_library(swimbench_cli STATIC
+  src/cli/calibrate_command.cpp
   src/cli/can_command.cpp
   src/cli/evaluate_command.cpp
   src/cli/examples_command.cpp
@@ -8,12 +9,13 @@ add_library(swimbench_cli STATIC
   src/cli/optimize_command.cpp
   src/cli/optimize_support.cpp
   src/cli/reproduce_command.cpp
+  src/cli/track_command.cpp
   src/figures/paper_figures.cpp
 )
 target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                                  SWIMBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers CLI11::CLI11
+target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision CLI11::CLI11
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
 
 add_executable(swimbench src/cli/main.cpp)

@@ -28,7 +28,8 @@ namespace {
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p / 100.0 * static_cast<double>(v.size())))];
+  return v[std::min(v.size() - 1,
+                    static_cast<std::size_t>(p / 100.0 * static_cast<double>(v.size())))];
 }
 
 // A camera looking down at a slight tilt with barrel distortion: tank metres centred at the
@@ -42,11 +43,14 @@ CameraCalibration tank_camera(int w, int h, double ppm) {
   c.camera_matrix = cv::Matx33d(f, 0, w / 2.0, 0, f, h / 2.0, 0, 0, 1);
   c.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
   const double hw = 0.5 * w / ppm, hh = 0.5 * h / ppm;
-  const std::vector<cv::Point2f> tank = {{float(-hw), float(hh)}, {float(hw), float(hh)},
-                                         {float(hw), float(-hh)}, {float(-hw), float(-hh)}};
+  const std::vector<cv::Point2f> tank = {{float(-hw), float(hh)},
+                                         {float(hw), float(hh)},
+                                         {float(hw), float(-hh)},
+                                         {float(-hw), float(-hh)}};
   // Keystone: the far edge (top) a few percent narrower.
   const float k = 0.04f * static_cast<float>(w);
-  const std::vector<cv::Point2f> px = {{k, 0}, {float(w) - k, 0}, {float(w), float(h)}, {0, float(h)}};
+  const std::vector<cv::Point2f> px = {
+      {k, 0}, {float(w) - k, 0}, {float(w), float(h)}, {0, float(h)}};
   const cv::Mat hm = cv::getPerspectiveTransform(px, tank);
   c.tank_homography = cv::Matx33d(hm.ptr<double>());
   return c;
@@ -118,7 +122,8 @@ int main(int argc, char** argv) {
     kappa_interior.push_back(std::sqrt(se / n) / peak);
     kappa_ends.push_back(std::sqrt(se_end / n_end) / peak);
     // A flip: the tracked head nearer the true tail than the true head.
-    if (cv::norm(out.backbone.back() - tb.front()) < cv::norm(out.backbone.back() - tb.back())) ++flips;
+    if (cv::norm(out.backbone.back() - tb.front()) < cv::norm(out.backbone.back() - tb.back()))
+      ++flips;
     (void)have_last;
     (void)last_head;
     tracked.push_back(out);
@@ -127,7 +132,8 @@ int main(int argc, char** argv) {
   // Truth: the same average over the same whole cycles.
   double tx = 0, ty = 0;
   for (int k = 0; k < d.cycles; ++k) {
-    const BodyFrame a = swimmer.frame(k * swimmer.period), b = swimmer.frame((k + 1) * swimmer.period);
+    const BodyFrame a = swimmer.frame(k * swimmer.period),
+                    b = swimmer.frame((k + 1) * swimmer.period);
     const cv::Point2d dw = b.centre - a.centre;
     tx += std::cos(a.heading) * dw.x + std::sin(a.heading) * dw.y;
     ty += -std::sin(a.heading) * dw.x + std::cos(a.heading) * dw.y;
@@ -137,18 +143,23 @@ int main(int argc, char** argv) {
   const double disp_err = std::hypot(d.x - tx, d.y - ty) / std::hypot(tx, ty);
   double total_ms = 0;
   for (double l : latency_ms) total_ms += l;
-  std::printf("| %dx%d, %d frames, seed %u | value | target |\n|---|---|---|\n", w, h, frames, seed);
-  std::printf("| centre error, median / p99 (fraction of L) | %.3f %% / %.3f %% | median <= 0.2 %% |\n",
-              100 * percentile(centre_err, 50), 100 * percentile(centre_err, 99));
-  std::printf("| curvature RMS error, interior 90 %% (fraction of peak), median / p99 | %.2f %% / %.2f %% | <= 5 %% |\n",
-              100 * percentile(kappa_interior, 50), 100 * percentile(kappa_interior, 99));
+  std::printf("| %dx%d, %d frames, seed %u | value | target |\n|---|---|---|\n", w, h, frames,
+              seed);
+  std::printf(
+      "| centre error, median / p99 (fraction of L) | %.3f %% / %.3f %% | median <= 0.2 %% |\n",
+      100 * percentile(centre_err, 50), 100 * percentile(centre_err, 99));
+  std::printf(
+      "| curvature RMS error, interior 90 %% (fraction of peak), median / p99 | %.2f %% / %.2f %% "
+      "| <= 5 %% |\n",
+      100 * percentile(kappa_interior, 50), 100 * percentile(kappa_interior, 99));
   std::printf("| curvature RMS error, end 5 %% each side, median | %.1f %% | reported |\n",
               100 * percentile(kappa_ends, 50));
-  std::printf("| displacement per cycle error (%d cycles) | %.2f %% | <= 1 %% |\n", d.cycles, 100 * disp_err);
+  std::printf("| displacement per cycle error (%d cycles) | %.2f %% | <= 1 %% |\n", d.cycles,
+              100 * disp_err);
   std::printf("| head-tail flips | %d | 0 |\n", flips);
   std::printf("| invalid frames | %d | 0 |\n", invalid);
-  std::printf("| tracking time per frame, median / p99 | %.2f / %.2f ms | |\n", percentile(latency_ms, 50),
-              percentile(latency_ms, 99));
+  std::printf("| tracking time per frame, median / p99 | %.2f / %.2f ms | |\n",
+              percentile(latency_ms, 50), percentile(latency_ms, 99));
   std::printf("| throughput, one core | %.0f frames/s | 640x480 >= 300, 1280x1024 >= 100 |\n",
               1000.0 * static_cast<double>(latency_ms.size()) / total_ms);
   return 0;

@@ -23,15 +23,16 @@ cv::Mat view(const cv::Mat& board, const cv::Matx33d& to_metres, cv::Vec3d rvec,
   const cv::Matx33d rt(r(0, 0), r(0, 1), t[0], r(1, 0), r(1, 1), t[1], r(2, 0), r(2, 1), t[2]);
   const cv::Matx33d m = kTrueK * rt * to_metres;
   cv::Mat out;
-  cv::warpPerspective(board, out, cv::Mat(m), cv::Size(640, 480), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
-                      cv::Scalar(255));
+  cv::warpPerspective(board, out, cv::Mat(m), cv::Size(640, 480), cv::INTER_LINEAR,
+                      cv::BORDER_CONSTANT, cv::Scalar(255));
   return out;
 }
 
 std::vector<std::pair<cv::Vec3d, cv::Vec3d>> poses(double cx, double cy) {
   // Board centred at (cx, cy) metres in its own frame; viewed from 0.45 to 0.6 m at up to 25 deg.
   std::vector<std::pair<cv::Vec3d, cv::Vec3d>> p;
-  const double angles[][2] = {{0, 0}, {0.35, 0}, {-0.35, 0.1}, {0, 0.35}, {0.2, -0.3}, {-0.25, -0.2}, {0.3, 0.3}};
+  const double angles[][2] = {{0, 0},      {0.35, 0},     {-0.35, 0.1}, {0, 0.35},
+                              {0.2, -0.3}, {-0.25, -0.2}, {0.3, 0.3}};
   for (int i = 0; i < 7; ++i) {
     const cv::Vec3d rvec(angles[i][0], angles[i][1], 0.1 * i);
     cv::Matx33d r;
@@ -88,19 +89,23 @@ TEST(BoardCalibration, CharucoViewsRecoverTheCamera) {
 
 TEST(BoardCalibration, TankHomographyFromArucoMarkers) {
   MarkerLayout layout;
-  layout.markers = {{0, {-0.22, 0.17}, 0.06}, {1, {0.22, 0.17}, 0.06}, {2, {0.22, -0.17}, 0.06},
-                    {3, {-0.22, -0.17}, 0.06}, {7, {0.0, 0.0}, 0.05}};
+  layout.markers = {{0, {-0.22, 0.17}, 0.06},
+                    {1, {0.22, 0.17}, 0.06},
+                    {2, {0.22, -0.17}, 0.06},
+                    {3, {-0.22, -0.17}, 0.06},
+                    {7, {0.0, 0.0}, 0.05}};
   const cv::Rect2d area(-0.3, -0.25, 0.6, 0.5);
   const double ppm = 2000;
   const cv::Mat floor = draw_markers(layout, area, ppm);
   // Floor image pixels -> tank metres -> camera pixels (a tilted view: keystone).
   const cv::Matx33d to_tank(1 / ppm, 0, area.x, 0, -1 / ppm, area.y + area.height, 0, 0, 1);
-  const std::vector<cv::Point2f> tank_quad = {{-0.3f, 0.25f}, {0.3f, 0.25f}, {0.3f, -0.25f}, {-0.3f, -0.25f}};
+  const std::vector<cv::Point2f> tank_quad = {
+      {-0.3f, 0.25f}, {0.3f, 0.25f}, {0.3f, -0.25f}, {-0.3f, -0.25f}};
   const std::vector<cv::Point2f> px_quad = {{40, 20}, {600, 30}, {630, 470}, {10, 460}};
   const cv::Matx33d tank_to_px(cv::getPerspectiveTransform(tank_quad, px_quad).ptr<double>());
   cv::Mat image;
-  cv::warpPerspective(floor, image, cv::Mat(tank_to_px * to_tank), cv::Size(640, 480), cv::INTER_AREA,
-                      cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::warpPerspective(floor, image, cv::Mat(tank_to_px * to_tank), cv::Size(640, 480),
+                      cv::INTER_AREA, cv::BORDER_CONSTANT, cv::Scalar(255));
   CameraCalibration ideal;
   ideal.image_width = 640;
   ideal.image_height = 480;
@@ -116,7 +121,8 @@ TEST(BoardCalibration, TankHomographyFromArucoMarkers) {
     px.emplace_back(static_cast<float>(h[0] / h[2]), static_cast<float>(h[1] / h[2]));
   }
   const auto back = r.calibration.pixels_to_tank(px);
-  for (std::size_t i = 0; i < checks.size(); ++i) EXPECT_LT(cv::norm(back[i] - checks[i]), 0.0008) << i;
+  for (std::size_t i = 0; i < checks.size(); ++i)
+    EXPECT_LT(cv::norm(back[i] - checks[i]), 0.0008) << i;
   // A layout whose markers are not in the image says so.
   MarkerLayout other;
   other.markers = {{30, {0, 0}, 0.05}};
@@ -124,8 +130,10 @@ TEST(BoardCalibration, TankHomographyFromArucoMarkers) {
 }
 
 TEST(BoardCalibration, TankHomographyFromPointPairsAndBadFiles) {
-  const std::vector<PointPair> pairs = {{{100, 100}, {-0.2, 0.15}}, {{540, 110}, {0.2, 0.15}},
-                                        {{560, 400}, {0.2, -0.15}}, {{90, 390}, {-0.2, -0.15}},
+  const std::vector<PointPair> pairs = {{{100, 100}, {-0.2, 0.15}},
+                                        {{540, 110}, {0.2, 0.15}},
+                                        {{560, 400}, {0.2, -0.15}},
+                                        {{90, 390}, {-0.2, -0.15}},
                                         {{320, 250}, {0.0, 0.0}}};
   CameraCalibration ideal;
   ideal.image_width = 640;
@@ -134,22 +142,32 @@ TEST(BoardCalibration, TankHomographyFromPointPairsAndBadFiles) {
   EXPECT_EQ(r.points, 5);
   EXPECT_LT(r.rms_m, 0.01);
   namespace fs = std::filesystem;
-  const fs::path p = fs::temp_directory_path() / ("sb-layout-" + std::to_string(::getpid()) + ".json");
+  const fs::path p =
+      fs::temp_directory_path() / ("sb-layout-" + std::to_string(::getpid()) + ".json");
   auto message = [&](const std::string& text, bool markers) {
     std::ofstream(p) << text;
     try {
-      if (markers) read_marker_layout(p.string());
-      else read_point_pairs(p.string());
+      if (markers)
+        read_marker_layout(p.string());
+      else
+        read_point_pairs(p.string());
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }
     return std::string("accepted");
   };
-  EXPECT_NE(message("{\"markers\": []}", true).find("markers: expected a non-empty array"), std::string::npos);
-  EXPECT_NE(message("{\"markers\": [{\"id\": 1, \"centre\": [0], \"size\": 0.05}]}", true).find("markers[0].centre"), std::string::npos);
-  EXPECT_NE(message("{\"markers\": [{\"id\": 1, \"centre\": [0, 0], \"size\": -1}]}", true).find("markers[0].size"), std::string::npos);
+  EXPECT_NE(message("{\"markers\": []}", true).find("markers: expected a non-empty array"),
+            std::string::npos);
+  EXPECT_NE(message("{\"markers\": [{\"id\": 1, \"centre\": [0], \"size\": 0.05}]}", true)
+                .find("markers[0].centre"),
+            std::string::npos);
+  EXPECT_NE(message("{\"markers\": [{\"id\": 1, \"centre\": [0, 0], \"size\": -1}]}", true)
+                .find("markers[0].size"),
+            std::string::npos);
   EXPECT_NE(message("{not json", true).find("not JSON"), std::string::npos);
-  EXPECT_NE(message("{\"points\": [{\"pixel\": [1, 2], \"tank\": [0, 0]}]}", false).find("at least 4"), std::string::npos);
+  EXPECT_NE(
+      message("{\"points\": [{\"pixel\": [1, 2], \"tank\": [0, 0]}]}", false).find("at least 4"),
+      std::string::npos);
   fs::remove(p);
   EXPECT_THROW(parse_board_spec("chessboard:9:0.02"), std::invalid_argument);
   EXPECT_THROW(parse_board_spec("charuco:7x5:0.02:0.03"), std::invalid_argument);

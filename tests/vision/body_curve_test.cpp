@@ -92,7 +92,8 @@ TEST(CycleAnalysis, PhaseAveragedCurvatureRecoversTheTravellingWave) {
   for (int b = 0; b < 10; ++b) {
     EXPECT_EQ(field.frames[b], 60);
     // Bin b holds the frames at phases (6b + j + 0.5)/60, j = 0..5, of every cycle: the mean of
-    // A cos(2 pi (s - phase)) over them is A cos(2 pi (s - (6b + 3)/60)) sin(pi/10) / (6 sin(pi/60)).
+    // A cos(2 pi (s - phase)) over them is A cos(2 pi (s - (6b + 3)/60)) sin(pi/10) / (6
+    // sin(pi/60)).
     const double s7 = 7.0 / 20.0;
     const double expect = s.amplitude * std::cos(2 * M_PI * (s7 - (6 * b + 3) / 60.0)) *
                           std::sin(M_PI / 10) / (6 * std::sin(M_PI / 60));

@@ -97,7 +97,8 @@ TEST(BodyTracker, FrameWithoutTheBodyOrBrokenFramesAreInvalid) {
   EXPECT_EQ(out.failure, TrackFailure::kBadFrame);
   // A colour frame is fine.
   cv::Mat colour;
-  cv::cvtColor(render_frame(s.cal, s.swimmer.backbone(0), s.body, s.effects, rng), colour, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(render_frame(s.cal, s.swimmer.backbone(0), s.body, s.effects, rng), colour,
+               cv::COLOR_GRAY2BGR);
   EXPECT_TRUE(s.tracker.track(colour, 4, 0).valid);
 }
 
@@ -105,8 +106,8 @@ TEST(BodyTracker, AReflectionIsNeverTheBody) {
   Scene s;
   const BodyFrame g = body_frame(s.swimmer.backbone(0.3));
   // One reflection close beside the body (not on it), one far away.
-  s.effects.bright_spots = {g.centre + cv::Point2d(-std::sin(g.heading), std::cos(g.heading)) * 0.075,
-                            {0.2, -0.15}};
+  s.effects.bright_spots = {
+      g.centre + cv::Point2d(-std::sin(g.heading), std::cos(g.heading)) * 0.075, {0.2, -0.15}};
   s.effects.bright_spot_radius = 0.015;
   const TrackedFrame out = s.frame(0.3);
   ASSERT_TRUE(out.valid) << describe(out.failure) << " " << out.detail;
@@ -133,7 +134,8 @@ TEST(BodyTracker, CoiledBodyIsFlagged) {
   s.swimmer.amplitude = 60;  // curls into a loop that touches itself
   const TrackedFrame out = s.frame(0.1);
   EXPECT_FALSE(out.valid);
-  EXPECT_TRUE(out.failure == TrackFailure::kCoiled || out.failure == TrackFailure::kLength) << describe(out.failure) << " " << out.detail;
+  EXPECT_TRUE(out.failure == TrackFailure::kCoiled || out.failure == TrackFailure::kLength)
+      << describe(out.failure) << " " << out.detail;
 }
 
 TEST(BodyTracker, TwoBodiesAreTwoCandidates) {
@@ -168,7 +170,8 @@ TEST(BodyTracker, ASuddenHeadTailFlipIsFlagged) {
   // The marker now shows at the tail end (say a reflection on the tail, the real marker hidden).
   auto reversed = s.swimmer.backbone(1.0 / 60);
   std::reverse(reversed.begin(), reversed.end());
-  const TrackedFrame out = s.tracker.track(render_frame(s.cal, reversed, s.body, s.effects, s.rng), 1, 1.0 / 60);
+  const TrackedFrame out =
+      s.tracker.track(render_frame(s.cal, reversed, s.body, s.effects, s.rng), 1, 1.0 / 60);
   EXPECT_FALSE(out.valid);
   EXPECT_EQ(out.failure, TrackFailure::kFlip);
 }

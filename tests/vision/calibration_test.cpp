@@ -61,13 +61,26 @@ TEST(Calibration, MalformedFilesNameTheField) {
     const char* field;
   };
   const Case cases[] = {
-      {"%YAML:1.0\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\n", "image_width"},
+      {"%YAML:1.0\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  "
+       "dt: d\n  data: [1,0,0,0,1,0,0,0,1]\n",
+       "image_width"},
       {"%YAML:1.0\nimage_width: -5\nimage_height: 480\n", "image_width"},
       {"%YAML:1.0\nimage_width: 640\nimage_height: 480\n", "tank_homography"},
-      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 2\n  cols: 2\n  dt: d\n  data: [1,0,0,1]\n", "tank_homography"},
-      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [0,0,0,0,0,0,0,0,0]\n", "tank_homography"},
-      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\ncamera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [600,0,320,0,600,240,0,0,1]\n", "distortion_coefficients"},
-      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\ncamera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: [600,0,320,0,600,240,0,0,1]\ndistortion_coefficients: !!opencv-matrix\n  rows: 1\n  cols: 3\n  dt: d\n  data: [0,0,0]\n", "distortion_coefficients"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: "
+       "2\n  cols: 2\n  dt: d\n  data: [1,0,0,1]\n",
+       "tank_homography"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: "
+       "3\n  cols: 3\n  dt: d\n  data: [0,0,0,0,0,0,0,0,0]\n",
+       "tank_homography"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: "
+       "3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\ncamera_matrix: !!opencv-matrix\n  "
+       "rows: 3\n  cols: 3\n  dt: d\n  data: [600,0,320,0,600,240,0,0,1]\n",
+       "distortion_coefficients"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: "
+       "3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\ncamera_matrix: !!opencv-matrix\n  "
+       "rows: 3\n  cols: 3\n  dt: d\n  data: [600,0,320,0,600,240,0,0,1]\ndistortion_coefficients: "
+       "!!opencv-matrix\n  rows: 1\n  cols: 3\n  dt: d\n  data: [0,0,0]\n",
+       "distortion_coefficients"},
       {"this is not a calibration", "file"},
   };
   for (const Case& c : cases) {

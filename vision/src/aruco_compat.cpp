@@ -17,16 +17,20 @@ namespace {
 
 int dictionary_id(const std::string& name) {
   static const std::pair<const char*, int> kNames[] = {
-      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},   {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
-      {"DICT_5X5_50", cv::aruco::DICT_5X5_50},   {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
-      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},   {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
+      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
+      {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
+      {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
+      {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
+      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
+      {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
       {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL}};
   for (const auto& [n, id] : kNames) {
     if (name == n) return id;
   }
-  throw std::invalid_argument("unknown ArUco dictionary '" + name +
-                              "' (DICT_4X4_50, DICT_4X4_100, DICT_5X5_50, DICT_5X5_100, DICT_6X6_50, "
-                              "DICT_6X6_250, DICT_ARUCO_ORIGINAL)");
+  throw std::invalid_argument(
+      "unknown ArUco dictionary '" + name +
+      "' (DICT_4X4_50, DICT_4X4_100, DICT_5X5_50, DICT_5X5_100, DICT_6X6_50, "
+      "DICT_6X6_250, DICT_ARUCO_ORIGINAL)");
 }
 
 }  // namespace
@@ -40,20 +44,24 @@ Detection detect_markers(const cv::Mat& gray, const std::string& dictionary) {
 }
 cv::Mat draw_marker(const std::string& dictionary, int id, int side_px) {
   cv::Mat m;
-  cv::aruco::generateImageMarker(cv::aruco::getPredefinedDictionary(dictionary_id(dictionary)), id, side_px, m);
+  cv::aruco::generateImageMarker(cv::aruco::getPredefinedDictionary(dictionary_id(dictionary)), id,
+                                 side_px, m);
   return m;
 }
 CharucoView detect_charuco(const cv::Mat& gray, int sx, int sy, double square, double marker,
                            const std::string& dictionary) {
-  cv::aruco::CharucoBoard board(cv::Size(sx, sy), static_cast<float>(square), static_cast<float>(marker),
+  cv::aruco::CharucoBoard board(cv::Size(sx, sy), static_cast<float>(square),
+                                static_cast<float>(marker),
                                 cv::aruco::getPredefinedDictionary(dictionary_id(dictionary)));
   cv::aruco::CharucoDetector detector(board);
   CharucoView v;
   detector.detectBoard(gray, v.corners, v.ids);
   return v;
 }
-cv::Mat draw_charuco(int sx, int sy, double square, double marker, const std::string& dictionary, cv::Size size) {
-  cv::aruco::CharucoBoard board(cv::Size(sx, sy), static_cast<float>(square), static_cast<float>(marker),
+cv::Mat draw_charuco(int sx, int sy, double square, double marker, const std::string& dictionary,
+                     cv::Size size) {
+  cv::aruco::CharucoBoard board(cv::Size(sx, sy), static_cast<float>(square),
+                                static_cast<float>(marker),
                                 cv::aruco::getPredefinedDictionary(dictionary_id(dictionary)));
   cv::Mat img;
   board.generateImage(size, img);
@@ -70,7 +78,8 @@ Detection detect_markers(const cv::Mat& gray, const std::string& dictionary) {
 }
 cv::Mat draw_marker(const std::string& dictionary, int id, int side_px) {
   cv::Mat m;
-  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(dictionary_id(dictionary)), id, side_px, m);
+  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(dictionary_id(dictionary)), id, side_px,
+                        m);
   return m;
 }
 CharucoView detect_charuco(const cv::Mat& gray, int sx, int sy, double square, double marker,
@@ -79,14 +88,15 @@ CharucoView detect_charuco(const cv::Mat& gray, int sx, int sy, double square, d
   const auto board = cv::aruco::CharucoBoard::create(sx, sy, static_cast<float>(square),
                                                      static_cast<float>(marker), dict);
   std::vector<int> ids;
-  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<std::vector<cv::Point2f> > corners;
   cv::aruco::detectMarkers(gray, dict, corners, ids);
   CharucoView v;
   if (ids.empty()) return v;
   cv::aruco::interpolateCornersCharuco(corners, ids, gray, board, v.corners, v.ids);
   return v;
 }
-cv::Mat draw_charuco(int sx, int sy, double square, double marker, const std::string& dictionary, cv::Size size) {
+cv::Mat draw_charuco(int sx, int sy, double square, double marker, const std::string& dictionary,
+                     cv::Size size) {
   const auto board = cv::aruco::CharucoBoard::create(
       sx, sy, static_cast<float>(square), static_cast<float>(marker),
       cv::aruco::getPredefinedDictionary(dictionary_id(dictionary)));

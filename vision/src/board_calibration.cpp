@@ -54,7 +54,8 @@ BoardSpec parse_board_spec(const std::string& spec) {
   BoardSpec b;
   auto size = [&](const std::string& s) {
     const auto x = s.find('x');
-    if (x == std::string::npos) throw std::invalid_argument("board size '" + s + "' is not COLSxROWS");
+    if (x == std::string::npos)
+      throw std::invalid_argument("board size '" + s + "' is not COLSxROWS");
     b.cols = std::stoi(s.substr(0, x));
     b.rows = std::stoi(s.substr(x + 1));
     if (b.cols < 3 || b.rows < 3) throw std::invalid_argument("board needs at least 3x3");
@@ -70,12 +71,14 @@ BoardSpec parse_board_spec(const std::string& spec) {
       b.square = std::stod(parts[2]);
       b.marker = std::stod(parts[3]);
       if (parts.size() == 5) b.dictionary = parts[4];
-      if (!(b.marker > 0 && b.marker < b.square)) throw std::invalid_argument("marker must be smaller than the square");
+      if (!(b.marker > 0 && b.marker < b.square))
+        throw std::invalid_argument("marker must be smaller than the square");
     } else {
       throw std::invalid_argument("");
     }
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("board '" + spec + "': " + (e.what()[0] ? std::string(e.what()) + "; " : "") +
+    throw std::invalid_argument("board '" + spec +
+                                "': " + (e.what()[0] ? std::string(e.what()) + "; " : "") +
                                 "expected chessboard:COLSxROWS:SQUARE (inner corners, metres) or "
                                 "charuco:COLSxROWS:SQUARE:MARKER[:DICT] (squares, metres)");
   }
@@ -83,19 +86,22 @@ BoardSpec parse_board_spec(const std::string& spec) {
   return b;
 }
 
-IntrinsicsResult calibrate_intrinsics(const std::vector<std::string>& paths, const BoardSpec& board) {
+IntrinsicsResult calibrate_intrinsics(const std::vector<std::string>& paths,
+                                      const BoardSpec& board) {
   std::vector<cv::Mat> images;
   for (const auto& p : paths) images.push_back(cv::imread(p, cv::IMREAD_GRAYSCALE));
   return calibrate_intrinsics(images, paths, board);
 }
 
 IntrinsicsResult calibrate_intrinsics(const std::vector<cv::Mat>& images,
-                                      const std::vector<std::string>& names, const BoardSpec& board) {
+                                      const std::vector<std::string>& names,
+                                      const BoardSpec& board) {
   IntrinsicsResult r;
   std::vector<std::vector<cv::Point3f>> object;
   std::vector<std::vector<cv::Point2f>> image;
   cv::Size size;
-  const auto charuco_positions = aruco::charuco_corner_positions(board.cols, board.rows, board.square);
+  const auto charuco_positions =
+      aruco::charuco_corner_positions(board.cols, board.rows, board.square);
   for (std::size_t i = 0; i < images.size(); ++i) {
     if (images[i].empty()) {
       r.rejected.push_back(names[i] + ": cannot read the image");
@@ -110,7 +116,8 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<cv::Mat>& images,
     if (board.kind == BoardSpec::Kind::kChessboard) {
       std::vector<cv::Point2f> corners;
       const cv::Size pattern(board.cols, board.rows);
-      if (!cv::findChessboardCorners(g, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+      if (!cv::findChessboardCorners(g, pattern, corners,
+                                     cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
         r.rejected.push_back(names[i] + ": chessboard not found");
         continue;
       }
@@ -119,16 +126,18 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<cv::Mat>& images,
       std::vector<cv::Point3f> obj;
       for (int y = 0; y < board.rows; ++y) {
         for (int x = 0; x < board.cols; ++x) {
-          obj.emplace_back(static_cast<float>(x * board.square), static_cast<float>(y * board.square), 0.f);
+          obj.emplace_back(static_cast<float>(x * board.square),
+                           static_cast<float>(y * board.square), 0.f);
         }
       }
       object.push_back(obj);
       image.push_back(corners);
     } else {
-      const aruco::CharucoView v =
-          aruco::detect_charuco(g, board.cols, board.rows, board.square, board.marker, board.dictionary);
+      const aruco::CharucoView v = aruco::detect_charuco(g, board.cols, board.rows, board.square,
+                                                         board.marker, board.dictionary);
       if (v.ids.size() < 6) {
-        r.rejected.push_back(names[i] + ": " + std::to_string(v.ids.size()) + " ChArUco corners (need 6)");
+        r.rejected.push_back(names[i] + ": " + std::to_string(v.ids.size()) +
+                             " ChArUco corners (need 6)");
         continue;
       }
       std::vector<cv::Point3f> obj;
@@ -157,7 +166,8 @@ MarkerLayout read_marker_layout(const std::string& path) {
   const nlohmann::json j = read_json(path);
   MarkerLayout l;
   if (j.contains("dictionary")) {
-    if (!j["dictionary"].is_string()) throw std::runtime_error(path + ": dictionary: expected a name");
+    if (!j["dictionary"].is_string())
+      throw std::runtime_error(path + ": dictionary: expected a name");
     l.dictionary = j["dictionary"];
   }
   if (!j.contains("markers") || !j["markers"].is_array() || j["markers"].empty()) {
@@ -171,7 +181,8 @@ MarkerLayout read_marker_layout(const std::string& path) {
     }
     TankMarker t;
     t.id = m["id"];
-    if (!m.contains("centre")) throw std::runtime_error(path + ": " + at + ".centre: expected [x, y]");
+    if (!m.contains("centre"))
+      throw std::runtime_error(path + ": " + at + ".centre: expected [x, y]");
     t.centre = point(m["centre"], path, at + ".centre");
     if (!m.contains("size") || !m["size"].is_number() || !(m["size"].get<double>() > 0)) {
       throw std::runtime_error(path + ": " + at + ".size: expected a positive number (metres)");
@@ -184,13 +195,15 @@ MarkerLayout read_marker_layout(const std::string& path) {
 
 std::vector<PointPair> read_point_pairs(const std::string& path) {
   const nlohmann::json j = read_json(path);
-  if (!j.contains("points") || !j["points"].is_array()) throw std::runtime_error(path + ": points: expected an array");
+  if (!j.contains("points") || !j["points"].is_array())
+    throw std::runtime_error(path + ": points: expected an array");
   std::vector<PointPair> out;
   for (std::size_t i = 0; i < j["points"].size(); ++i) {
     const auto& p = j["points"][i];
     const std::string at = "points[" + std::to_string(i) + "]";
     if (!p.is_object() || !p.contains("pixel") || !p.contains("tank")) {
-      throw std::runtime_error(path + ": " + at + ": expected {\"pixel\": [u, v], \"tank\": [x, y]}");
+      throw std::runtime_error(path + ": " + at +
+                               ": expected {\"pixel\": [u, v], \"tank\": [x, y]}");
     }
     out.push_back({point(p["pixel"], path, at + ".pixel"), point(p["tank"], path, at + ".tank")});
   }
@@ -200,15 +213,18 @@ std::vector<PointPair> read_point_pairs(const std::string& path) {
 
 namespace {
 
-TankResult fit_homography(const CameraCalibration& intrinsics, const std::vector<cv::Point2f>& pixels,
+TankResult fit_homography(const CameraCalibration& intrinsics,
+                          const std::vector<cv::Point2f>& pixels,
                           const std::vector<cv::Point2f>& tank) {
-  if (pixels.size() < 4) throw std::runtime_error("the tank homography needs at least 4 points, got " + std::to_string(pixels.size()));
+  if (pixels.size() < 4)
+    throw std::runtime_error("the tank homography needs at least 4 points, got " +
+                             std::to_string(pixels.size()));
   TankResult r;
   r.calibration = intrinsics;
   std::vector<cv::Point2f> undistorted = pixels;
   if (intrinsics.has_intrinsics && !intrinsics.distortion.empty()) {
-    cv::undistortPoints(pixels, undistorted, cv::Mat(intrinsics.camera_matrix), intrinsics.distortion,
-                        cv::noArray(), cv::Mat(intrinsics.camera_matrix));
+    cv::undistortPoints(pixels, undistorted, cv::Mat(intrinsics.camera_matrix),
+                        intrinsics.distortion, cv::noArray(), cv::Mat(intrinsics.camera_matrix));
   }
   const cv::Mat h = cv::findHomography(undistorted, tank, 0);
   if (h.empty()) throw std::runtime_error("the points do not determine a homography (collinear?)");
@@ -225,7 +241,8 @@ TankResult fit_homography(const CameraCalibration& intrinsics, const std::vector
 
 }  // namespace
 
-TankResult calibrate_tank(const cv::Mat& image, const CameraCalibration& intrinsics, const MarkerLayout& layout) {
+TankResult calibrate_tank(const cv::Mat& image, const CameraCalibration& intrinsics,
+                          const MarkerLayout& layout) {
   const aruco::Detection d = aruco::detect_markers(to_gray(image), layout.dictionary);
   std::vector<cv::Point2f> px, tank;
   std::vector<int> seen;
@@ -237,7 +254,8 @@ TankResult calibrate_tank(const cv::Mat& image, const CameraCalibration& intrins
       const cv::Point2d c[4] = {{-h, h}, {h, h}, {h, -h}, {-h, -h}};
       for (int k = 0; k < 4; ++k) {
         px.push_back(d.corners[i][static_cast<std::size_t>(k)]);
-        tank.emplace_back(static_cast<float>(m.centre.x + c[k].x), static_cast<float>(m.centre.y + c[k].y));
+        tank.emplace_back(static_cast<float>(m.centre.x + c[k].x),
+                          static_cast<float>(m.centre.y + c[k].y));
       }
       seen.push_back(m.id);
     }
@@ -252,7 +270,8 @@ TankResult calibrate_tank(const cv::Mat& image, const CameraCalibration& intrins
   return r;
 }
 
-TankResult calibrate_tank(const CameraCalibration& intrinsics, const std::vector<PointPair>& pairs) {
+TankResult calibrate_tank(const CameraCalibration& intrinsics,
+                          const std::vector<PointPair>& pairs) {
   std::vector<cv::Point2f> px, tank;
   for (const auto& p : pairs) {
     px.emplace_back(static_cast<float>(p.pixel.x), static_cast<float>(p.pixel.y));
@@ -263,7 +282,8 @@ TankResult calibrate_tank(const CameraCalibration& intrinsics, const std::vector
 
 cv::Mat draw_board(const BoardSpec& b, double ppm) {
   if (b.kind == BoardSpec::Kind::kCharuco) {
-    const int w = static_cast<int>(std::lround(b.cols * b.square * ppm)), h = static_cast<int>(std::lround(b.rows * b.square * ppm));
+    const int w = static_cast<int>(std::lround(b.cols * b.square * ppm)),
+              h = static_cast<int>(std::lround(b.rows * b.square * ppm));
     return aruco::draw_charuco(b.cols, b.rows, b.square, b.marker, b.dictionary, cv::Size(w, h));
   }
   // Inner corners cols x rows: (cols + 1) x (rows + 1) squares, with a white margin of one square.
@@ -271,23 +291,27 @@ cv::Mat draw_board(const BoardSpec& b, double ppm) {
   cv::Mat img(sq * (b.rows + 3), sq * (b.cols + 3), CV_8U, cv::Scalar(255));
   for (int y = 0; y <= b.rows; ++y) {
     for (int x = 0; x <= b.cols; ++x) {
-      if ((x + y) % 2 == 0) cv::rectangle(img, cv::Rect((x + 1) * sq, (y + 1) * sq, sq, sq), cv::Scalar(0), cv::FILLED);
+      if ((x + y) % 2 == 0)
+        cv::rectangle(img, cv::Rect((x + 1) * sq, (y + 1) * sq, sq, sq), cv::Scalar(0), cv::FILLED);
     }
   }
   return img;
 }
 
 cv::Mat draw_markers(const MarkerLayout& layout, cv::Rect2d area, double ppm) {
-  const int w = static_cast<int>(std::lround(area.width * ppm)), h = static_cast<int>(std::lround(area.height * ppm));
+  const int w = static_cast<int>(std::lround(area.width * ppm)),
+            h = static_cast<int>(std::lround(area.height * ppm));
   cv::Mat img(h, w, CV_8U, cv::Scalar(255));
   for (const TankMarker& m : layout.markers) {
     const int side = static_cast<int>(std::lround(m.size * ppm));
     const cv::Mat mk = aruco::draw_marker(layout.dictionary, m.id, side);
     // Tank y up, image rows down.
     const int x0 = static_cast<int>(std::lround((m.centre.x - m.size / 2 - area.x) * ppm));
-    const int y0 = static_cast<int>(std::lround((area.y + area.height - (m.centre.y + m.size / 2)) * ppm));
+    const int y0 =
+        static_cast<int>(std::lround((area.y + area.height - (m.centre.y + m.size / 2)) * ppm));
     const cv::Rect r(x0, y0, side, side);
-    if ((r & cv::Rect(0, 0, w, h)) != r) throw std::runtime_error("marker " + std::to_string(m.id) + " outside the drawn area");
+    if ((r & cv::Rect(0, 0, w, h)) != r)
+      throw std::runtime_error("marker " + std::to_string(m.id) + " outside the drawn area");
     mk.copyTo(img(r));
   }
   return img;

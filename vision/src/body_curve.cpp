@@ -7,7 +7,8 @@ namespace swimbench::vision {
 
 double curve_length(const std::vector<cv::Point2d>& p) {
   double l = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  for (std::size_t i = 1; i < p.size(); ++i)
+    l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
   return l;
 }
 
@@ -15,7 +16,8 @@ std::vector<cv::Point2d> resample_by_arclength(const std::vector<cv::Point2d>& p
   std::vector<cv::Point2d> out;
   if (p.size() < 2 || count < 2) return p;
   std::vector<double> s(p.size(), 0.0);
-  for (std::size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  for (std::size_t i = 1; i < p.size(); ++i)
+    s[i] = s[i - 1] + std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
   const double total = s.back();
   std::size_t j = 1;
   for (int k = 0; k < count; ++k) {
@@ -64,9 +66,12 @@ std::vector<double> smooth_sequence(const std::vector<double>& v, double sigma) 
       int j = i + k;
       // Odd reflection about the end point keeps a linear trend (a constant slope) unbiased.
       double value;
-      if (j < 0) value = 2 * v[0] - v[std::min(-j, n - 1)];
-      else if (j >= n) value = 2 * v[n - 1] - v[std::max(2 * (n - 1) - j, 0)];
-      else value = v[j];
+      if (j < 0)
+        value = 2 * v[0] - v[std::min(-j, n - 1)];
+      else if (j >= n)
+        value = 2 * v[n - 1] - v[std::max(2 * (n - 1) - j, 0)];
+      else
+        value = v[j];
       acc += w[k + r] * value;
       norm += w[k + r];
     }
@@ -86,7 +91,8 @@ std::vector<double> signed_curvature(const std::vector<cv::Point2d>& p, double s
   if (e > 0) {
     // Extrapolate with the slope (curvature) of the next few trusted points.
     const int m = static_cast<int>(n);
-    const double head_slope = (raw[e + 3] - raw[e]) / 3.0, tail_slope = (raw[m - 1 - e] - raw[m - 4 - e]) / 3.0;
+    const double head_slope = (raw[e + 3] - raw[e]) / 3.0,
+                 tail_slope = (raw[m - 1 - e] - raw[m - 4 - e]) / 3.0;
     for (int i = 0; i < e; ++i) {
       raw[i] = raw[e] - head_slope * (e - i);
       raw[m - 1 - i] = raw[m - 1 - e] + tail_slope * (e - i);
@@ -120,7 +126,8 @@ std::vector<cv::Point2d> backbone_from_curvature(const std::vector<double>& kapp
   const double ds = length / static_cast<double>(n - 1);
   // Tangent angle by the trapezoidal rule, positions by the midpoint angle of each segment.
   std::vector<double> theta(n, 0.0);
-  for (std::size_t i = 1; i < n; ++i) theta[i] = theta[i - 1] + 0.5 * (kappa[i] + kappa[i - 1]) * ds;
+  for (std::size_t i = 1; i < n; ++i)
+    theta[i] = theta[i - 1] + 0.5 * (kappa[i] + kappa[i - 1]) * ds;
   for (std::size_t i = 1; i < n; ++i) {
     const double mid = 0.5 * (theta[i] + theta[i - 1]);
     p[i] = p[i - 1] + cv::Point2d(std::cos(mid), std::sin(mid)) * ds;

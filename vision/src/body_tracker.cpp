@@ -55,7 +55,8 @@ std::vector<cv::Point2d> arc(const std::vector<cv::Point2f>& c, int a, int b) {
 }
 
 // Arclength along the polyline of the point nearest to q.
-double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s, cv::Point2d q) {
+double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s,
+                         cv::Point2d q) {
   double best = 1e300, at = 0;
   for (std::size_t j = 1; j < line.size(); ++j) {
     const cv::Point2d d = line[j] - line[j - 1];
@@ -94,7 +95,8 @@ void pair_by_projection(std::vector<cv::Point2f>& mid, const std::vector<cv::Poi
   auto project = [&](const std::vector<cv::Point2d>& side) {
     std::vector<std::pair<double, cv::Point2d>> out;
     for (const auto& p : side) out.emplace_back(project_arclength(line, s, p), p);
-    std::stable_sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::stable_sort(out.begin(), out.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
     return out;
   };
   const auto pa = project(a), pb = project(b);
@@ -108,22 +110,34 @@ void pair_by_projection(std::vector<cv::Point2f>& mid, const std::vector<cv::Poi
 
 const char* describe(TrackFailure f) {
   switch (f) {
-    case TrackFailure::kNone: return "ok";
-    case TrackFailure::kBadFrame: return "bad frame";
-    case TrackFailure::kNoBody: return "body not found";
-    case TrackFailure::kSeveralBodies: return "more than one candidate body";
-    case TrackFailure::kCoiled: return "body coiled or touching itself";
-    case TrackFailure::kLength: return "length off the known body length";
-    case TrackFailure::kHeadUnknown: return "head end unknown (no marker, no earlier frame)";
-    case TrackFailure::kFlip: return "sudden head-tail flip";
+    case TrackFailure::kNone:
+      return "ok";
+    case TrackFailure::kBadFrame:
+      return "bad frame";
+    case TrackFailure::kNoBody:
+      return "body not found";
+    case TrackFailure::kSeveralBodies:
+      return "more than one candidate body";
+    case TrackFailure::kCoiled:
+      return "body coiled or touching itself";
+    case TrackFailure::kLength:
+      return "length off the known body length";
+    case TrackFailure::kHeadUnknown:
+      return "head end unknown (no marker, no earlier frame)";
+    case TrackFailure::kFlip:
+      return "sudden head-tail flip";
   }
   return "unknown";
 }
 
 BodyTracker::BodyTracker(const CameraCalibration& calibration, const TrackerOptions& options)
-    : calibration_(calibration), options_(options), metres_per_pixel_(calibration.metres_per_pixel()) {}
+    : calibration_(calibration),
+      options_(options),
+      metres_per_pixel_(calibration.metres_per_pixel()) {}
 
-void BodyTracker::set_background(const cv::Mat& gray) { gray.copyTo(background_); }
+void BodyTracker::set_background(const cv::Mat& gray) {
+  gray.copyTo(background_);
+}
 
 void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
   if (frames.empty()) return;
@@ -163,9 +177,11 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
     out.detail = std::move(detail);
     return out;
   };
-  if (input.empty() || input.cols != calibration_.image_width || input.rows != calibration_.image_height) {
-    return fail(TrackFailure::kBadFrame, "frame is empty or not " + std::to_string(calibration_.image_width) +
-                                              "x" + std::to_string(calibration_.image_height));
+  if (input.empty() || input.cols != calibration_.image_width ||
+      input.rows != calibration_.image_height) {
+    return fail(TrackFailure::kBadFrame, "frame is empty or not " +
+                                             std::to_string(calibration_.image_width) + "x" +
+                                             std::to_string(calibration_.image_height));
   }
   cv::Mat gray;
   if (input.type() == CV_8UC1) {
@@ -190,7 +206,8 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   if (last_box_.area() > 0) {
     const int grow = static_cast<int>(length_px / 3);
     window = cv::Rect(last_box_.x - grow, last_box_.y - grow, last_box_.width + 2 * grow,
-                      last_box_.height + 2 * grow) & full;
+                      last_box_.height + 2 * grow) &
+             full;
   }
   std::vector<int> candidates;
   int largest = 0;
@@ -255,12 +272,14 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
                                            std::to_string(static_cast<int>(expected_area)) + " px");
   }
   if (candidates.size() > 1) {
-    return fail(TrackFailure::kSeveralBodies, std::to_string(candidates.size()) + " body-sized regions");
+    return fail(TrackFailure::kSeveralBodies,
+                std::to_string(candidates.size()) + " body-sized regions");
   }
   const int id = candidates[0];
   const cv::Rect box(stats.at<int>(id, cv::CC_STAT_LEFT), stats.at<int>(id, cv::CC_STAT_TOP),
                      stats.at<int>(id, cv::CC_STAT_WIDTH), stats.at<int>(id, cv::CC_STAT_HEIGHT));
-  const cv::Rect roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, window.width, window.height);
+  const cv::Rect roi =
+      (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, window.width, window.height);
   cv::Mat region = (labels(roi) == id);
   const cv::Point offset = roi.tl() + window.tl();  // roi is inside the search window
 
@@ -282,8 +301,9 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   if (outer < 0 || contours[outer].size() < 20) return fail(TrackFailure::kNoBody, "no outline");
   for (std::size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] == outer && cv::contourArea(contours[i]) > marker_area_px) {
-      return fail(TrackFailure::kCoiled, "a hole of " + std::to_string(static_cast<int>(cv::contourArea(contours[i]))) +
-                                              " px in the silhouette");
+      return fail(TrackFailure::kCoiled,
+                  "a hole of " + std::to_string(static_cast<int>(cv::contourArea(contours[i]))) +
+                      " px in the silhouette");
     }
   }
   for (auto& p : contours[outer]) p += offset;
@@ -313,12 +333,14 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   std::vector<cv::Point2d> side_b = resample_by_arclength(arc(c, tip2, tip1), k);
   std::reverse(side_b.begin(), side_b.end());
   std::vector<cv::Point2f> mid(k);
-  for (int i = 0; i < k; ++i) mid[i] = cv::Point2f(0.5f * static_cast<float>(side_a[i].x + side_b[i].x),
-                                                   0.5f * static_cast<float>(side_a[i].y + side_b[i].y));
+  for (int i = 0; i < k; ++i)
+    mid[i] = cv::Point2f(0.5f * static_cast<float>(side_a[i].x + side_b[i].x),
+                         0.5f * static_cast<float>(side_a[i].y + side_b[i].y));
   pair_by_projection(mid, side_a, side_b);
   const float tip_distance = static_cast<float>(cv::norm(mid.front() - mid.back()));
   if (tip_distance < 0.25 * length_px) {
-    return fail(TrackFailure::kCoiled, "ends " + std::to_string(static_cast<int>(tip_distance)) + " px apart");
+    return fail(TrackFailure::kCoiled,
+                "ends " + std::to_string(static_cast<int>(tip_distance)) + " px apart");
   }
 
   // Tail to head: the marker if seen on the body, else the end nearest the last head.
@@ -360,9 +382,9 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
     return fail(TrackFailure::kLength, buf);
   }
   out.backbone = resample_by_arclength(tank, options_.points);
-  out.curvature = signed_curvature(
-      out.backbone, options_.curvature_smoothing,
-      static_cast<int>(std::lround(options_.untrusted_tips * options_.points)));
+  out.curvature =
+      signed_curvature(out.backbone, options_.curvature_smoothing,
+                       static_cast<int>(std::lround(options_.untrusted_tips * options_.points)));
   out.body = body_frame(out.backbone);
   // Residual: the raw midline about a smoothed copy of itself, in pixels.
   std::vector<double> xs(k), ys(k);
@@ -372,7 +394,8 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   }
   const auto sx = smooth_sequence(xs, 2.0), sy = smooth_sequence(ys, 2.0);
   double r2 = 0;
-  for (int i = 0; i < k; ++i) r2 += (xs[i] - sx[i]) * (xs[i] - sx[i]) + (ys[i] - sy[i]) * (ys[i] - sy[i]);
+  for (int i = 0; i < k; ++i)
+    r2 += (xs[i] - sx[i]) * (xs[i] - sx[i]) + (ys[i] - sy[i]) * (ys[i] - sy[i]);
   out.residual_px = std::sqrt(r2 / k);
   out.midline_px = mid;
   out.head_from_marker = from_marker;

@@ -33,7 +33,8 @@ std::vector<cv::Point2d> CameraCalibration::pixels_to_tank(
   return out;
 }
 
-std::vector<cv::Point2f> CameraCalibration::tank_to_pixels(const std::vector<cv::Point2d>& tank) const {
+std::vector<cv::Point2f> CameraCalibration::tank_to_pixels(
+    const std::vector<cv::Point2d>& tank) const {
   const cv::Matx33d inv = tank_homography.inv();
   std::vector<cv::Point2f> px;
   px.reserve(tank.size());
@@ -52,13 +53,14 @@ std::vector<cv::Point2f> CameraCalibration::tank_to_pixels(const std::vector<cv:
                       static_cast<float>((p.y - k(1, 2)) / k(1, 1)), 1.0f);
   }
   std::vector<cv::Point2f> distorted;
-  cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Mat(camera_matrix), distortion,
-                    distorted);
+  cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Mat(camera_matrix),
+                    distortion, distorted);
   return distorted;
 }
 
 double CameraCalibration::metres_per_pixel() const {
-  const cv::Point2f c(static_cast<float>(image_width) * 0.5f, static_cast<float>(image_height) * 0.5f);
+  const cv::Point2f c(static_cast<float>(image_width) * 0.5f,
+                      static_cast<float>(image_height) * 0.5f);
   const auto t = pixels_to_tank({c, c + cv::Point2f(1, 0), c + cv::Point2f(0, 1)});
   return 0.5 * (cv::norm(t[1] - t[0]) + cv::norm(t[2] - t[0]));
 }
@@ -76,9 +78,9 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const ch
   }
   if (m.empty()) throw CalibrationError(path, field, "a matrix");
   if ((rows > 0 && m.rows != rows) || (cols > 0 && m.cols != cols)) {
-    throw CalibrationError(path, field, "a " + std::to_string(rows > 0 ? rows : 1) + "x" +
-                                            (cols > 0 ? std::to_string(cols) : std::string("K")) +
-                                            " matrix");
+    throw CalibrationError(path, field,
+                           "a " + std::to_string(rows > 0 ? rows : 1) + "x" +
+                               (cols > 0 ? std::to_string(cols) : std::string("K")) + " matrix");
   }
   m.convertTo(m, CV_64F);
   for (int i = 0; i < m.rows; ++i) {
@@ -102,7 +104,8 @@ int read_size(const cv::FileStorage& fs, const std::string& path, const char* fi
 CameraCalibration read_calibration(const std::string& path) {
   cv::FileStorage fs;
   try {
-    if (!fs.open(path, cv::FileStorage::READ)) throw CalibrationError(path, "file", "a readable file");
+    if (!fs.open(path, cv::FileStorage::READ))
+      throw CalibrationError(path, "file", "a readable file");
   } catch (const cv::Exception&) {
     throw CalibrationError(path, "file", "OpenCV FileStorage YAML or JSON");
   }
@@ -127,7 +130,8 @@ CameraCalibration read_calibration(const std::string& path) {
       throw CalibrationError(path, "camera_matrix", "positive focal lengths");
     }
     cv::Mat d = read_matrix(fs, path, "distortion_coefficients", 0, 0);
-    if (d.rows != 1 && d.cols != 1) throw CalibrationError(path, "distortion_coefficients", "a 1xK matrix");
+    if (d.rows != 1 && d.cols != 1)
+      throw CalibrationError(path, "distortion_coefficients", "a 1xK matrix");
     d = d.reshape(1, 1);
     if (d.cols != 4 && d.cols != 5 && d.cols != 8 && d.cols != 12 && d.cols != 14) {
       throw CalibrationError(path, "distortion_coefficients", "4, 5, 8, 12 or 14 coefficients");
@@ -140,12 +144,11 @@ CameraCalibration read_calibration(const std::string& path) {
 
 void write_calibration(const std::string& path, const CameraCalibration& c) {
   const std::filesystem::path target(path);
-  const std::filesystem::path tmp =
-      target.parent_path() / (".tmp-" + target.filename().string());
+  const std::filesystem::path tmp = target.parent_path() / (".tmp-" + target.filename().string());
   {
-    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE |
-                           (target.extension() == ".json" ? cv::FileStorage::FORMAT_JSON
-                                                          : cv::FileStorage::FORMAT_YAML));
+    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE | (target.extension() == ".json"
+                                                                   ? cv::FileStorage::FORMAT_JSON
+                                                                   : cv::FileStorage::FORMAT_YAML));
     if (!fs.isOpened()) throw std::runtime_error("cannot write " + path);
     fs << "image_width" << c.image_width << "image_height" << c.image_height;
     if (c.has_intrinsics) {
@@ -162,7 +165,8 @@ CameraCalibration ideal_camera(int width, int height, double ppm, cv::Point2d or
   c.image_width = width;
   c.image_height = height;
   // x = (u - u0) / ppm, y = -(v - v0) / ppm
-  c.tank_homography = cv::Matx33d(1 / ppm, 0, -origin.x / ppm, 0, -1 / ppm, origin.y / ppm, 0, 0, 1);
+  c.tank_homography =
+      cv::Matx33d(1 / ppm, 0, -origin.x / ppm, 0, -1 / ppm, origin.y / ppm, 0, 0, 1);
   return c;
 }
 

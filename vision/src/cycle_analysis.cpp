@@ -23,7 +23,8 @@ MeasuredCurvatureField phase_averaged_curvature(const std::vector<TrackedFrame>&
     double phase = std::fmod((fr.t - t0) / period, 1.0);
     if (phase < 0) phase += 1.0;
     const int bin = std::min(bins - 1, static_cast<int>(phase * bins));
-    for (int i = 0; i < f.s_points; ++i) f.kappa[static_cast<std::size_t>(bin * f.s_points + i)] += fr.curvature[i];
+    for (int i = 0; i < f.s_points; ++i)
+      f.kappa[static_cast<std::size_t>(bin * f.s_points + i)] += fr.curvature[i];
     ++f.frames[static_cast<std::size_t>(bin)];
   }
   for (int b = 0; b < bins; ++b) {
@@ -37,7 +38,8 @@ MeasuredCurvatureField phase_averaged_curvature(const std::vector<TrackedFrame>&
 
 namespace {
 
-std::optional<BodyFrame> frame_at(const std::vector<TrackedFrame>& frames, double t, double max_gap) {
+std::optional<BodyFrame> frame_at(const std::vector<TrackedFrame>& frames, double t,
+                                  double max_gap) {
   const TrackedFrame* before = nullptr;
   const TrackedFrame* after = nullptr;
   for (const auto& f : frames) {

@@ -28,7 +28,8 @@ std::vector<cv::Point2d> outline(const std::vector<cv::Point2d>& b, double max_h
     const cv::Point2d d = b[std::min(i + 1, n - 1)] - b[i == 0 ? 0 : i - 1];
     const double len = std::hypot(d.x, d.y);
     const cv::Point2d normal(-d.y / len, d.x / len);
-    const double w = max_half_width * half_width_fraction(static_cast<double>(i) / static_cast<double>(n - 1));
+    const double w =
+        max_half_width * half_width_fraction(static_cast<double>(i) / static_cast<double>(n - 1));
     left.push_back(b[i] + normal * w);
     right.push_back(b[i] - normal * w);
   }
@@ -37,8 +38,8 @@ std::vector<cv::Point2d> outline(const std::vector<cv::Point2d>& b, double max_h
   return poly;
 }
 
-void fill_tank_polygon(cv::Mat& img, const CameraCalibration& cal, const std::vector<cv::Point2d>& poly,
-                       double level) {
+void fill_tank_polygon(cv::Mat& img, const CameraCalibration& cal,
+                       const std::vector<cv::Point2d>& poly, double level) {
   const std::vector<cv::Point> px = to_fixed(cal.tank_to_pixels(poly));
   const cv::Point* pts = px.data();
   const int count = static_cast<int>(px.size());
@@ -76,7 +77,8 @@ cv::Mat background_levels(const CameraCalibration& cal, const BodyAppearance& bo
     float* row = bg.ptr<float>(y);
     for (int x = 0; x < w; ++x) {
       const double gx = (static_cast<double>(x) / w - 0.5) * scene.gradient;
-      const double rx = (static_cast<double>(x) / w - 0.5) * 2, ry = (static_cast<double>(y) / h - 0.5) * 2;
+      const double rx = (static_cast<double>(x) / w - 0.5) * 2,
+                   ry = (static_cast<double>(y) / h - 0.5) * 2;
       row[x] = static_cast<float>(base + gx - scene.vignette * 0.5 * (rx * rx + ry * ry));
     }
   }
@@ -129,7 +131,8 @@ cv::Mat render_frame(const CameraCalibration& cal, const std::vector<cv::Point2d
     layer += disk * (body.dark_body ? 60.0 : -30.0);
   }
   for (const auto& r : scene.occluders) {
-    const std::vector<cv::Point2d> box = {r.tl(), {r.x + r.width, r.y}, r.br(), {r.x, r.y + r.height}};
+    const std::vector<cv::Point2d> box = {
+        r.tl(), {r.x + r.width, r.y}, r.br(), {r.x, r.y + r.height}};
     cv::Mat mask = cv::Mat::zeros(img.size(), CV_32F);
     fill_tank_polygon(mask, cal, box, 1.0);
     layer = layer.mul(1.0 - mask);

@@ -18,13 +18,16 @@ class FolderSource final : public FrameSource {
     for (const auto& e : fs::directory_iterator(dir)) {
       std::string ext = e.path().extension().string();
       std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff" || ext == ".pgm") {
+      if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" ||
+          ext == ".tiff" || ext == ".pgm") {
         files_.push_back(e.path());
       }
     }
     std::sort(files_.begin(), files_.end());
-    if (files_.empty()) throw FrameSourceError(dir.string() + ": no images (png, jpg, bmp, tif, pgm) in the folder");
-    name_ = dir.string() + " (" + std::to_string(files_.size()) + " images at " + std::to_string(fps) + " frames/s)";
+    if (files_.empty())
+      throw FrameSourceError(dir.string() + ": no images (png, jpg, bmp, tif, pgm) in the folder");
+    name_ = dir.string() + " (" + std::to_string(files_.size()) + " images at " +
+            std::to_string(fps) + " frames/s)";
   }
   std::optional<Frame> next() override {
     if (at_ >= files_.size()) return std::nullopt;
@@ -95,10 +98,12 @@ class CaptureSource final : public FrameSource {
 
 std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const CameraSettings& cam,
                                                double folder_fps) {
-  const bool is_index = !source.empty() && source.find_first_not_of("0123456789") == std::string::npos;
+  const bool is_index =
+      !source.empty() && source.find_first_not_of("0123456789") == std::string::npos;
   if (is_index || source.rfind("/dev/video", 0) == 0) {
     cv::VideoCapture cap;
-    const bool ok = is_index ? cap.open(std::stoi(source), cv::CAP_V4L2) : cap.open(source, cv::CAP_V4L2);
+    const bool ok =
+        is_index ? cap.open(std::stoi(source), cv::CAP_V4L2) : cap.open(source, cv::CAP_V4L2);
     if (!ok) throw FrameSourceError(source + ": cannot open the camera (V4L2)");
     if (cam.width > 0) cap.set(cv::CAP_PROP_FRAME_WIDTH, cam.width);
     if (cam.height > 0) cap.set(cv::CAP_PROP_FRAME_HEIGHT, cam.height);

@@ -4,7 +4,9 @@
 
 namespace swimbench::vision {
 
-std::vector<double> SyntheticSwimmer::curvature(double t) const { return curvature(t, samples); }
+std::vector<double> SyntheticSwimmer::curvature(double t) const {
+  return curvature(t, samples);
+}
 
 std::vector<double> SyntheticSwimmer::curvature(double t, int points) const {
   std::vector<double> k(points);
@@ -25,7 +27,8 @@ BodyFrame SyntheticSwimmer::frame(double t) const {
   // Constant speed along a circle of radius speed / turn_rate.
   const double r = speed / turn_rate, a = start.heading;
   f.heading = a + turn_rate * t;
-  f.centre = start.centre + cv::Point2d(r * (std::sin(f.heading) - std::sin(a)), -r * (std::cos(f.heading) - std::cos(a)));
+  f.centre = start.centre + cv::Point2d(r * (std::sin(f.heading) - std::sin(a)),
+                                        -r * (std::cos(f.heading) - std::cos(a)));
   return f;
 }
 

@@ -20,7 +20,8 @@ std::string track_json_line(const TrackedFrame& f) {
   for (const auto& p : f.backbone) backbone.push_back({p.x, p.y});
   j["backbone"] = backbone;
   j["curvature"] = f.curvature;
-  j["quality"] = {{"residual_px", f.residual_px}, {"length", f.length},
+  j["quality"] = {{"residual_px", f.residual_px},
+                  {"length", f.length},
                   {"head_from_marker", f.head_from_marker}};
   return j.dump();
 }

@@ -10,5 +10,7 @@ void add_examples_command(CLI::App& app, int& status);
 void add_optimize_command(CLI::App& app, int& status);
 void add_reproduce_command(CLI::App& app, int& status);
 void add_can_command(CLI::App& app, int& status);
+void add_track_command(CLI::App& app, int& status);
+void add_calibrate_command(CLI::App& app, int& status);
 
 }  // namespace swimbench::bench

@@ -14,9 +14,9 @@ namespace swimbench::vision {
 
 struct BoardSpec {
   enum class Kind { kChessboard, kCharuco } kind = Kind::kChessboard;
-  int cols = 9, rows = 6;   // chessboard: inner corners; ChArUco: squares
-  double square = 0.025;    // metres
-  double marker = 0.0;      // ChArUco marker side, metres
+  int cols = 9, rows = 6;  // chessboard: inner corners; ChArUco: squares
+  double square = 0.025;   // metres
+  double marker = 0.0;     // ChArUco marker side, metres
   std::string dictionary = "DICT_4X4_50";
 };
 // "chessboard:9x6:0.025" or "charuco:7x5:0.04:0.03[:DICT_4X4_50]"; throws std::invalid_argument.
@@ -28,10 +28,12 @@ struct IntrinsicsResult {
   int views_used = 0;
   std::vector<std::string> rejected;  // images where the board was not found, and why
 };
-IntrinsicsResult calibrate_intrinsics(const std::vector<std::string>& images, const BoardSpec& board);
+IntrinsicsResult calibrate_intrinsics(const std::vector<std::string>& images,
+                                      const BoardSpec& board);
 // The same from images already in memory (named for the report).
 IntrinsicsResult calibrate_intrinsics(const std::vector<cv::Mat>& images,
-                                      const std::vector<std::string>& names, const BoardSpec& board);
+                                      const std::vector<std::string>& names,
+                                      const BoardSpec& board);
 
 struct TankMarker {
   int id = 0;
@@ -47,7 +49,8 @@ struct PointPair {
   cv::Point2d tank;
 };
 // JSON: {"dictionary": "DICT_4X4_50", "markers": [{"id": 0, "centre": [x, y], "size": 0.05}]}
-// or {"points": [{"pixel": [u, v], "tank": [x, y]}, ...]}; throws std::runtime_error naming the field.
+// or {"points": [{"pixel": [u, v], "tank": [x, y]}, ...]}; throws std::runtime_error naming the
+// field.
 MarkerLayout read_marker_layout(const std::string& path);
 std::vector<PointPair> read_point_pairs(const std::string& path);
 

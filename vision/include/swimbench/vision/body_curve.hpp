@@ -9,8 +9,8 @@
 namespace swimbench::vision {
 
 struct BodyFrame {
-  cv::Point2d centre;   // mean of the backbone positions over s
-  double heading = 0;   // mean tangent angle over s (radians, tail to head)
+  cv::Point2d centre;  // mean of the backbone positions over s
+  double heading = 0;  // mean tangent angle over s (radians, tail to head)
 };
 
 // Total polyline length.

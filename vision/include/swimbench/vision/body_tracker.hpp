@@ -16,15 +16,15 @@
 namespace swimbench::vision {
 
 struct TrackerOptions {
-  double body_length = 0.3;        // metres, known from the robot
-  double max_half_width = 0.012;   // metres, the body's widest half-width (for the expected area)
-  double marker_radius = 0.005;    // metres, the head marker's radius
-  int points = 50;                 // backbone points, tail to head
-  bool dark_body = true;           // false: a bright body on a dark background
-  double length_tolerance = 0.10;  // relative: a longer or shorter curve is not the body
+  double body_length = 0.3;          // metres, known from the robot
+  double max_half_width = 0.012;     // metres, the body's widest half-width (for the expected area)
+  double marker_radius = 0.005;      // metres, the head marker's radius
+  int points = 50;                   // backbone points, tail to head
+  bool dark_body = true;             // false: a bright body on a dark background
+  double length_tolerance = 0.10;    // relative: a longer or shorter curve is not the body
   double curvature_smoothing = 1.5;  // Gaussian sigma on the tangent angle, in backbone points
-  double untrusted_tips = 0.04;      // fraction of the points at each tip whose angle is extrapolated
-  double min_contrast = 25;        // grey levels: differences below are never the body
+  double untrusted_tips = 0.04;  // fraction of the points at each tip whose angle is extrapolated
+  double min_contrast = 25;      // grey levels: differences below are never the body
 };
 
 enum class TrackFailure {
@@ -44,8 +44,8 @@ struct TrackedFrame {
   double t = 0;
   bool valid = false;
   TrackFailure failure = TrackFailure::kNoBody;
-  std::string detail;  // numbers behind the failure
-  BodyFrame body;      // centre (metres) and heading (radians)
+  std::string detail;                 // numbers behind the failure
+  BodyFrame body;                     // centre (metres) and heading (radians)
   std::vector<cv::Point2d> backbone;  // tail to head, metres
   std::vector<double> curvature;      // 1/m at the backbone points
   double length = 0;                  // measured curve length, metres

@@ -25,7 +25,7 @@ struct CameraCalibration {
   int image_height = 0;
   bool has_intrinsics = false;
   cv::Matx33d camera_matrix = cv::Matx33d::eye();
-  std::vector<double> distortion;  // k1 k2 p1 p2 [k3 ...], OpenCV's order
+  std::vector<double> distortion;                    // k1 k2 p1 p2 [k3 ...], OpenCV's order
   cv::Matx33d tank_homography = cv::Matx33d::eye();  // undistorted pixel -> metres
 
   // Image pixels (as the camera delivers them) to tank-plane metres.

@@ -10,8 +10,8 @@
 namespace swimbench::vision {
 
 struct MeasuredCurvatureField {
-  int s_points = 0;    // along the body, tail to head
-  int phase_bins = 0;  // phase in [0, 1) of the period
+  int s_points = 0;           // along the body, tail to head
+  int phase_bins = 0;         // phase in [0, 1) of the period
   std::vector<double> kappa;  // [bin * s_points + i], 1/m; NaN where no valid frame fell
   std::vector<int> frames;    // valid frames per bin
   double at(int bin, int i) const { return kappa[static_cast<std::size_t>(bin * s_points + i)]; }
@@ -22,8 +22,8 @@ MeasuredCurvatureField phase_averaged_curvature(const std::vector<TrackedFrame>&
 
 struct CycleDisplacement {
   bool valid = false;
-  std::string reason;  // why not, when not valid
-  int cycles = 0;      // whole cycles averaged
+  std::string reason;              // why not, when not valid
+  int cycles = 0;                  // whole cycles averaged
   double x = 0, y = 0, theta = 0;  // metres, metres, radians per cycle
 };
 

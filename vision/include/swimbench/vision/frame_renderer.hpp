@@ -17,22 +17,22 @@ struct BodyAppearance {
   double max_half_width = 0.012;  // metres, at the widest point
   double body_level = 50;         // grey level of the body
   double background_level = 190;
-  double marker_level = 250;      // the head marker (a bright disk on the body)
-  double marker_radius = 0.005;   // metres
-  double marker_offset = 0.02;    // metres from the head end along the body
-  bool dark_body = true;          // false: a bright body on a dark background (levels swapped)
+  double marker_level = 250;     // the head marker (a bright disk on the body)
+  double marker_radius = 0.005;  // metres
+  double marker_offset = 0.02;   // metres from the head end along the body
+  bool dark_body = true;         // false: a bright body on a dark background (levels swapped)
 };
 
 struct SceneEffects {
-  double gradient = 40;       // grey levels of lighting change across the image (left to right)
-  double vignette = 15;       // grey levels darker in the corners
-  double noise_sigma = 4;     // Gaussian sensor noise, grey levels
-  double blur_sigma = 0.8;    // optics, pixels
-  bool show_marker = true;    // false: the marker is hidden (glare, occlusion)
+  double gradient = 40;     // grey levels of lighting change across the image (left to right)
+  double vignette = 15;     // grey levels darker in the corners
+  double noise_sigma = 4;   // Gaussian sensor noise, grey levels
+  double blur_sigma = 0.8;  // optics, pixels
+  bool show_marker = true;  // false: the marker is hidden (glare, occlusion)
   // Failure cases:
   std::vector<cv::Point2d> bright_spots;  // reflections in the water (tank metres)
   double bright_spot_radius = 0.01;
-  std::vector<cv::Rect2d> occluders;      // regions hidden by a background-coloured object (metres)
+  std::vector<cv::Rect2d> occluders;  // regions hidden by a background-coloured object (metres)
   std::vector<std::vector<cv::Point2d>> other_bodies;  // a second body-like object
 };
 

@@ -37,12 +37,12 @@ class FrameSource {
 struct CameraSettings {
   int width = 0, height = 0;  // 0: leave as the device has it
   double fps = 0;
-  double exposure = 0;        // 0: automatic; else the driver's exposure units
+  double exposure = 0;  // 0: automatic; else the driver's exposure units
 };
 
 // SOURCE: /dev/videoN or an integer (camera), a directory (images in name order, at `fps`), or a
 // video file. Throws FrameSourceError saying why it cannot open.
-std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const CameraSettings& camera,
-                                               double folder_fps);
+std::unique_ptr<FrameSource> open_frame_source(const std::string& source,
+                                               const CameraSettings& camera, double folder_fps);
 
 }  // namespace swimbench::vision

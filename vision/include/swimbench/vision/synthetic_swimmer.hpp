@@ -16,9 +16,9 @@ struct SyntheticSwimmer {
   double speed = 0.05;      // metres per second
   double turn_rate = 0.0;   // radians per second
   BodyFrame start{{0.0, 0.0}, 0.0};
-  int samples = 201;        // truth resolution along the body
+  int samples = 201;  // truth resolution along the body
 
-  std::vector<double> curvature(double t) const;  // at `samples` points
+  std::vector<double> curvature(double t) const;              // at `samples` points
   std::vector<double> curvature(double t, int points) const;  // at `points` evenly spaced points
   BodyFrame frame(double t) const;
   std::vector<cv::Point2d> backbone(double t) const;

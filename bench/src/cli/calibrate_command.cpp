@@ -1,0 +1,135 @@
+// `swimbench calibrate intrinsics|tank`: the two calibration steps of the tank operator guide,
+// writing the calibration file of formats.md (OpenCV FileStorage).
+#include <iostream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "swimbench/bench/commands.hpp"
+#include "swimbench/vision/board_calibration.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+namespace vis = swimbench::vision;
+
+struct IntrinsicsOptions {
+  std::vector<std::string> images;
+  std::string board, out;
+};
+
+struct TankOptions {
+  std::string image, markers, points, calib, out;
+};
+
+int run_intrinsics(const IntrinsicsOptions& o) {
+  vis::BoardSpec spec;
+  try {
+    spec = vis::parse_board_spec(o.board);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "swimbench calibrate intrinsics: " << e.what() << "\n";
+    return 2;
+  }
+  vis::IntrinsicsResult r;
+  try {
+    r = vis::calibrate_intrinsics(o.images, spec);
+  } catch (const std::exception& e) {
+    std::cerr << "swimbench calibrate intrinsics: " << e.what() << "\n";
+    return 1;
+  }
+  for (const auto& why : r.rejected) std::cerr << "  skipped " << why << "\n";
+  vis::write_calibration(o.out, r.calibration);
+  const auto& k = r.calibration.camera_matrix;
+  std::cout << "views used " << r.views_used << " of " << o.images.size() << ", reprojection error "
+            << r.rms_px << " px\nfx " << k(0, 0) << " fy " << k(1, 1) << " cx " << k(0, 2) << " cy "
+            << k(1, 2) << "\nwrote " << o.out
+            << " (tank_homography is the identity until `calibrate tank`)\n";
+  return 0;
+}
+
+int run_tank(const TankOptions& o) {
+  vis::CameraCalibration intrinsics;
+  const cv::Mat image = o.image.empty() ? cv::Mat() : cv::imread(o.image, cv::IMREAD_GRAYSCALE);
+  if (!o.image.empty() && image.empty()) {
+    std::cerr << "swimbench calibrate tank: cannot read " << o.image << "\n";
+    return 2;
+  }
+  if (!o.calib.empty()) {
+    intrinsics = vis::read_calibration(o.calib);
+  } else if (!image.empty()) {
+    intrinsics.image_width = image.cols;
+    intrinsics.image_height = image.rows;
+  }
+  vis::TankResult r;
+  try {
+    if (!o.markers.empty()) {
+      if (image.empty()) {
+        std::cerr << "swimbench calibrate tank: --markers needs the IMAGE of the tank\n";
+        return 2;
+      }
+      r = vis::calibrate_tank(image, intrinsics, vis::read_marker_layout(o.markers));
+    } else {
+      r = vis::calibrate_tank(intrinsics, vis::read_point_pairs(o.points));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "swimbench calibrate tank: " << e.what() << "\n";
+    return 1;
+  }
+  if (r.calibration.image_width == 0) {
+    std::cerr << "swimbench calibrate tank: give IMAGE or --calib so the image size is known\n";
+    return 2;
+  }
+  vis::write_calibration(o.out, r.calibration);
+  std::cout << "points " << r.points;
+  if (!r.markers_seen.empty()) std::cout << " (" << r.markers_seen.size() << " markers)";
+  std::cout << ", residual " << r.rms_m * 1000 << " mm in the tank plane\nwrote " << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app, int& status) {
+  CLI::App* cal =
+      app.add_subcommand("calibrate", "Calibrate the tank camera (docs/tank-operator-guide.md)");
+  cal->require_subcommand(1);
+  auto io = std::make_shared<IntrinsicsOptions>();
+  CLI::App* in =
+      cal->add_subcommand("intrinsics", "Camera matrix and lens distortion from board views");
+  in->add_option("images", io->images, "views of the board at different angles")
+      ->required()
+      ->check(CLI::ExistingFile);
+  in->add_option("--board", io->board,
+                 "chessboard:COLSxROWS:SQUARE or charuco:COLSxROWS:SQUARE:MARKER[:DICT]")
+      ->required();
+  in->add_option("--out", io->out, "calibration file to write (.yaml or .json)")->required();
+  in->callback([io, &status] { status = run_intrinsics(*io); });
+
+  auto to = std::make_shared<TankOptions>();
+  CLI::App* tank = cal->add_subcommand(
+      "tank", "Homography from the undistorted image to the tank plane in metres");
+  tank->add_option("image", to->image, "image of the tank with the markers at the swimming depth")
+      ->check(CLI::ExistingFile);
+  auto* m = tank->add_option("--markers", to->markers, "ArUco marker layout (JSON)")
+                ->check(CLI::ExistingFile);
+  auto* p = tank->add_option("--points", to->points, "measured point pairs instead (JSON)")
+                ->check(CLI::ExistingFile);
+  m->excludes(p);
+  tank->add_option("--calib", to->calib,
+                   "intrinsics from `calibrate intrinsics` (default: an ideal camera)")
+      ->check(CLI::ExistingFile);
+  tank->add_option("--out", to->out, "calibration file to write")->required();
+  tank->callback([to, m, p, &status] {
+    if (m->count() == 0 && p->count() == 0) {
+      std::cerr << "swimbench calibrate tank: give --markers FILE (with IMAGE) or --points FILE\n";
+      status = 2;
+      return;
+    }
+    try {
+      status = run_tank(*to);
+    } catch (const vis::CalibrationError& e) {
+      std::cerr << "swimbench calibrate tank: " << e.what() << "\n";
+      status = 2;
+    }
+  });
+}
+
+}  // namespace swimbench::bench
