@@ -9,7 +9,8 @@ packages=(
   nlohmann-json3-dev   # gait files and --json output
   libcli11-dev         # command line
   libnlopt-cxx-dev     # co-optimisation
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # figures (vision later)
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # figures
+  libopencv-calib3d-dev libopencv-videoio-dev libopencv-highgui-dev libopencv-contrib-dev  # vision
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format
   clang libclang-rt-14-dev  # libFuzzer targets for the CAN decoders
