@@ -4,10 +4,14 @@
 
 #include <cmath>
 
+#include <filesystem>
+
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "swimbench/vision/body_tracker.hpp"
 #include "swimbench/vision/frame_renderer.hpp"
+#include "swimbench/vision/frame_source.hpp"
 #include "swimbench/vision/synthetic_swimmer.hpp"
 
 namespace swimbench::vision {
@@ -58,6 +62,35 @@ TEST(BodyTracker, FollowsASwimmingBodyThroughALensAndPerspective) {
   }
   EXPECT_LT(worst_centre, 0.004);  // 0.4 % of L in the worst of 60 frames
   EXPECT_LT(worst_kappa, 0.10);    // 10 % of peak in the worst frame (medians: bench_track)
+}
+
+TEST(BodyTracker, ReadsAVideoFileThroughTheFrameSource) {
+  Scene s;
+  namespace fs = std::filesystem;
+  const fs::path video =
+      fs::temp_directory_path() / ("sb-track-" + std::to_string(::getpid()) + ".avi");
+  {
+    cv::VideoWriter w(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 60,
+                      cv::Size(640, 480), false);
+    ASSERT_TRUE(w.isOpened());
+    for (int f = 0; f < 20; ++f)
+      w.write(render_frame(s.cal, s.swimmer.backbone(f / 60.0), s.body, s.effects, s.rng));
+  }
+  auto source = open_frame_source(video.string(), {}, 60);
+  int frames = 0, valid = 0;
+  while (auto f = source->next()) {
+    const TrackedFrame out = s.tracker.track(f->image, f->index, f->t);
+    ++frames;
+    if (!out.valid) continue;
+    ++valid;
+    EXPECT_LT(cv::norm(out.body.centre -
+                       body_frame(s.swimmer.backbone(static_cast<double>(f->index) / 60.0)).centre),
+              0.003);
+  }
+  EXPECT_EQ(frames, 20);
+  EXPECT_EQ(valid, 20);
+  fs::remove(video);
+  EXPECT_THROW(open_frame_source("/nonexistent/video.mp4", {}, 60), FrameSourceError);
 }
 
 TEST(BodyTracker, BrightBodyOnDarkBackgroundWithTheOtherPolarity) {

@@ -15,6 +15,7 @@
 
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/vision/body_tracker.hpp"
+#include "swimbench/vision/cycle_analysis.hpp"
 #include "swimbench/vision/frame_renderer.hpp"
 #include "swimbench/vision/frame_source.hpp"
 #include "swimbench/vision/synthetic_swimmer.hpp"
@@ -35,6 +36,7 @@ struct TrackOptions {
   long max_frames = 0;
   bool show = false;
   bool bright_body = false;
+  double period = 0;  // the gait period: report the displacement per cycle
 };
 
 cv::Mat annotate(const cv::Mat& image, const vis::TrackedFrame& f) {
@@ -88,10 +90,12 @@ int run_track(TrackOptions o) {
   cv::VideoWriter writer;
   std::vector<vis::Frame> learning;
   std::map<std::string, long> reasons;
+  std::vector<vis::TrackedFrame> window;  // kept only for --period
   long count = 0, valid = 0;
   const auto start = std::chrono::steady_clock::now();
   auto emit = [&](const vis::Frame& frame, const vis::TrackedFrame& t) {
     out << vis::track_json_line(t) << '\n';
+    if (o.period > 0 && t.valid) window.push_back(t);
     ++count;
     if (t.valid)
       ++valid;
@@ -152,7 +156,19 @@ int run_track(TrackOptions o) {
             << valid << " valid";
   for (const auto& [why, n] : reasons) std::cerr << ", " << n << " " << why;
   if (source->lost_frames() > 0) std::cerr << ", " << source->lost_frames() << " unreadable";
-  std::cerr << " (" << static_cast<int>(static_cast<double>(count) / std::max(seconds, 1e-9)) << " frames/s)\n";
+  std::cerr << " (" << static_cast<int>(static_cast<double>(count) / std::max(seconds, 1e-9))
+            << " frames/s)\n";
+  if (o.period > 0) {
+    const double t0 = window.empty() ? 0.0 : window.front().t;
+    const vis::CycleDisplacement d =
+        vis::displacement_per_cycle(window, o.period, t0, 3.0 / o.folder_fps);
+    if (d.valid) {
+      std::cerr << "displacement per cycle over " << d.cycles << " cycles (reported frame): x "
+                << d.x << " m, y " << d.y << " m, theta " << d.theta << " rad\n";
+    } else {
+      std::cerr << "displacement per cycle: " << d.reason << "\n";
+    }
+  }
   return count > 0 ? 0 : 1;
 }
 
@@ -236,6 +252,9 @@ void add_track_command(CLI::App& app, int& status) {
   c->add_option("--height", o->camera.height, "camera: frame height");
   c->add_option("--camera-fps", o->camera.fps, "camera: frame rate");
   c->add_option("--exposure", o->camera.exposure, "camera: manual exposure (driver units)");
+  c->add_option("--period", o->period,
+                "gait period in seconds: also report the displacement per cycle")
+      ->check(CLI::PositiveNumber);
   c->add_option("--max-frames", o->max_frames, "stop after N frames")->check(CLI::PositiveNumber);
   c->add_option("--out", o->out, "write the JSON Lines here (default: standard output)");
   c->add_flag("--show", o->show, "show the tracked curve in a window");
