@@ -24,6 +24,18 @@ bool known_state(std::uint8_t s) {
   return s == 0x00 || s == 0x04 || s == 0x05 || s == 0x7F;
 }
 
+// The common head of a 48-byte CAN FD command or status frame: counter and channel count.
+CanFrame fd_frame(std::uint32_t id, std::uint8_t counter, std::uint8_t channels) {
+  CanFrame f;
+  f.id = id;
+  f.fd = true;
+  f.flags = kCanFdBrs;
+  f.len = kFdPayloadLength;
+  f.data[0] = counter;
+  f.data[1] = channels;
+  return f;
+}
+
 DecodedFrame with_error(FrameKind kind, DecodeError error) {
   DecodedFrame d;
   d.kind = kind;
@@ -123,18 +135,14 @@ std::uint32_t ActuatorProtocol::status_id() const {
 
 CanFrame ActuatorProtocol::encode_command(unsigned index, std::uint8_t counter,
                                           const std::array<std::int16_t, kMaxChannels>& raw) const {
-  CanFrame f;
-  f.id = command_id();
   if (config_.fd) {
-    f.fd = true;
-    f.flags = kCanFdBrs;
-    f.len = kFdPayloadLength;
-    f.data[0] = counter;
-    f.data[1] = config_.channels;
+    CanFrame f = fd_frame(command_id(), counter, config_.channels);
     for (unsigned c = 0; c < config_.channels; ++c) put_i16(&f.data[2 + 2 * c], raw[c]);
     f.data[kFdPayloadLength - 1] = frame_crc(f.id, f.data.data(), kFdPayloadLength - 1);
     return f;
   }
+  CanFrame f;
+  f.id = command_id();
   f.len = 8;
   f.data[0] = static_cast<std::uint8_t>(((index & 0xF) << 4) | (counter & 0xF));
   for (unsigned k = 0; k < kChannelsPerClassicFrame; ++k) {
@@ -148,14 +156,8 @@ CanFrame ActuatorProtocol::encode_command(unsigned index, std::uint8_t counter,
 CanFrame ActuatorProtocol::encode_status(
     unsigned index, std::uint8_t counter, const std::array<std::int16_t, kMaxChannels>& raw,
     const std::array<ChannelState, kMaxChannels>& state) const {
-  CanFrame f;
-  f.id = status_id();
   if (config_.fd) {
-    f.fd = true;
-    f.flags = kCanFdBrs;
-    f.len = kFdPayloadLength;
-    f.data[0] = counter;
-    f.data[1] = config_.channels;
+    CanFrame f = fd_frame(status_id(), counter, config_.channels);
     std::uint32_t bits = 0;
     for (unsigned c = 0; c < config_.channels; ++c) {
       put_i16(&f.data[2 + 2 * c], raw[c]);
@@ -164,6 +166,8 @@ CanFrame ActuatorProtocol::encode_status(
     for (unsigned b = 0; b < 4; ++b) f.data[34 + b] = static_cast<std::uint8_t>(bits >> (8 * b));
     return f;
   }
+  CanFrame f;
+  f.id = status_id();
   f.len = 8;
   f.data[0] = static_cast<std::uint8_t>(((index & 0xF) << 4) | (counter & 0xF));
   std::uint8_t bits = 0;

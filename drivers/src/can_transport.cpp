@@ -1,5 +1,8 @@
 #include "swimbench/drivers/can_transport.hpp"
 
+#include <poll.h>
+
+#include <cerrno>
 #include <ctime>
 
 #include "transports.hpp"
@@ -36,6 +39,13 @@ std::unique_ptr<CanTransport> open_transport(const std::string& url) {
   if (url.rfind("udp:", 0) == 0) return open_udp(url.substr(4));
   throw TransportError("unknown CAN transport URL '" + url +
                        "' (expected socketcan:IFACE or udp:HOST:PORT@LOCALPORT)");
+}
+
+int wait_readable(int fd, int timeout_ms) {
+  pollfd p{fd, POLLIN, 0};
+  const int r = ::poll(&p, 1, timeout_ms);
+  if (r < 0) return errno == EINTR ? 0 : -1;
+  return r > 0 ? 1 : 0;
 }
 
 std::uint64_t realtime_now_us() {

@@ -53,10 +53,8 @@ class SocketCanTransport final : public CanTransport {
   ~SocketCanTransport() override { ::close(fd_); }
 
   bool receive(std::vector<ReceivedFrame>& out, int timeout_ms) override {
-    pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, timeout_ms);
-    if (r < 0) return errno == EINTR;
-    if (r == 0) return true;
+    const int ready = wait_readable(fd_, timeout_ms);
+    if (ready <= 0) return ready == 0;
     for (;;) {
       canfd_frame raw{};
       iovec iov{&raw, sizeof raw};

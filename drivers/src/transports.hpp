@@ -10,6 +10,8 @@ namespace swimbench::drivers {
 std::unique_ptr<CanTransport> open_socketcan(const std::string& interface);
 // "HOST:PORT@LOCALPORT"
 std::unique_ptr<CanTransport> open_udp(const std::string& spec);
+// Waits for the descriptor to be readable: 1 ready, 0 timed out (or interrupted), -1 error.
+int wait_readable(int fd, int timeout_ms);
 // Whether a frame passes a filter list the way the kernel's CAN_RAW_FILTER decides it.
 bool passes_filters(const std::vector<CanFilter>& filters, const CanFrame& frame);
 

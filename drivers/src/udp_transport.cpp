@@ -47,10 +47,8 @@ class UdpTransport final : public CanTransport {
   ~UdpTransport() override { ::close(fd_); }
 
   bool receive(std::vector<ReceivedFrame>& out, int timeout_ms) override {
-    pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, timeout_ms);
-    if (r < 0) return errno == EINTR;
-    if (r == 0) return true;
+    const int ready = wait_readable(fd_, timeout_ms);
+    if (ready <= 0) return ready == 0;
     for (;;) {
       const ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
       if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR;

@@ -13,16 +13,13 @@
 #include "swimbench/vision/frame_renderer.hpp"
 #include "swimbench/vision/frame_source.hpp"
 #include "swimbench/vision/synthetic_swimmer.hpp"
+#include "test_camera.hpp"
 
 namespace swimbench::vision {
 namespace {
 
 CameraCalibration camera() {
-  CameraCalibration c = ideal_camera(640, 480, 1000, {320, 240});
-  c.has_intrinsics = true;
-  c.camera_matrix = cv::Matx33d(610, 0, 318, 0, 612, 243, 0, 0, 1);
-  c.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
-  return c;
+  return test::distorted_camera();
 }
 
 struct Scene {

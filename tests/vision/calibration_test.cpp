@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "swimbench/vision/camera_calibration.hpp"
+#include "test_camera.hpp"
 
 namespace swimbench::vision {
 namespace {
@@ -17,11 +18,7 @@ fs::path temp(const std::string& name) {
 }
 
 CameraCalibration distorted() {
-  CameraCalibration c = ideal_camera(640, 480, 1000, {320, 240});
-  c.has_intrinsics = true;
-  c.camera_matrix = cv::Matx33d(610, 0, 318, 0, 612, 243, 0, 0, 1);
-  c.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
-  return c;
+  return test::distorted_camera();
 }
 
 TEST(Calibration, RoundTripsInYamlAndJson) {
