@@ -18,6 +18,16 @@ target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMB
 target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision CLI11::CLI11
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
 
+# The simulated plant: robot-side controller (drivers/), actuator dynamics, the swimming body.
+add_library(swimbench_plant STATIC
+  src/plant/actuator_dynamics.cpp
+  src/plant/simulated_plant.cpp
+  src/plant/swimming_body.cpp
+)
+target_include_directories(swimbench_plant PUBLIC include)
+target_link_libraries(swimbench_plant PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision
+                                      PRIVATE swimbench_flags)
+
 add_executable(swimbench src/cli/main.cpp)
 target_compile_definitions(swimbench PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swimbench PRIVATE swimbench_cli swimbench_flags)

@@ -1,0 +1,71 @@
+#include "swimbench/bench/plant/simulated_plant.hpp"
+
+#include <stdexcept>
+
+namespace swimbench::bench {
+
+SimulatedPlant::SimulatedPlant(const PlantConfig& config)
+    : config_(config),
+      controller_(config.controller),
+      body_(config.actuator_shapes, config.fluid, config.body_length, config.segments) {
+  const std::size_t n = config.actuator_shapes.size();
+  if (n != config.actuators.size() || n != config.controller.protocol.channels) {
+    throw std::invalid_argument(
+        "plant: actuator shapes, actuator models and controller channels must agree (" +
+        std::to_string(n) + ", " + std::to_string(config.actuators.size()) + ", " +
+        std::to_string(config.controller.protocol.channels) + ")");
+  }
+  for (const auto& m : config.actuators) actuators_.emplace_back(m);
+}
+
+void SimulatedPlant::boot(std::uint64_t now_us) {
+  controller_.boot(now_us);
+  last_us_ = start_us_ = now_us;
+}
+
+void SimulatedPlant::on_frame(const drivers::CanFrame& frame, std::uint64_t now_us) {
+  controller_.on_frame(frame, now_us);
+}
+
+void SimulatedPlant::step(std::uint64_t now_us) {
+  controller_.tick(now_us);
+  if (now_us <= last_us_) return;
+  const double dt = static_cast<double>(now_us - last_us_) * 1e-6;
+  last_us_ = now_us;
+  Eigen::VectorXd states(static_cast<Eigen::Index>(actuators_.size()));
+  for (std::size_t c = 0; c < actuators_.size(); ++c) {
+    states[static_cast<Eigen::Index>(c)] =
+        actuators_[c].step(controller_.setpoint(static_cast<unsigned>(c)), dt);
+    controller_.set_measured(static_cast<unsigned>(c),
+                             drivers::to_raw(states[static_cast<Eigen::Index>(c)]));
+  }
+  body_.advance(states, dt);
+}
+
+void SimulatedPlant::place(const Eigen::VectorXd& states, const optimizer::SE2& pose) {
+  for (std::size_t c = 0; c < actuators_.size(); ++c)
+    actuators_[c].reset(states[static_cast<Eigen::Index>(c)]);
+  body_.place(states, pose);
+}
+
+cv::Mat SimulatedPlant::camera_frame(const vision::CameraCalibration& calibration,
+                                     const vision::BodyAppearance& body,
+                                     const vision::SceneEffects& effects, std::mt19937& rng) const {
+  vision::BodyAppearance b = body;
+  b.length = body_.length();
+  return vision::render_frame(calibration, body_.backbone(201), b, effects, rng);
+}
+
+PlantTruth SimulatedPlant::truth() const {
+  PlantTruth t;
+  t.t = static_cast<double>(last_us_ - start_us_) * 1e-6;
+  t.pose = body_.pose();
+  for (std::size_t c = 0; c < actuators_.size(); ++c) {
+    t.actuator_states.push_back(actuators_[c].state());
+    t.setpoints.push_back(controller_.setpoint(static_cast<unsigned>(c)));
+  }
+  t.wall_clearance = body_.wall_clearance(config_.tank);
+  return t;
+}
+
+}  // namespace swimbench::bench
