@@ -36,6 +36,10 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(Threads REQUIRED)
+# LCM 1.3.1 (Debian 12) has no CMake config: pkg-config for the library, lcm-gen by hand.
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+find_program(LCM_GEN lcm-gen REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED IMPORTED_TARGET yaml-cpp)
 
 # Debian 12 ships OpenCV's CMake config only with the full libopencv-dev; the figures need just
 # core, imgproc and imgcodecs, so find those three directly.

@@ -10,22 +10,50 @@ add_library(swimbench_cli STATIC
   src/cli/optimize_support.cpp
   src/cli/reproduce_command.cpp
   src/cli/track_command.cpp
+  src/nodes/plant_node.cpp
   src/figures/paper_figures.cpp
 )
 target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                                  SWIMBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision CLI11::CLI11
+target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision swimbench_plant
+                                           swimbench_lcmtypes CLI11::CLI11
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
+
+# LCM message types: C++11 headers and Python modules generated from the same .lcm files.
+file(GLOB SWIMBENCH_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcm/*.lcm)
+set(SWIMBENCH_LCM_OUT ${CMAKE_BINARY_DIR}/lcmtypes)
+set(SWIMBENCH_LCM_HEADERS "")
+foreach(f ${SWIMBENCH_LCM_FILES})
+  get_filename_component(name ${f} NAME_WE)
+  list(APPEND SWIMBENCH_LCM_HEADERS ${SWIMBENCH_LCM_OUT}/swimbench_lcm/${name}.hpp)
+endforeach()
+add_custom_command(
+  OUTPUT ${SWIMBENCH_LCM_HEADERS}
+  COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${SWIMBENCH_LCM_OUT}
+          --python --ppath ${SWIMBENCH_LCM_OUT}/python ${SWIMBENCH_LCM_FILES}
+  DEPENDS ${SWIMBENCH_LCM_FILES}
+  COMMENT "lcm-gen: C++ and Python message types")
+add_custom_target(swimbench_lcm_generate DEPENDS ${SWIMBENCH_LCM_HEADERS})
+add_library(swimbench_lcmtypes INTERFACE)
+add_dependencies(swimbench_lcmtypes swimbench_lcm_generate)
+target_include_directories(swimbench_lcmtypes SYSTEM INTERFACE ${SWIMBENCH_LCM_OUT})
+target_link_libraries(swimbench_lcmtypes INTERFACE PkgConfig::LCM)
+# lcm-gen 1.3.1's decoders trip GCC 12's flow warnings once inlined (a hash read through a
+# pointer, string copies); the generated code is not ours to fix, so only TUs using it relax them.
+target_compile_options(swimbench_lcmtypes INTERFACE -Wno-maybe-uninitialized -Wno-restrict)
+set(SWIMBENCH_LCM_PYTHON ${SWIMBENCH_LCM_OUT}/python PARENT_SCOPE)
 
 # The simulated plant: robot-side controller (drivers/), actuator dynamics, the swimming body.
 add_library(swimbench_plant STATIC
   src/plant/actuator_dynamics.cpp
+  src/plant/plant_config.cpp
   src/plant/simulated_plant.cpp
   src/plant/swimming_body.cpp
 )
 target_include_directories(swimbench_plant PUBLIC include)
 target_link_libraries(swimbench_plant PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision
+                                      PRIVATE PkgConfig::YAML_CPP
                                       PRIVATE swimbench_flags)
 
 add_executable(swimbench src/cli/main.cpp)

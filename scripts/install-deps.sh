@@ -11,6 +11,9 @@ packages=(
   libnlopt-cxx-dev     # co-optimisation
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # figures
   libopencv-calib3d-dev libopencv-videoio-dev libopencv-highgui-dev libopencv-contrib-dev  # vision
+  liblcm-dev liblcm-bin libglib2.0-dev  # LCM messaging (lcm-gen, lcm-logger); glib for pkg-config lcm
+  libyaml-cpp-dev      # the plant's configuration
+  python3              # generated LCM modules decode logs in lab scripts (and a test)
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format
   clang libclang-rt-14-dev  # libFuzzer targets for the CAN decoders

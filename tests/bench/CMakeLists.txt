@@ -8,3 +8,11 @@ add_dependencies(vision_cli_tests swimbench)
 target_link_libraries(vision_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 swimbench_test(plant_tests integration plant_test.cpp)
 target_link_libraries(plant_tests PRIVATE swimbench_plant)
+swimbench_test(lcm_types_tests unit lcm_types_test.cpp)
+target_link_libraries(lcm_types_tests PRIVATE swimbench_lcmtypes)
+# The plant node with LCM in a private network namespace (needs root for unshare -n).
+add_test(NAME plant_node_lcm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plant_node_test.sh $<TARGET_FILE:swimbench>
+                 $<TARGET_FILE:can_probe> ${PROJECT_SOURCE_DIR}/examples/plant.yaml
+                 ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
+set_tests_properties(plant_node_lcm PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE)

@@ -12,5 +12,6 @@ void add_reproduce_command(CLI::App& app, int& status);
 void add_can_command(CLI::App& app, int& status);
 void add_track_command(CLI::App& app, int& status);
 void add_calibrate_command(CLI::App& app, int& status);
+void add_plant_command(CLI::App& app, int& status);
 
 }  // namespace swimbench::bench

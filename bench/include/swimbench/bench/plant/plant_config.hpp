@@ -1,0 +1,39 @@
+#pragma once
+// The simulated plant's YAML configuration (docs/plant.md, examples/plant.yaml).
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "swimbench/bench/plant/simulated_plant.hpp"
+
+namespace swimbench::bench {
+
+class PlantConfigError : public std::runtime_error {
+ public:
+  PlantConfigError(const std::string& file, const std::string& key, const std::string& expected)
+      : std::runtime_error(file + ": " + key + ": expected " + expected), key_(key) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+struct CameraConfig {
+  int width = 640, height = 480;
+  double fps = 60;
+  double noise = 4;
+  double pixels_per_metre = 533;  // the 1.2 m tank across 640 pixels
+};
+
+struct PlantSetup {
+  PlantConfig plant;
+  CameraConfig camera;
+  double max_half_width = 0.012;
+  double wall_margin = 0.05;
+  std::uint32_t seed = 1;
+};
+
+// Reads and checks every key; unknown keys are refused (a typo must not silently use a default).
+PlantSetup read_plant_config(const std::string& path);
+
+}  // namespace swimbench::bench

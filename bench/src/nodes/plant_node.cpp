@@ -1,0 +1,187 @@
+// `swimbench plant --can URL --config FILE`: the simulated robot as a node. The robot-side
+// controller answers on the CAN transport (UDP here, as the real board would on SocketCAN); the
+// actuators and the body run at 1 kHz; at the camera rate it publishes the rendered frame
+// (CAMERA) and the ground truth (PLANT_TRUTH); NODE_STATUS once a second. SIGINT/SIGTERM stop it
+// cleanly. The camera's calibration is written next to the run so the tracker can use it.
+#include <poll.h>
+#include <sys/prctl.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <lcm/lcm-cpp.hpp>
+#include <swimbench_lcm/camera_image_t.hpp>
+#include <swimbench_lcm/node_status_t.hpp>
+#include <swimbench_lcm/plant_truth_t.hpp>
+
+#include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/drivers/can_transport.hpp"
+#include "swimbench/drivers/frame_description.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+namespace drv = swimbench::drivers;
+
+std::atomic<bool> g_stop{false};
+extern "C" void stop_plant(int) {
+  g_stop = true;
+}
+
+const char* state_name(drv::NodeState s) {
+  switch (s) {
+    case drv::NodeState::kBoot:
+      return "boot";
+    case drv::NodeState::kPreOperational:
+      return "pre-operational";
+    case drv::NodeState::kOperational:
+      return "operational";
+    case drv::NodeState::kStopped:
+      return "stopped";
+  }
+  return "?";
+}
+
+struct PlantNodeOptions {
+  std::string can, config, lcm_url, calib_out;
+  double seconds = 0;
+};
+
+int run_plant(const PlantNodeOptions& o) {
+  const PlantSetup setup = read_plant_config(o.config);
+  SimulatedPlant plant(setup.plant);
+  auto transport = drv::open_transport(o.can);
+  lcm::LCM lcm(o.lcm_url);
+  if (!lcm.good()) {
+    std::cerr << "swimbench plant: LCM provider '"
+              << (o.lcm_url.empty() ? "(LCM_DEFAULT_URL)" : o.lcm_url)
+              << "' did not start (is there a multicast route?)\n";
+    return 1;
+  }
+  const CameraConfig& cam = setup.camera;
+  const vision::CameraCalibration cal = vision::ideal_camera(
+      cam.width, cam.height, cam.pixels_per_metre, {cam.width / 2.0, cam.height / 2.0});
+  if (!o.calib_out.empty()) vision::write_calibration(o.calib_out, cal);
+  vision::BodyAppearance look;
+  look.max_half_width = setup.max_half_width;
+  vision::SceneEffects effects;
+  effects.noise_sigma = cam.noise;
+  std::mt19937 rng(setup.seed);
+  std::signal(SIGINT, stop_plant);
+  std::signal(SIGTERM, stop_plant);
+  ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+
+  const std::uint64_t start = drv::monotonic_now_us();
+  const std::uint64_t frame_us = static_cast<std::uint64_t>(1e6 / cam.fps);
+  std::uint64_t next_physics = start, next_frame = start, next_status = start;
+  long frames = 0;
+  std::int64_t rx = 0;
+  plant.boot(start);
+  std::vector<drv::ReceivedFrame> in;
+  while (!g_stop) {
+    std::uint64_t now = drv::monotonic_now_us();
+    if (o.seconds > 0 && now - start >= static_cast<std::uint64_t>(o.seconds * 1e6)) break;
+    const std::uint64_t deadline = std::min(next_physics, next_frame);
+    if (now < deadline) {
+      const std::uint64_t wait = deadline - now;
+      timespec ts{static_cast<time_t>(wait / 1000000), static_cast<long>((wait % 1000000) * 1000)};
+      pollfd p{transport->fd(), POLLIN, 0};
+      ::ppoll(&p, 1, &ts, nullptr);
+      now = drv::monotonic_now_us();
+    }
+    in.clear();
+    if (!transport->receive(in, 0)) break;
+    for (const auto& r : in) plant.on_frame(r.frame, now);
+    rx += static_cast<std::int64_t>(in.size());
+    if (now >= next_physics) {
+      plant.step(now);
+      next_physics += 1000;
+      if (now > next_physics + 20000) next_physics = now + 1000;  // after a stall, do not race
+    }
+    drv::CanFrame f;
+    while (plant.pop_frame(f)) transport->send(f);
+    if (now >= next_frame) {
+      next_frame += frame_us;
+      if (now > next_frame + 5 * frame_us) next_frame = now + frame_us;
+      const std::int64_t utime = static_cast<std::int64_t>(drv::realtime_now_us());
+      const cv::Mat img = plant.camera_frame(cal, look, effects, rng);
+      swimbench_lcm::camera_image_t m;
+      m.utime = utime;
+      m.frame = frames++;
+      m.width = img.cols;
+      m.height = img.rows;
+      m.stride = static_cast<std::int32_t>(img.step[0]);
+      m.pixel_format = "GRAY8";
+      m.size = static_cast<std::int32_t>(img.total());
+      m.data.assign(img.data, img.data + img.total());
+      lcm.publish("CAMERA", &m);
+      const PlantTruth t = plant.truth();
+      swimbench_lcm::plant_truth_t tm;
+      tm.utime = utime;
+      tm.t = t.t;
+      tm.pose[0] = t.pose.x();
+      tm.pose[1] = t.pose.y();
+      tm.pose[2] = t.pose.theta();
+      tm.wall_clearance = t.wall_clearance;
+      tm.near_wall = t.wall_clearance < setup.wall_margin;
+      tm.count = static_cast<std::int16_t>(t.actuator_states.size());
+      tm.actuator_state = t.actuator_states;
+      tm.setpoint = t.setpoints;
+      tm.controller_state = state_name(plant.controller().state());
+      tm.vent_reason = drv::describe(plant.controller().vent_reason());
+      const auto backbone = plant.body().backbone(50);
+      tm.points = 50;
+      for (const auto& p : backbone) {
+        tm.backbone_x.push_back(p.x);
+        tm.backbone_y.push_back(p.y);
+      }
+      tm.curvature = plant.body().curvature(50);
+      lcm.publish("PLANT_TRUTH", &tm);
+    }
+    if (now >= next_status) {
+      next_status += 1000000;
+      swimbench_lcm::node_status_t s;
+      s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+      s.node = "plant";
+      s.state = state_name(plant.controller().state());
+      s.detail = std::string("vent reason: ") + drv::describe(plant.controller().vent_reason());
+      s.messages_in = rx;
+      const auto& c = plant.controller().counters();
+      s.messages_rejected =
+          c.rejected_checksum + c.rejected_format + c.rejected_repeated + c.rejected_sequence;
+      lcm.publish("NODE_STATUS", &s);
+    }
+  }
+  std::cerr << "swimbench plant: stopped after " << frames << " camera frames, controller "
+            << state_name(plant.controller().state()) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_plant_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<PlantNodeOptions>();
+  CLI::App* c =
+      app.add_subcommand("plant", "Run the simulated robot (controller, actuators, body, camera)");
+  c->add_option("--can", o->can,
+                "CAN transport the host reaches the robot on (udp:HOST:PORT@LOCALPORT)")
+      ->required();
+  c->add_option("--config", o->config, "plant configuration (examples/plant.yaml)")->required();
+  c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  c->add_option("--write-calibration", o->calib_out, "write the camera's calibration file here");
+  c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
+  c->callback([o, &status] {
+    try {
+      status = run_plant(*o);
+    } catch (const PlantConfigError& e) {
+      std::cerr << "swimbench plant: " << e.what() << "\n";
+      status = 2;
+    } catch (const drv::TransportError& e) {
+      std::cerr << "swimbench plant: " << e.what() << "\n";
+      status = 2;
+    }
+  });
+}
+
+}  // namespace swimbench::bench

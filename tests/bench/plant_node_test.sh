@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The plant node in its own network namespace (no packet leaves it): a host client streams over
+# the UDP CAN transport for 2 s, lcm-logger records the session, and a Python script decodes the
+# log with the generated modules. Checks: frames at the camera rate, truth that moved, the
+# controller operational while the host streamed and vented (stopped) after it went, status 1 Hz.
+# Usage: plant_node_test.sh SWIMBENCH CAN_PROBE CONFIG PYTHON_TYPES DECODER
+set -euo pipefail
+if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
+  exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
+fi
+swimbench=$1 probe=$2 config=$3 types=$4 decoder=$5
+ip link set lo up
+ip link set lo multicast on
+ip route add 224.0.0.0/4 dev lo
+export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+lcm-logger -q "$dir/session.lcm" &
+logger=$!
+sleep 0.3
+"$swimbench" plant --can udp:127.0.0.1:29001@29000 --config "$config" --seconds 4 \
+  --write-calibration "$dir/calib.yaml" 2> "$dir/plant.err" &
+plant=$!
+sleep 0.3
+"$probe" host udp:127.0.0.1:29000@29001 2 200 > "$dir/host.out"
+wait "$plant"
+sleep 0.2
+kill -INT "$logger"; wait "$logger" || true
+cat "$dir/host.out" "$dir/plant.err"
+python3 "$decoder" --types "$types" "$dir/session.lcm" > "$dir/events.jsonl"
+python3 - "$dir/events.jsonl" <<'PY'
+import json, sys
+ev = [json.loads(l) for l in open(sys.argv[1])]
+by = {}
+for e in ev:
+    by.setdefault(e["channel"], []).append(e)
+truth = [e["fields"] for e in by.get("PLANT_TRUTH", [])]
+cams = [e["fields"] for e in by.get("CAMERA", [])]
+status = by.get("NODE_STATUS", [])
+fail = []
+print("events:", {k: len(v) for k, v in by.items()})
+if not 180 <= len(cams) <= 260: fail.append("camera frames %d, want about 240 (60 fps, 4 s)" % len(cams))
+if cams and (cams[0]["width"], cams[0]["height"], cams[0]["pixel_format"], cams[0]["data"]["bytes"]) != (640, 480, "GRAY8", 640 * 480):
+    fail.append("camera frame format %r" % ((cams[0]["width"], cams[0]["height"], cams[0]["pixel_format"]),))
+if len(truth) != len(cams): fail.append("truth %d != camera %d" % (len(truth), len(cams)))
+states = [t["controller_state"] for t in truth]
+if "operational" not in states: fail.append("never operational")
+if not states or states[-1] != "stopped" or truth[-1]["vent_reason"] != "host heartbeat lost":
+    fail.append("did not vent after the host went: %s / %s" % (states[-1:], truth[-1]["vent_reason"] if truth else None))
+if not 3 <= len(status) <= 5: fail.append("node status %d times in 4 s" % len(status))
+if truth and abs(truth[-1]["actuator_state"][0]) > 0.05: fail.append("actuators not vented: %r" % truth[-1]["actuator_state"])
+print("\n".join(fail) if fail else "PASS")
+sys.exit(1 if fail else 0)
+PY
