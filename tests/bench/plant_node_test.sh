@@ -12,7 +12,8 @@ swimbench=$1 probe=$2 config=$3 types=$4 decoder=$5
 ip link set lo up
 ip link set lo multicast on
 ip route add 224.0.0.0/4 dev lo
-export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
+# A 4 MB receive buffer (this kernel's rmem_max): a 640x480 frame is five 64 kB fragments.
+export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 lcm-logger -q "$dir/session.lcm" &

@@ -147,13 +147,12 @@ TEST(Plant, ItsCameraFramesTrackToItsTruth) {
   options.body_length = 0.3;
   vision::BodyTracker tracker(cal, options);
   tracker.set_background(vision::render_background(cal, look, effects));
-  std::mt19937 rng(2);
+  vision::FrameRenderer renderer(cal, look, effects, 2);
   Eigen::VectorXd bent(2);
   bent << 0.7, -0.4;
   plant.place(bent, SE2(0.1, -0.05, 0.6));
   const SwimmingBody& body = plant.body();
-  const vision::TrackedFrame seen =
-      tracker.track(plant.camera_frame(cal, look, effects, rng), 0, 0);
+  const vision::TrackedFrame seen = tracker.track(plant.camera_frame(renderer), 0, 0);
   ASSERT_TRUE(seen.valid) << vision::describe(seen.failure) << " " << seen.detail;
   EXPECT_NEAR(seen.body.centre.x, 0.1, 0.002);
   EXPECT_NEAR(seen.body.centre.y, -0.05, 0.002);

@@ -38,24 +38,6 @@ std::vector<cv::Point2d> outline(const std::vector<cv::Point2d>& b, double max_h
   return poly;
 }
 
-void fill_tank_polygon(cv::Mat& img, const CameraCalibration& cal,
-                       const std::vector<cv::Point2d>& poly, double level) {
-  const std::vector<cv::Point> px = to_fixed(cal.tank_to_pixels(poly));
-  const cv::Point* pts = px.data();
-  const int count = static_cast<int>(px.size());
-  cv::fillPoly(img, &pts, &count, 1, cv::Scalar(level), cv::LINE_AA, kShift);
-}
-
-void fill_tank_disk(cv::Mat& img, const CameraCalibration& cal, cv::Point2d centre, double radius,
-                    double level) {
-  std::vector<cv::Point2d> ring;
-  for (int k = 0; k < 48; ++k) {
-    const double a = 2 * CV_PI * k / 48;
-    ring.push_back(centre + cv::Point2d(std::cos(a), std::sin(a)) * radius);
-  }
-  fill_tank_polygon(img, cal, ring, level);
-}
-
 }  // namespace
 
 cv::Mat background_levels(const CameraCalibration& cal, const BodyAppearance& body,
@@ -94,60 +76,143 @@ cv::Mat render_background(const CameraCalibration& cal, const BodyAppearance& bo
   return out;
 }
 
-cv::Mat render_frame(const CameraCalibration& cal, const std::vector<cv::Point2d>& backbone,
-                     const BodyAppearance& body, const SceneEffects& scene, std::mt19937& rng) {
-  cv::Mat img = background_levels(cal, body, scene);
-  const double body_level = body.dark_body ? body.body_level : body.background_level;
-  const double marker_level = body.dark_body ? body.marker_level : body.body_level * 0.5;
-  // Drawn as offsets from the background so the lighting gradient also lights the body.
-  cv::Mat layer = cv::Mat::zeros(img.size(), CV_32F);
-  const double base = body.dark_body ? body.background_level : body.body_level;
-  if (backbone.size() >= 2) {
-    fill_tank_polygon(layer, cal, outline(backbone, body.max_half_width), body_level - base);
-    for (const auto& other : scene.other_bodies) {
-      fill_tank_polygon(layer, cal, outline(other, body.max_half_width), body_level - base);
-    }
-    if (scene.show_marker) {
-      // The marker sits on the backbone `marker_offset` from the head end.
-      double remaining = body.marker_offset;
-      cv::Point2d at = backbone.back();
-      for (std::size_t i = backbone.size() - 1; i > 0; --i) {
-        const double seg = cv::norm(backbone[i] - backbone[i - 1]);
-        if (remaining <= seg) {
-          at = backbone[i] + (backbone[i - 1] - backbone[i]) * (remaining / seg);
-          break;
-        }
-        remaining -= seg;
-      }
-      cv::Mat disk = cv::Mat::zeros(img.size(), CV_32F);
-      fill_tank_disk(disk, cal, at, body.marker_radius, 1.0);
-      // Replace the body by the marker inside the disk (antialiased edge blends the two).
-      layer = layer.mul(1.0 - disk) + disk * (marker_level - base);
-    }
+namespace {
+
+// Fixed-point polygon vertices shifted into a region of interest.
+std::vector<cv::Point> to_fixed_in(const std::vector<cv::Point2f>& px, cv::Point origin) {
+  std::vector<cv::Point> out = to_fixed(px);
+  for (auto& p : out) p -= origin * static_cast<int>(kScale);
+  return out;
+}
+
+void fill_in(cv::Mat& img, const std::vector<cv::Point2f>& px, cv::Point origin, double level) {
+  const std::vector<cv::Point> fixed = to_fixed_in(px, origin);
+  const cv::Point* pts = fixed.data();
+  const int count = static_cast<int>(fixed.size());
+  cv::fillPoly(img, &pts, &count, 1, cv::Scalar(level), cv::LINE_AA, kShift);
+}
+
+std::vector<cv::Point2d> ring(cv::Point2d centre, double radius) {
+  std::vector<cv::Point2d> r;
+  for (int k = 0; k < 48; ++k) {
+    const double a = 2 * CV_PI * k / 48;
+    r.push_back(centre + cv::Point2d(std::cos(a), std::sin(a)) * radius);
   }
-  for (const auto& spot : scene.bright_spots) {
-    cv::Mat disk = cv::Mat::zeros(img.size(), CV_32F);
-    fill_tank_disk(disk, cal, spot, scene.bright_spot_radius, 1.0);
-    layer += disk * (body.dark_body ? 60.0 : -30.0);
+  return r;
+}
+
+cv::Point2d marker_centre(const std::vector<cv::Point2d>& backbone, double offset) {
+  double remaining = offset;
+  for (std::size_t i = backbone.size() - 1; i > 0; --i) {
+    const double seg = cv::norm(backbone[i] - backbone[i - 1]);
+    if (remaining <= seg) return backbone[i] + (backbone[i - 1] - backbone[i]) * (remaining / seg);
+    remaining -= seg;
   }
-  for (const auto& r : scene.occluders) {
-    const std::vector<cv::Point2d> box = {
-        r.tl(), {r.x + r.width, r.y}, r.br(), {r.x, r.y + r.height}};
-    cv::Mat mask = cv::Mat::zeros(img.size(), CV_32F);
-    fill_tank_polygon(mask, cal, box, 1.0);
-    layer = layer.mul(1.0 - mask);
-  }
-  img += layer;
-  if (scene.blur_sigma > 0) cv::GaussianBlur(img, img, cv::Size(0, 0), scene.blur_sigma);
+  return backbone.front();
+}
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(const CameraCalibration& cal, const BodyAppearance& body,
+                             const SceneEffects& scene, std::uint32_t seed, int noise_images)
+    : cal_(cal), body_(body), scene_(scene), rng_(seed) {
+  background_ = background_levels(cal, body, scene);
+  if (scene.blur_sigma > 0)
+    cv::GaussianBlur(background_, background_, cv::Size(0, 0), scene.blur_sigma);
   if (scene.noise_sigma > 0) {
-    cv::Mat noise(img.size(), CV_32F);
-    cv::theRNG().state = rng();
-    cv::randn(noise, 0.0, scene.noise_sigma);
-    img += noise;
+    // A bank of noise images a little larger than the frame, read at random offsets: fresh-looking
+    // noise every frame without drawing 300k Gaussian numbers each time.
+    cv::theRNG().state = rng_();
+    for (int i = 0; i < noise_images; ++i) {
+      cv::Mat n(cal.image_height + kNoisePad, cal.image_width + kNoisePad, CV_32F);
+      cv::randn(n, 0.0, scene.noise_sigma);
+      noise_.push_back(n);
+    }
+  }
+}
+
+cv::Mat FrameRenderer::render(const std::vector<cv::Point2d>& backbone) {
+  cv::Mat img = background_.clone();
+  const double base = body_.dark_body ? body_.background_level : body_.body_level;
+  const double body_level = body_.dark_body ? body_.body_level : body_.background_level;
+  const double marker_level = body_.dark_body ? body_.marker_level : body_.body_level * 0.5;
+  // Everything drawn, in pixels; the drawing and the blur happen only in their bounding box.
+  std::vector<std::pair<std::vector<cv::Point2f>, int>>
+      shapes;  // 0 body, 1 marker, 2 spot, 3 occluder
+  if (backbone.size() >= 2) {
+    shapes.emplace_back(cal_.tank_to_pixels(outline(backbone, body_.max_half_width)), 0);
+    for (const auto& other : scene_.other_bodies) {
+      shapes.emplace_back(cal_.tank_to_pixels(outline(other, body_.max_half_width)), 0);
+    }
+    if (scene_.show_marker) {
+      shapes.emplace_back(cal_.tank_to_pixels(ring(marker_centre(backbone, body_.marker_offset),
+                                                   body_.marker_radius)),
+                          1);
+    }
+  }
+  for (const auto& spot : scene_.bright_spots) {
+    shapes.emplace_back(cal_.tank_to_pixels(ring(spot, scene_.bright_spot_radius)), 2);
+  }
+  for (const auto& r : scene_.occluders) {
+    shapes.emplace_back(
+        cal_.tank_to_pixels({r.tl(), {r.x + r.width, r.y}, r.br(), {r.x, r.y + r.height}}), 3);
+  }
+  const cv::Rect frame(0, 0, img.cols, img.rows);
+  cv::Rect roi;
+  for (const auto& [px, kind] : shapes) {
+    const cv::Rect b = cv::boundingRect(px);
+    roi = roi.area() == 0 ? b : (roi | b);
+  }
+  const int margin = 3 + static_cast<int>(std::ceil(4 * scene_.blur_sigma));
+  roi = cv::Rect(roi.x - margin, roi.y - margin, roi.width + 2 * margin, roi.height + 2 * margin) &
+        frame;
+  if (roi.area() > 0) {
+    const cv::Point o = roi.tl();
+    cv::Mat layer = cv::Mat::zeros(roi.size(), CV_32F);
+    cv::Mat unit(roi.size(), CV_32F);
+    for (const auto& [px, kind] : shapes) {
+      if (kind == 0) {
+        fill_in(layer, px, o, body_level - base);
+        continue;
+      }
+      unit.setTo(0);
+      fill_in(unit, px, o, 1.0);
+      if (kind == 1) {
+        // The marker replaces the body inside its disk (its antialiased edge blends the two).
+        layer = layer.mul(1.0 - unit) + unit * (marker_level - base);
+      } else if (kind == 2) {
+        layer += unit * (body_.dark_body ? 60.0 : -30.0);
+      } else {
+        layer = layer.mul(1.0 - unit);
+      }
+    }
+    // The lighting applies to the body too: the layer is an offset from the background.
+    cv::Mat unblurred = background_levels_roi(roi) + layer;
+    if (scene_.blur_sigma > 0)
+      cv::GaussianBlur(unblurred, unblurred, cv::Size(0, 0), scene_.blur_sigma, 0,
+                       cv::BORDER_REPLICATE);
+    // Keep the pre-blurred background outside the margin where the blur has no body to spread.
+    unblurred.copyTo(img(roi));
+  }
+  if (!noise_.empty()) {
+    const cv::Mat& n = noise_[rng_() % noise_.size()];
+    const int dx = static_cast<int>(rng_() % kNoisePad), dy = static_cast<int>(rng_() % kNoisePad);
+    img += n(cv::Rect(dx, dy, img.cols, img.rows));
   }
   cv::Mat out;
   img.convertTo(out, CV_8U);
   return out;
+}
+
+cv::Mat FrameRenderer::background_levels_roi(const cv::Rect& roi) {
+  if (unblurred_background_.empty()) unblurred_background_ = background_levels(cal_, body_, scene_);
+  return unblurred_background_(roi);
+}
+
+cv::Mat render_frame(const CameraCalibration& cal, const std::vector<cv::Point2d>& backbone,
+                     const BodyAppearance& body, const SceneEffects& scene, std::mt19937& rng) {
+  FrameRenderer renderer(cal, body, scene, static_cast<std::uint32_t>(rng()), 1);
+  return renderer.render(backbone);
 }
 
 }  // namespace swimbench::vision

@@ -67,7 +67,7 @@ int run_plant(const PlantNodeOptions& o) {
   look.max_half_width = setup.max_half_width;
   vision::SceneEffects effects;
   effects.noise_sigma = cam.noise;
-  std::mt19937 rng(setup.seed);
+  vision::FrameRenderer renderer(cal, look, effects, setup.seed);
   std::signal(SIGINT, stop_plant);
   std::signal(SIGTERM, stop_plant);
   ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
@@ -105,7 +105,7 @@ int run_plant(const PlantNodeOptions& o) {
       next_frame += frame_us;
       if (now > next_frame + 5 * frame_us) next_frame = now + frame_us;
       const std::int64_t utime = static_cast<std::int64_t>(drv::realtime_now_us());
-      const cv::Mat img = plant.camera_frame(cal, look, effects, rng);
+      const cv::Mat img = plant.camera_frame(renderer);
       swimbench_lcm::camera_image_t m;
       m.utime = utime;
       m.frame = frames++;

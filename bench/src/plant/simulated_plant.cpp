@@ -48,12 +48,8 @@ void SimulatedPlant::place(const Eigen::VectorXd& states, const optimizer::SE2& 
   body_.place(states, pose);
 }
 
-cv::Mat SimulatedPlant::camera_frame(const vision::CameraCalibration& calibration,
-                                     const vision::BodyAppearance& body,
-                                     const vision::SceneEffects& effects, std::mt19937& rng) const {
-  vision::BodyAppearance b = body;
-  b.length = body_.length();
-  return vision::render_frame(calibration, body_.backbone(201), b, effects, rng);
+cv::Mat SimulatedPlant::camera_frame(vision::FrameRenderer& renderer) const {
+  return renderer.render(body_.backbone(201));
 }
 
 PlantTruth SimulatedPlant::truth() const {

@@ -3,6 +3,7 @@
 // profile and a bright head marker on a lighter background, a lighting gradient, sensor noise,
 // blur, and the camera's perspective and lens distortion (through the calibration). The simulated
 // plant's camera and the tracking benchmarks use it; the extras are the failure cases.
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -39,6 +40,26 @@ struct SceneEffects {
 // Half-width at arclength fraction u in [0, 1] (tail 0): tapered at both ends, widest near the
 // head third, like the fish-like soft robots the lab builds.
 double half_width_fraction(double u);
+
+// A renderer for a stream of frames (the plant's camera): the background and a bank of noise
+// images are made once, and each frame draws and blurs only around the body.
+class FrameRenderer {
+ public:
+  FrameRenderer(const CameraCalibration& calibration, const BodyAppearance& body,
+                const SceneEffects& scene, std::uint32_t seed, int noise_images = 8);
+  cv::Mat render(const std::vector<cv::Point2d>& backbone);
+
+ private:
+  static constexpr int kNoisePad = 17;
+  cv::Mat background_levels_roi(const cv::Rect& roi);
+  CameraCalibration cal_;
+  BodyAppearance body_;
+  SceneEffects scene_;
+  std::mt19937 rng_;
+  cv::Mat background_;  // lit and blurred
+  cv::Mat unblurred_background_;
+  std::vector<cv::Mat> noise_;
+};
 
 // Renders a grayscale 8-bit frame of calibration.image_width x image_height.
 cv::Mat render_frame(const CameraCalibration& calibration, const std::vector<cv::Point2d>& backbone,

@@ -49,9 +49,7 @@ class SimulatedPlant {
   void place(const Eigen::VectorXd& states, const optimizer::SE2& pose);
   // What the overhead camera sees now (the renderer of vision/, so the tracker's tests and the
   // plant's camera are the same images).
-  cv::Mat camera_frame(const vision::CameraCalibration& calibration,
-                       const vision::BodyAppearance& body, const vision::SceneEffects& effects,
-                       std::mt19937& rng) const;
+  cv::Mat camera_frame(vision::FrameRenderer& renderer) const;
 
  private:
   PlantConfig config_;
