@@ -10,6 +10,9 @@ add_library(swimbench_cli STATIC
   src/cli/optimize_support.cpp
   src/cli/reproduce_command.cpp
   src/cli/track_command.cpp
+  src/nodes/actuate_node.cpp
+  src/nodes/actuator_map.cpp
+  src/nodes/gait_plan_message.cpp
   src/nodes/plant_node.cpp
   src/figures/paper_figures.cpp
 )
@@ -17,6 +20,7 @@ target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                                  SWIMBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision swimbench_plant
+                                           PkgConfig::YAML_CPP
                                            swimbench_lcmtypes CLI11::CLI11
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
 

@@ -16,3 +16,11 @@ add_test(NAME plant_node_lcm
                  $<TARGET_FILE:can_probe> ${PROJECT_SOURCE_DIR}/examples/plant.yaml
                  ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(plant_node_lcm PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE)
+add_test(NAME actuate_plant_lcm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/actuate_plant_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples/plant.yaml ${PROJECT_SOURCE_DIR}/examples/actuate.yaml
+                 ${PROJECT_SOURCE_DIR}/examples/serpenoid_low_re_a6.5.json ${SWIMBENCH_LCM_PYTHON}
+                 ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
+set_tests_properties(actuate_plant_lcm PROPERTIES LABELS integration TIMEOUT 90 RUN_SERIAL TRUE)
+swimbench_test(actuator_map_tests unit actuator_map_test.cpp)
+target_link_libraries(actuator_map_tests PRIVATE swimbench_lcmtypes)

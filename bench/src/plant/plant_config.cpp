@@ -5,56 +5,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "yaml_reader.hpp"
+
 namespace swimbench::bench {
 namespace {
-
-struct Reader {
-  const std::string& file;
-
-  void only(const YAML::Node& n, const std::string& at, const std::set<std::string>& keys) const {
-    if (!n.IsMap()) throw PlantConfigError(file, at.empty() ? "(top)" : at, "a mapping");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      if (!keys.count(k)) {
-        std::string list;
-        for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
-        throw PlantConfigError(file, (at.empty() ? "" : at + ".") + k,
-                               "one of the known keys (" + list + ")");
-      }
-    }
-  }
-  double number(const YAML::Node& n, const std::string& key, double fallback, double lo,
-                double hi) const {
-    if (!n) return fallback;
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw PlantConfigError(file, key, "a number");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      throw PlantConfigError(
-          file, key, "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    return v;
-  }
-  std::string text(const YAML::Node& n, const std::string& key, const std::string& fallback,
-                   const std::set<std::string>& allowed) const {
-    if (!n) return fallback;
-    std::string v;
-    try {
-      v = n.as<std::string>();
-    } catch (const YAML::Exception&) {
-      throw PlantConfigError(file, key, "a string");
-    }
-    if (!allowed.count(v)) {
-      std::string list;
-      for (const auto& x : allowed) list += (list.empty() ? "" : " | ") + x;
-      throw PlantConfigError(file, key, list);
-    }
-    return v;
-  }
-};
 
 // Natural-spline control points of a raised-cosine bump over [centre - width, centre + width].
 optimizer::ShapeMode bump(double centre, double width, double amplitude) {
@@ -68,6 +22,20 @@ optimizer::ShapeMode bump(double centre, double width, double amplitude) {
 
 }  // namespace
 
+optimizer::Design nominal_actuator_shapes(int count, const std::string& kind, double amplitude) {
+  optimizer::Design d;
+  if (kind == "serpenoid") {
+    std::vector<double> c, sn;
+    for (int j = 0; j < 10; ++j) {
+      c.push_back(amplitude * std::cos(2 * M_PI * j / 9.0));
+      sn.push_back(amplitude * std::sin(2 * M_PI * j / 9.0));
+    }
+    return {optimizer::ShapeMode::spline(c), optimizer::ShapeMode::spline(sn)};
+  }
+  for (int i = 0; i < count; ++i) d.push_back(bump((i + 0.5) / count, 1.0 / count, amplitude));
+  return d;
+}
+
 PlantSetup read_plant_config(const std::string& path) {
   YAML::Node root;
   try {
@@ -77,7 +45,7 @@ PlantSetup read_plant_config(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw PlantConfigError(path, "file", std::string("valid YAML (") + e.what() + ")");
   }
-  const Reader r{path};
+  const YamlReader r{path};
   r.only(root, "", {"seed", "body", "fluid", "actuators", "controller", "camera", "tank"});
   PlantSetup s;
   s.seed = static_cast<std::uint32_t>(r.number(root["seed"], "seed", 1, 0, 4294967295.0));
@@ -106,19 +74,10 @@ PlantSetup read_plant_config(const std::string& path) {
       r.text(act["shapes"], "actuators.shapes", count == 2 ? "serpenoid" : "segments",
              {"serpenoid", "segments"});
   const double amplitude = r.number(act["amplitude"], "actuators.amplitude", 6.5, 0.01, 100);
-  if (shapes == "serpenoid") {
-    if (count != 2)
-      throw PlantConfigError(path, "actuators.shapes", "'segments' unless actuators.count is 2");
-    std::vector<double> c, sn;
-    for (int j = 0; j < 10; ++j) {
-      c.push_back(amplitude * std::cos(2 * M_PI * j / 9.0));
-      sn.push_back(amplitude * std::sin(2 * M_PI * j / 9.0));
-    }
-    s.plant.actuator_shapes = {optimizer::ShapeMode::spline(c), optimizer::ShapeMode::spline(sn)};
-  } else {
-    for (int i = 0; i < count; ++i)
-      s.plant.actuator_shapes.push_back(bump((i + 0.5) / count, 1.0 / count, amplitude));
+  if (shapes == "serpenoid" && count != 2) {
+    throw PlantConfigError(path, "actuators.shapes", "'segments' unless actuators.count is 2");
   }
+  s.plant.actuator_shapes = nominal_actuator_shapes(count, shapes, amplitude);
   ActuatorModel m;
   m.time_constant = r.number(act["time_constant"], "actuators.time_constant", 0.08, 0, 10);
   m.saturation = r.number(act["saturation"], "actuators.saturation", 1.2, 0.01, 3.2);

@@ -13,5 +13,6 @@ void add_can_command(CLI::App& app, int& status);
 void add_track_command(CLI::App& app, int& status);
 void add_calibrate_command(CLI::App& app, int& status);
 void add_plant_command(CLI::App& app, int& status);
+void add_actuate_command(CLI::App& app, int& status);
 
 }  // namespace swimbench::bench

@@ -33,6 +33,10 @@ struct PlantSetup {
   std::uint32_t seed = 1;
 };
 
+// The actuators' bending shapes as the lab models them: "serpenoid" (two: cos and sin of one
+// wave) or "segments" (count smooth bumps along the body), `amplitude` in 1/L per unit state.
+optimizer::Design nominal_actuator_shapes(int count, const std::string& kind, double amplitude);
+
 // Reads and checks every key; unknown keys are refused (a typo must not silently use a default).
 PlantSetup read_plant_config(const std::string& path);
 

@@ -1,0 +1,332 @@
+// `swimbench actuate --can URL --config FILE`: runs gait plans on the robot. It turns the plan's
+// curvature field into actuator setpoints through the robot's actuator map, streams them with the
+// CAN driver's ActuatorClient (heartbeat, supervision, envelope, recovery), takes direct
+// ACTUATOR_COMMANDs that expire, and publishes ACTUATOR_STATUS (20 Hz) and NODE_STATUS (1 Hz).
+// Without a live plan or command it sends the safe value; SIGINT/SIGTERM disable the node and stop.
+#include <poll.h>
+#include <sys/prctl.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <iostream>
+#include <lcm/lcm-cpp.hpp>
+#include <optional>
+#include <swimbench_lcm/actuator_command_t.hpp>
+#include <swimbench_lcm/actuator_status_t.hpp>
+#include <swimbench_lcm/node_status_t.hpp>
+
+#include "../plant/yaml_reader.hpp"
+#include "gait_plan_message.hpp"
+#include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/actuator_map.hpp"
+#include "swimbench/drivers/actuator_client.hpp"
+#include "swimbench/drivers/can_transport.hpp"
+#include "swimbench/optimizer/gait_file.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+namespace drv = swimbench::drivers;
+
+std::atomic<bool> g_stop{false};
+extern "C" void stop_actuate(int) {
+  g_stop = true;
+}
+
+struct ActuateConfig {
+  drv::ActuatorClientConfig client;
+  optimizer::Design shapes;
+  std::vector<double> gains;
+  std::uint64_t command_timeout_us = 500000;
+};
+
+ActuateConfig read_actuate_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw PlantConfigError(path, "file", std::string("a readable YAML file (") + e.what() + ")");
+  }
+  const YamlReader r{path};
+  r.only(root, "",
+         {"controller", "rate_hz", "actuators", "envelope", "recovery", "command_timeout_ms"});
+  ActuateConfig c;
+  const YAML::Node ctl = root["controller"];
+  if (ctl) r.only(ctl, "controller", {"node_id", "fd"});
+  c.client.protocol.node_id =
+      static_cast<std::uint8_t>(r.number(ctl["node_id"], "controller.node_id", 1, 1, 126));
+  if (ctl && ctl["fd"]) c.client.protocol.fd = ctl["fd"].as<bool>();
+  c.client.rate_hz = r.number(root["rate_hz"], "rate_hz", 200, 10, 2000);
+  const YAML::Node act = root["actuators"];
+  if (act) r.only(act, "actuators", {"count", "shapes", "amplitude", "gain"});
+  const int count = static_cast<int>(r.number(act["count"], "actuators.count", 2, 1, 16));
+  const std::string kind = r.text(act["shapes"], "actuators.shapes",
+                                  count == 2 ? "serpenoid" : "segments", {"serpenoid", "segments"});
+  if (kind == "serpenoid" && count != 2)
+    throw PlantConfigError(path, "actuators.shapes", "'segments' unless count is 2");
+  c.shapes = nominal_actuator_shapes(
+      count, kind, r.number(act["amplitude"], "actuators.amplitude", 6.5, 0.01, 100));
+  c.gains.assign(static_cast<std::size_t>(count),
+                 r.number(act["gain"], "actuators.gain", 1.0, 0.01, 10));
+  c.client.protocol.channels = static_cast<std::uint8_t>(count);
+  const YAML::Node env = root["envelope"];
+  if (env) r.only(env, "envelope", {"min", "max", "max_step"});
+  drv::ChannelLimits lim{r.number(env["min"], "envelope.min", -1.0, -3.2, 0.0),
+                         r.number(env["max"], "envelope.max", 1.0, 0.0, 3.2),
+                         r.number(env["max_step"], "envelope.max_step", 0.05, 1e-4, 3.2)};
+  c.client.envelope = drv::ActuatorEnvelope(static_cast<unsigned>(count), lim);
+  c.client.recovery =
+      r.text(root["recovery"], "recovery", "restart", {"restart", "manual"}) == "restart"
+          ? drv::RecoveryPolicy::kRestart
+          : drv::RecoveryPolicy::kManual;
+  c.command_timeout_us = static_cast<std::uint64_t>(
+      1000 * r.number(root["command_timeout_ms"], "command_timeout_ms", 500, 10, 60000));
+  return c;
+}
+
+class Actuate {
+ public:
+  Actuate(const ActuateConfig& c) : config_(c), client_(c.client), map_(c.shapes, c.gains) {}
+
+  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const swimbench_lcm::gait_plan_t* m) {
+    ++messages_in_;
+    GaitPlan p;
+    const std::string why = from_message(*m, p);
+    if (!why.empty()) {
+      ++rejected_;
+      last_rejection_ = "GAIT_PLAN refused: " + why;
+      return;
+    }
+    plan_ = std::move(p);
+    plan_start_us_ = drv::monotonic_now_us();
+  }
+
+  void on_command(const lcm::ReceiveBuffer*, const std::string&,
+                  const swimbench_lcm::actuator_command_t* m) {
+    ++messages_in_;
+    const std::int64_t now = static_cast<std::int64_t>(drv::realtime_now_us());
+    std::string why;
+    if (m->count != config_.client.protocol.channels)
+      why = "count is not the actuator count";
+    else if (m->expires_utime <= now)
+      why = "already expired";
+    for (double v : m->setpoint) {
+      if (!std::isfinite(v) || std::abs(v) > 3.2) why = "setpoint not finite or beyond +-3.2";
+    }
+    if (!why.empty()) {
+      ++rejected_;
+      last_rejection_ = "ACTUATOR_COMMAND refused: " + why;
+      return;
+    }
+    direct_ = m->setpoint;
+    direct_until_us_ = drv::monotonic_now_us() +
+                       std::min<std::uint64_t>(config_.command_timeout_us,
+                                               static_cast<std::uint64_t>(m->expires_utime - now));
+  }
+
+  // What to ask for now: a live direct command, else the plan at its phase, else the safe value.
+  std::vector<double> targets(std::uint64_t now) {
+    const unsigned n = config_.client.protocol.channels;
+    if (!direct_.empty() && now < direct_until_us_) return direct_;
+    direct_.clear();
+    if (plan_) {
+      const double elapsed = static_cast<double>(now - plan_start_us_) * 1e-6;
+      if (plan_->cycles > 0 && elapsed >= plan_->cycles * plan_->period_s) {
+        plan_.reset();
+      } else {
+        const double phase = std::fmod(elapsed / plan_->period_s, 1.0);
+        return map_.setpoints(plan_->modes, plan_->gait.shape(phase));
+      }
+    }
+    return std::vector<double>(n, 0.0);
+  }
+
+  ActuateConfig config_;
+  drv::ActuatorClient client_;
+  ActuatorMap map_;
+  std::optional<GaitPlan> plan_;
+  std::uint64_t plan_start_us_ = 0;
+  std::vector<double> direct_;
+  std::uint64_t direct_until_us_ = 0;
+  std::int64_t messages_in_ = 0, rejected_ = 0;
+  std::string last_rejection_;
+};
+
+const char* node_state_name(drv::NodeState s) {
+  switch (s) {
+    case drv::NodeState::kBoot:
+      return "boot";
+    case drv::NodeState::kPreOperational:
+      return "pre-operational";
+    case drv::NodeState::kOperational:
+      return "operational";
+    case drv::NodeState::kStopped:
+      return "stopped";
+  }
+  return "?";
+}
+
+struct ActuateOptions {
+  std::string can, config, lcm_url;
+  double seconds = 0;
+};
+
+int run_actuate(const ActuateOptions& o) {
+  Actuate a(read_actuate_config(o.config));
+  if (const std::string bad = a.config_.client.envelope.validate(); !bad.empty()) {
+    std::cerr << "swimbench actuate: " << o.config << ": envelope: " << bad << "\n";
+    return 2;
+  }
+  auto transport = drv::open_transport(o.can);
+  transport->set_filters(drv::node_filters(a.config_.client.protocol.node_id));
+  lcm::LCM lcm(o.lcm_url);
+  if (!lcm.good()) {
+    std::cerr << "swimbench actuate: LCM provider did not start (is there a multicast route?)\n";
+    return 1;
+  }
+  lcm.subscribe("GAIT_PLAN", &Actuate::on_plan, &a);
+  lcm.subscribe("ACTUATOR_COMMAND", &Actuate::on_command, &a);
+  std::signal(SIGINT, stop_actuate);
+  std::signal(SIGTERM, stop_actuate);
+  ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  const std::uint64_t start = drv::monotonic_now_us();
+  std::uint64_t next_status = start, next_node_status = start;
+  a.client_.enable(start);
+  std::vector<drv::ReceivedFrame> rx;
+  while (!g_stop) {
+    std::uint64_t now = drv::monotonic_now_us();
+    if (o.seconds > 0 && now - start >= static_cast<std::uint64_t>(o.seconds * 1e6)) break;
+    const std::uint64_t deadline = std::min(a.client_.next_tick_us(), next_status);
+    if (now < deadline) {
+      const std::uint64_t wait = deadline - now;
+      timespec ts{static_cast<time_t>(wait / 1000000), static_cast<long>((wait % 1000000) * 1000)};
+      pollfd p[2] = {{transport->fd(), POLLIN, 0}, {lcm.getFileno(), POLLIN, 0}};
+      ::ppoll(p, 2, &ts, nullptr);
+      if (p[1].revents & POLLIN) lcm.handleTimeout(0);
+      now = drv::monotonic_now_us();
+    }
+    rx.clear();
+    if (!transport->receive(rx, 0)) break;
+    for (const auto& r : rx) a.client_.on_frame(r.frame, now);
+    if (now >= a.client_.next_tick_us()) {
+      const std::vector<double> t = a.targets(now);
+      a.client_.set_targets(t.data(), static_cast<unsigned>(t.size()), now);
+      a.client_.tick(now, *transport);
+    }
+    if (now >= next_status) {
+      next_status += 50000;
+      const drv::ClientHealth h = a.client_.health(now);
+      swimbench_lcm::actuator_status_t s;
+      s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+      s.plan_id = a.plan_ ? a.plan_->id : -1;
+      s.client_state = drv::describe(a.client_.state());
+      s.fault = drv::describe(h.fault);
+      s.node_state = node_state_name(h.node_state);
+      s.vent_reason = drv::describe(h.node_reason);
+      s.node_heartbeat_lost = h.node_heartbeat_lost;
+      s.status_stale = h.status_stale;
+      s.count = static_cast<std::int16_t>(a.config_.client.protocol.channels);
+      for (int c = 0; c < s.count; ++c) {
+        s.sent.push_back(a.client_.last_sent(static_cast<unsigned>(c)));
+        s.measured.push_back(a.client_.measured(static_cast<unsigned>(c)));
+      }
+      s.magnitude_clamps =
+          static_cast<std::int64_t>(a.client_.envelope_counters().magnitude_clamps);
+      s.slew_clamps = static_cast<std::int64_t>(a.client_.envelope_counters().slew_clamps);
+      s.tx_dropped = static_cast<std::int64_t>(a.client_.counters().tx_dropped);
+      s.commands_rejected = a.rejected_;
+      lcm.publish("ACTUATOR_STATUS", &s);
+    }
+    if (now >= next_node_status) {
+      next_node_status += 1000000;
+      swimbench_lcm::node_status_t s;
+      s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+      s.node = "actuate";
+      s.state = drv::describe(a.client_.state());
+      s.detail = a.last_rejection_;
+      s.messages_in = a.messages_in_;
+      s.messages_rejected = a.rejected_;
+      lcm.publish("NODE_STATUS", &s);
+    }
+  }
+  a.client_.disable(drv::monotonic_now_us(), *transport);  // leave the robot vented
+  std::cerr << "swimbench actuate: stopped (" << a.rejected_ << " messages refused)\n";
+  return 0;
+}
+
+struct PlanOptions {
+  std::string file, lcm_url;
+  double period = 1.0;
+  int cycles = 0;
+  std::int64_t id = 1;
+};
+
+int run_plan(const PlanOptions& o) {
+  const optimizer::GaitFile f = optimizer::read_gait_file(o.file);
+  GaitPlan p;
+  p.id = o.id;
+  p.period_s = o.period;
+  p.cycles = o.cycles;
+  p.modes = f.modes;
+  p.gait = f.make_gait();
+  lcm::LCM lcm(o.lcm_url);
+  if (!lcm.good()) {
+    std::cerr << "swimbench plan: LCM provider did not start\n";
+    return 1;
+  }
+  const swimbench_lcm::gait_plan_t m =
+      to_message(p, static_cast<std::int64_t>(drv::realtime_now_us()));
+  lcm.publish("GAIT_PLAN", &m);
+  std::cout << "GAIT_PLAN " << o.id << " published: " << f.modes.size() << " modes, period "
+            << o.period << " s, "
+            << (o.cycles == 0 ? std::string("until replaced")
+                              : std::to_string(o.cycles) + " cycles")
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_actuate_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<ActuateOptions>();
+  CLI::App* c =
+      app.add_subcommand("actuate", "Run gait plans on the robot over CAN (LCM in, CAN out)");
+  c->add_option("--can", o->can, "socketcan:IFACE or udp:HOST:PORT@LOCALPORT")->required();
+  c->add_option("--config", o->config, "actuator map and envelope (examples/actuate.yaml)")
+      ->required();
+  c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
+  c->callback([o, &status] {
+    try {
+      status = run_actuate(*o);
+    } catch (const PlantConfigError& e) {
+      std::cerr << "swimbench actuate: " << e.what() << "\n";
+      status = 2;
+    } catch (const drv::TransportError& e) {
+      std::cerr << "swimbench actuate: " << e.what() << "\n";
+      status = 2;
+    }
+  });
+  auto p = std::make_shared<PlanOptions>();
+  CLI::App* pc = app.add_subcommand("plan", "Publish a gait file as a GAIT_PLAN");
+  pc->add_option("file", p->file, "gait file (formats.md)")->required()->check(CLI::ExistingFile);
+  pc->add_option("--period", p->period, "gait period, seconds")->check(CLI::Range(0.05, 600.0));
+  pc->add_option("--cycles", p->cycles, "cycles to run (0: until replaced)")
+      ->check(CLI::NonNegativeNumber);
+  pc->add_option("--id", p->id, "plan id");
+  pc->add_option("--lcm-url", p->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  pc->callback([p, &status] {
+    try {
+      status = run_plan(*p);
+    } catch (const optimizer::GaitFileError& e) {
+      std::cerr << "swimbench plan: " << e.what() << "\n";
+      status = 2;
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "swimbench plan: " << e.what() << "\n";
+      status = 2;
+    }
+  });
+}
+
+}  // namespace swimbench::bench

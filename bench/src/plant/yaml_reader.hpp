@@ -1,0 +1,62 @@
+#pragma once
+// Checked reading of YAML values for the node configurations: every key known, every number in
+// its range, the file and key named in the error.
+#include <cmath>
+#include <set>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "swimbench/bench/plant/plant_config.hpp"
+
+namespace swimbench::bench {
+
+struct YamlReader {
+  const std::string& file;
+
+  void only(const YAML::Node& n, const std::string& at, const std::set<std::string>& keys) const {
+    if (!n.IsMap()) throw PlantConfigError(file, at.empty() ? "(top)" : at, "a mapping");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (!keys.count(k)) {
+        std::string list;
+        for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
+        throw PlantConfigError(file, (at.empty() ? "" : at + ".") + k,
+                               "one of the known keys (" + list + ")");
+      }
+    }
+  }
+  double number(const YAML::Node& n, const std::string& key, double fallback, double lo,
+                double hi) const {
+    if (!n) return fallback;
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      throw PlantConfigError(file, key, "a number");
+    }
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      throw PlantConfigError(
+          file, key, "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return v;
+  }
+  std::string text(const YAML::Node& n, const std::string& key, const std::string& fallback,
+                   const std::set<std::string>& allowed) const {
+    if (!n) return fallback;
+    std::string v;
+    try {
+      v = n.as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw PlantConfigError(file, key, "a string");
+    }
+    if (!allowed.count(v)) {
+      std::string list;
+      for (const auto& x : allowed) list += (list.empty() ? "" : " | ") + x;
+      throw PlantConfigError(file, key, list);
+    }
+    return v;
+  }
+};
+
+}  // namespace swimbench::bench
