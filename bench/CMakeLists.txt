@@ -13,6 +13,7 @@ add_library(swimbench_cli STATIC
   src/nodes/actuate_node.cpp
   src/nodes/actuator_map.cpp
   src/nodes/gait_plan_message.cpp
+  src/nodes/launch_command.cpp
   src/nodes/plant_node.cpp
   src/figures/paper_figures.cpp
 )

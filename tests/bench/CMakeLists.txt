@@ -24,3 +24,5 @@ add_test(NAME actuate_plant_lcm
 set_tests_properties(actuate_plant_lcm PROPERTIES LABELS integration TIMEOUT 90 RUN_SERIAL TRUE)
 swimbench_test(actuator_map_tests unit actuator_map_test.cpp)
 target_link_libraries(actuator_map_tests PRIVATE swimbench_lcmtypes)
+swimbench_test(launch_tests integration launch_test.cpp)
+add_dependencies(launch_tests swimbench)

@@ -1,0 +1,49 @@
+// `swimbench launch`: prefixed output, restarts with a growing backoff, a node that may finish,
+// and shutdown in reverse order with SIGTERM.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "run_cli.hpp"
+
+namespace {
+
+using swimbench::test::run;
+namespace fs = std::filesystem;
+
+TEST(Launch, RestartsCrashedNodesAndStopsInReverseOrder) {
+  const fs::path file =
+      fs::temp_directory_path() / ("sb-launch-" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(file) << R"(nodes:
+  - name: first
+    command: [sh, -c, "echo up; trap 'echo got TERM; exit 0' TERM; while true; do sleep 0.05; done"]
+  - name: crashy
+    command: [sh, -c, "echo crashing; exit 3"]
+  - name: once
+    command: [sh, -c, "echo done"]
+    restart: false
+  - name: last
+    command: [sh, -c, "trap 'echo last got TERM; exit 0' TERM; while true; do sleep 0.05; done"]
+)";
+  const auto r = run("launch " + file.string() + " --seconds 2.2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string& o = r.out;
+  EXPECT_NE(o.find("[first] up"), std::string::npos) << o;
+  EXPECT_NE(o.find("[once] done"), std::string::npos);
+  EXPECT_NE(o.find("[launch] once exited with status 0; not restarted"), std::string::npos);
+  EXPECT_NE(o.find("crashy exited with status 3; restarting in 0.5 s"), std::string::npos);
+  EXPECT_NE(o.find("crashy exited with status 3; restarting in 1 s"), std::string::npos);
+  // Reverse order: `last` stops before `first`.
+  const auto last = o.find("[launch] stopped last"), first = o.find("[launch] stopped first");
+  ASSERT_NE(last, std::string::npos);
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_LT(last, first);
+  EXPECT_NE(o.find("[last] last got TERM"), std::string::npos);
+  std::ofstream(file) << "nodes: []\n";
+  const auto bad = run("launch " + file.string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("nodes: expected a non-empty list"), std::string::npos);
+  fs::remove(file);
+}
+
+}  // namespace
