@@ -9,3 +9,6 @@ set_target_properties(bench_can PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BIN
 add_executable(bench_track bench_track.cpp)
 target_link_libraries(bench_track PRIVATE swimbench::vision swimbench_flags)
 set_target_properties(bench_track PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/benchmarks")
+add_executable(bench_lcm_latency bench_lcm_latency.cpp)
+target_link_libraries(bench_lcm_latency PRIVATE PkgConfig::LCM swimbench_flags)
+set_target_properties(bench_lcm_latency PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/benchmarks")

@@ -45,6 +45,20 @@ DecodedFrame with_error(FrameKind kind, DecodeError error) {
 
 }  // namespace
 
+const char* describe(NodeState state) {
+  switch (state) {
+    case NodeState::kBoot:
+      return "boot";
+    case NodeState::kPreOperational:
+      return "pre-operational";
+    case NodeState::kOperational:
+      return "operational";
+    case NodeState::kStopped:
+      return "stopped";
+  }
+  return "unknown";
+}
+
 const char* describe(VentReason reason) {
   switch (reason) {
     case VentReason::kNone:

@@ -7,20 +7,6 @@
 namespace swimbench::drivers {
 namespace {
 
-const char* state_name(NodeState s) {
-  switch (s) {
-    case NodeState::kBoot:
-      return "boot-up";
-    case NodeState::kStopped:
-      return "stopped";
-    case NodeState::kOperational:
-      return "operational";
-    case NodeState::kPreOperational:
-      return "pre-operational";
-  }
-  return "?";
-}
-
 const char* nmt_name(NmtCommand c) {
   switch (c) {
     case NmtCommand::kStart:
@@ -118,10 +104,10 @@ std::string describe_frame(const ActuatorProtocol& protocol, const CanFrame& fra
       return what + " counter " + std::to_string(d.block.counter) + channels(d.block, false) +
              " crc ok";
     case FrameKind::kNodeHeartbeat:
-      return what + " " + state_name(d.state) +
+      return what + " " + (d.state == NodeState::kBoot ? "boot-up" : describe(d.state)) +
              (d.reason != VentReason::kNone ? std::string(" vented: ") + describe(d.reason) : "");
     case FrameKind::kHostHeartbeat:
-      return what + " " + state_name(d.state);
+      return what + " " + (d.state == NodeState::kBoot ? "boot-up" : describe(d.state));
     default:
       return what;
   }

@@ -3,8 +3,6 @@
 // CAN driver's ActuatorClient (heartbeat, supervision, envelope, recovery), takes direct
 // ACTUATOR_COMMANDs that expire, and publishes ACTUATOR_STATUS (20 Hz) and NODE_STATUS (1 Hz).
 // Without a live plan or command it sends the safe value; SIGINT/SIGTERM disable the node and stop.
-#include <poll.h>
-#include <sys/prctl.h>
 
 #include <atomic>
 #include <cmath>
@@ -18,6 +16,7 @@
 
 #include "../plant/yaml_reader.hpp"
 #include "gait_plan_message.hpp"
+#include "node_support.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/nodes/actuator_map.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
@@ -28,11 +27,6 @@ namespace swimbench::bench {
 namespace {
 
 namespace drv = swimbench::drivers;
-
-std::atomic<bool> g_stop{false};
-extern "C" void stop_actuate(int) {
-  g_stop = true;
-}
 
 struct ActuateConfig {
   drv::ActuatorClientConfig client;
@@ -153,20 +147,6 @@ class Actuate {
   std::string last_rejection_;
 };
 
-const char* node_state_name(drv::NodeState s) {
-  switch (s) {
-    case drv::NodeState::kBoot:
-      return "boot";
-    case drv::NodeState::kPreOperational:
-      return "pre-operational";
-    case drv::NodeState::kOperational:
-      return "operational";
-    case drv::NodeState::kStopped:
-      return "stopped";
-  }
-  return "?";
-}
-
 struct ActuateOptions {
   std::string can, config, lcm_url;
   double seconds = 0;
@@ -187,23 +167,17 @@ int run_actuate(const ActuateOptions& o) {
   }
   lcm.subscribe("GAIT_PLAN", &Actuate::on_plan, &a);
   lcm.subscribe("ACTUATOR_COMMAND", &Actuate::on_command, &a);
-  std::signal(SIGINT, stop_actuate);
-  std::signal(SIGTERM, stop_actuate);
-  ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  node::prepare_process();
   const std::uint64_t start = drv::monotonic_now_us();
   std::uint64_t next_status = start, next_node_status = start;
   a.client_.enable(start);
   std::vector<drv::ReceivedFrame> rx;
-  while (!g_stop) {
+  while (!node::stop_flag()) {
     std::uint64_t now = drv::monotonic_now_us();
     if (o.seconds > 0 && now - start >= static_cast<std::uint64_t>(o.seconds * 1e6)) break;
     const std::uint64_t deadline = std::min(a.client_.next_tick_us(), next_status);
     if (now < deadline) {
-      const std::uint64_t wait = deadline - now;
-      timespec ts{static_cast<time_t>(wait / 1000000), static_cast<long>((wait % 1000000) * 1000)};
-      pollfd p[2] = {{transport->fd(), POLLIN, 0}, {lcm.getFileno(), POLLIN, 0}};
-      ::ppoll(p, 2, &ts, nullptr);
-      if (p[1].revents & POLLIN) lcm.handleTimeout(0);
+      if (node::wait_until({transport->fd(), lcm.getFileno()}, deadline)[1]) lcm.handleTimeout(0);
       now = drv::monotonic_now_us();
     }
     rx.clear();
@@ -222,7 +196,7 @@ int run_actuate(const ActuateOptions& o) {
       s.plan_id = a.plan_ ? a.plan_->id : -1;
       s.client_state = drv::describe(a.client_.state());
       s.fault = drv::describe(h.fault);
-      s.node_state = node_state_name(h.node_state);
+      s.node_state = drv::describe(h.node_state);
       s.vent_reason = drv::describe(h.node_reason);
       s.node_heartbeat_lost = h.node_heartbeat_lost;
       s.status_stale = h.status_stale;

@@ -16,15 +16,11 @@
 #include <cstring>
 #include <iostream>
 
+#include "node_support.hpp"
 #include "swimbench/bench/commands.hpp"
 
 namespace swimbench::bench {
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void stop_launch(int) {
-  g_stop = true;
-}
 
 double seconds_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -117,11 +113,11 @@ int run_launch(const std::string& path, double seconds) {
   char self[4096];
   const ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
   const std::string me = len > 0 ? std::string(self, static_cast<std::size_t>(len)) : "swimbench";
-  std::signal(SIGINT, stop_launch);
-  std::signal(SIGTERM, stop_launch);
+  std::signal(SIGINT, node::on_stop_signal);
+  std::signal(SIGTERM, node::on_stop_signal);
   const double t0 = seconds_now();
   for (auto& n : nodes) start(n, me);
-  while (!g_stop && (seconds <= 0 || seconds_now() - t0 < seconds)) {
+  while (!node::stop_flag() && (seconds <= 0 || seconds_now() - t0 < seconds)) {
     std::vector<pollfd> fds;
     for (auto& n : nodes) {
       if (n.pid > 0) fds.push_back({n.out, POLLIN, 0});

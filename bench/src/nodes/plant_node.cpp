@@ -3,8 +3,6 @@
 // actuators and the body run at 1 kHz; at the camera rate it publishes the rendered frame
 // (CAMERA) and the ground truth (PLANT_TRUTH); NODE_STATUS once a second. SIGINT/SIGTERM stop it
 // cleanly. The camera's calibration is written next to the run so the tracker can use it.
-#include <poll.h>
-#include <sys/prctl.h>
 
 #include <atomic>
 #include <csignal>
@@ -14,6 +12,7 @@
 #include <swimbench_lcm/node_status_t.hpp>
 #include <swimbench_lcm/plant_truth_t.hpp>
 
+#include "node_support.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/drivers/can_transport.hpp"
@@ -23,25 +22,6 @@ namespace swimbench::bench {
 namespace {
 
 namespace drv = swimbench::drivers;
-
-std::atomic<bool> g_stop{false};
-extern "C" void stop_plant(int) {
-  g_stop = true;
-}
-
-const char* state_name(drv::NodeState s) {
-  switch (s) {
-    case drv::NodeState::kBoot:
-      return "boot";
-    case drv::NodeState::kPreOperational:
-      return "pre-operational";
-    case drv::NodeState::kOperational:
-      return "operational";
-    case drv::NodeState::kStopped:
-      return "stopped";
-  }
-  return "?";
-}
 
 struct PlantNodeOptions {
   std::string can, config, lcm_url, calib_out;
@@ -68,9 +48,7 @@ int run_plant(const PlantNodeOptions& o) {
   vision::SceneEffects effects;
   effects.noise_sigma = cam.noise;
   vision::FrameRenderer renderer(cal, look, effects, setup.seed);
-  std::signal(SIGINT, stop_plant);
-  std::signal(SIGTERM, stop_plant);
-  ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  node::prepare_process();
 
   const std::uint64_t start = drv::monotonic_now_us();
   const std::uint64_t frame_us = static_cast<std::uint64_t>(1e6 / cam.fps);
@@ -79,15 +57,12 @@ int run_plant(const PlantNodeOptions& o) {
   std::int64_t rx = 0;
   plant.boot(start);
   std::vector<drv::ReceivedFrame> in;
-  while (!g_stop) {
+  while (!node::stop_flag()) {
     std::uint64_t now = drv::monotonic_now_us();
     if (o.seconds > 0 && now - start >= static_cast<std::uint64_t>(o.seconds * 1e6)) break;
     const std::uint64_t deadline = std::min(next_physics, next_frame);
     if (now < deadline) {
-      const std::uint64_t wait = deadline - now;
-      timespec ts{static_cast<time_t>(wait / 1000000), static_cast<long>((wait % 1000000) * 1000)};
-      pollfd p{transport->fd(), POLLIN, 0};
-      ::ppoll(&p, 1, &ts, nullptr);
+      node::wait_until({transport->fd()}, deadline);
       now = drv::monotonic_now_us();
     }
     in.clear();
@@ -128,7 +103,7 @@ int run_plant(const PlantNodeOptions& o) {
       tm.count = static_cast<std::int16_t>(t.actuator_states.size());
       tm.actuator_state = t.actuator_states;
       tm.setpoint = t.setpoints;
-      tm.controller_state = state_name(plant.controller().state());
+      tm.controller_state = drv::describe(plant.controller().state());
       tm.vent_reason = drv::describe(plant.controller().vent_reason());
       const auto backbone = plant.body().backbone(50);
       tm.points = 50;
@@ -144,7 +119,7 @@ int run_plant(const PlantNodeOptions& o) {
       swimbench_lcm::node_status_t s;
       s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
       s.node = "plant";
-      s.state = state_name(plant.controller().state());
+      s.state = drv::describe(plant.controller().state());
       s.detail = std::string("vent reason: ") + drv::describe(plant.controller().vent_reason());
       s.messages_in = rx;
       const auto& c = plant.controller().counters();
@@ -154,7 +129,7 @@ int run_plant(const PlantNodeOptions& o) {
     }
   }
   std::cerr << "swimbench plant: stopped after " << frames << " camera frames, controller "
-            << state_name(plant.controller().state()) << "\n";
+            << drv::describe(plant.controller().state()) << "\n";
   return 0;
 }
 

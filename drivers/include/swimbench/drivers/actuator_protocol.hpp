@@ -44,6 +44,8 @@ enum class NodeState : std::uint8_t {
   kPreOperational = 0x7F,
 };
 
+const char* describe(NodeState state);  // boot, pre-operational, operational, stopped
+
 enum class NmtCommand : std::uint8_t {
   kStart = 0x01,                // enable: go operational (needs the host heartbeat)
   kStop = 0x02,                 // vent and stop
