@@ -3,8 +3,7 @@
 # `unshare -n` with loopback up; see docs/lcm-channels.md.)
 nodes:
   - name: plant
-    command: [swimbench, plant, --can, "udp:127.0.0.1:29101@29100", --config, examples/plant.yaml,
-              --write-calibration, sim-calibration.yaml]
+    command: [swimbench, plant, --can, "udp:127.0.0.1:29101@29100", --config, examples/plant.yaml]
     restart: true
   - name: actuate
     command: [swimbench, actuate, --can, "udp:127.0.0.1:29100@29101", --config, examples/actuate.yaml]

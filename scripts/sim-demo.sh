@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The simulated set end to end, in a private network namespace (run as root): `swimbench launch`
+# starts the plant and the actuate node (UDP CAN + LCM), a gait file goes out as a GAIT_PLAN,
+# lcm-logger records the session, and the decoded log is summarised: how far the simulated robot
+# swam under the plan, what the actuate node reported, and that the controller vented when the
+# nodes were stopped.
+#   scripts/sim-demo.sh [BUILD_DIR=build/release] [GAIT=examples/serpenoid_low_re_a6.5.json]
+set -euo pipefail
+if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
+  exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
+fi
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+gait=${2:-examples/serpenoid_low_re_a6.5.json}
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+lcm-logger -q "$dir/session.lcm" &
+logger=$!
+sleep 0.3
+"$build/swimbench" launch examples/sim.launch.yaml --seconds 8 > "$dir/launch.log" &
+launch=$!
+sleep 1
+"$build/swimbench" plan "$gait" --period 1.0 --cycles 5
+wait "$launch"
+sleep 0.3
+kill -INT "$logger"; wait "$logger" || true
+grep -E "^\[launch\]" "$dir/launch.log" || true
+python3 scripts/decode_lcm_log.py --types "$build/lcmtypes/python" "$dir/session.lcm" > "$dir/events.jsonl"
+python3 - "$dir/events.jsonl" <<'PY'
+import json, math, sys
+ev = [json.loads(l) for l in open(sys.argv[1])]
+truth = [e["fields"] for e in ev if e["channel"] == "PLANT_TRUTH"]
+status = [e["fields"] for e in ev if e["channel"] == "ACTUATOR_STATUS"]
+cams = sum(1 for e in ev if e["channel"] == "CAMERA")
+swim = [t for t in truth if t["controller_state"] == "operational"]
+print("messages: %d camera frames, %d truth, %d actuator status" % (cams, len(truth), len(status)))
+if swim:
+    a, b = swim[0], swim[-1]
+    d = math.hypot(b["pose"][0] - a["pose"][0], b["pose"][1] - a["pose"][1])
+    print("under the plan: swam %.3f m in %.1f s (heading %.2f -> %.2f rad)" % (d, (b["utime"] - a["utime"]) / 1e6, a["pose"][2], b["pose"][2]))
+if status:
+    s = status[-1]
+    print("actuate: %s, clamps %d magnitude / %d slew, %d refused messages" % (s["client_state"], s["magnitude_clamps"], s["slew_clamps"], s["commands_rejected"]))
+if truth:
+    print("controller at the end: %s (%s)" % (truth[-1]["controller_state"], truth[-1]["vent_reason"]))
+PY
