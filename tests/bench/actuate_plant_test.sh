@@ -15,7 +15,8 @@ ip link set lo multicast on
 ip route add 224.0.0.0/4 dev lo
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
 dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+# Whatever happens, no node outlives the test (ctest would wait on their output).
+trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$dir"' EXIT
 status=0
 for run in 1 2 3; do
   lcm-logger -q "$dir/run$run.lcm" &
@@ -44,7 +45,9 @@ for seq, (count, values) in enumerate([(5, [0.1] * 5), (2, [float("nan"), 0.0])]
 PY
   sleep 3.2
   killed=$(date +%s%6N)
-  kill -9 "$actuate"
+  if ! kill -9 "$actuate" 2>/dev/null; then
+    echo "run $run: actuate had already exited:"; cat "$dir/actuate.err"; status=1
+  fi
   wait "$actuate" 2>/dev/null || true
   wait "$plant"
   sleep 0.2

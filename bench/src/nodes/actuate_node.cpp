@@ -83,7 +83,8 @@ class Actuate {
  public:
   Actuate(const ActuateConfig& c) : config_(c), client_(c.client), map_(c.shapes, c.gains) {}
 
-  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const swimbench_lcm::gait_plan_t* m) {
+  void on_plan(const swimbench_lcm::gait_plan_t& message) {
+    const swimbench_lcm::gait_plan_t* m = &message;
     ++messages_in_;
     GaitPlan p;
     const std::string why = from_message(*m, p);
@@ -96,8 +97,8 @@ class Actuate {
     plan_start_us_ = drv::monotonic_now_us();
   }
 
-  void on_command(const lcm::ReceiveBuffer*, const std::string&,
-                  const swimbench_lcm::actuator_command_t* m) {
+  void on_command(const swimbench_lcm::actuator_command_t& message) {
+    const swimbench_lcm::actuator_command_t* m = &message;
     ++messages_in_;
     const std::int64_t now = static_cast<std::int64_t>(drv::realtime_now_us());
     std::string why;
@@ -117,6 +118,12 @@ class Actuate {
     direct_until_us_ = drv::monotonic_now_us() +
                        std::min<std::uint64_t>(config_.command_timeout_us,
                                                static_cast<std::uint64_t>(m->expires_utime - now));
+  }
+
+  void on_undecodable(const char* channel) {
+    ++messages_in_;
+    ++rejected_;
+    last_rejection_ = std::string(channel) + " refused: not decodable as its type";
   }
 
   // What to ask for now: a live direct command, else the plan at its phase, else the safe value.
@@ -165,8 +172,13 @@ int run_actuate(const ActuateOptions& o) {
     std::cerr << "swimbench actuate: LCM provider did not start (is there a multicast route?)\n";
     return 1;
   }
-  lcm.subscribe("GAIT_PLAN", &Actuate::on_plan, &a);
-  lcm.subscribe("ACTUATOR_COMMAND", &Actuate::on_command, &a);
+  node::Subscriptions subscriptions(lcm.getUnderlyingLCM());
+  subscriptions.add<swimbench_lcm::gait_plan_t>(
+      "GAIT_PLAN", [&a](const swimbench_lcm::gait_plan_t& m) { a.on_plan(m); },
+      [&a] { a.on_undecodable("GAIT_PLAN"); });
+  subscriptions.add<swimbench_lcm::actuator_command_t>(
+      "ACTUATOR_COMMAND", [&a](const swimbench_lcm::actuator_command_t& m) { a.on_command(m); },
+      [&a] { a.on_undecodable("ACTUATOR_COMMAND"); });
   node::prepare_process();
   const std::uint64_t start = drv::monotonic_now_us();
   std::uint64_t next_status = start, next_node_status = start;

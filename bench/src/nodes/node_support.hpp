@@ -4,11 +4,14 @@
 #include <poll.h>
 #include <sys/prctl.h>
 
+#include <lcm/lcm.h>
 #include <atomic>
 #include <csignal>
 #include <cstdint>
 #include <ctime>
+#include <functional>
 #include <initializer_list>
+#include <memory>
 #include <vector>
 
 #include "swimbench/drivers/can_transport.hpp"
@@ -42,5 +45,46 @@ inline std::vector<bool> wait_until(std::initializer_list<int> fds, std::uint64_
   for (const auto& q : p) ready.push_back((q.revents & POLLIN) != 0);
   return ready;
 }
+
+// Typed LCM subscriptions on LCM's C API. LCM 1.3.1's C++ subscription wrapper hands its
+// callbacks a wrong pointer when built with AddressSanitizer (seen here, reproduced in a
+// ten-line program); the C API does not. Decoding here also lets a node count a message it
+// cannot decode instead of the wrapper printing and dropping it.
+class Subscriptions {
+ public:
+  explicit Subscriptions(lcm_t* lcm) : lcm_(lcm) {}
+  ~Subscriptions() {
+    for (auto& b : bindings_) lcm_unsubscribe(lcm_, b->subscription);
+  }
+  Subscriptions(const Subscriptions&) = delete;
+  Subscriptions& operator=(const Subscriptions&) = delete;
+
+  template <class Message>
+  void add(const char* channel, std::function<void(const Message&)> on_message,
+           std::function<void()> on_undecodable) {
+    auto b = std::make_unique<Binding>();
+    b->dispatch = [on_message, on_undecodable](const lcm_recv_buf_t* rbuf) {
+      Message m;
+      if (m.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+        on_undecodable();
+      } else {
+        on_message(m);
+      }
+    };
+    b->subscription = lcm_subscribe(lcm_, channel, &Subscriptions::callback, b.get());
+    bindings_.push_back(std::move(b));
+  }
+
+ private:
+  struct Binding {
+    std::function<void(const lcm_recv_buf_t*)> dispatch;
+    lcm_subscription_t* subscription = nullptr;
+  };
+  static void callback(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+    static_cast<Binding*>(user)->dispatch(rbuf);
+  }
+  lcm_t* lcm_;
+  std::vector<std::unique_ptr<Binding>> bindings_;
+};
 
 }  // namespace swimbench::bench::node
