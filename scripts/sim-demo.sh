@@ -40,7 +40,7 @@ print("messages: %d camera frames, %d truth, %d actuator status" % (cams, len(tr
 if swim:
     a, b = swim[0], swim[-1]
     d = math.hypot(b["pose"][0] - a["pose"][0], b["pose"][1] - a["pose"][1])
-    print("under the plan: swam %.3f m in %.1f s (heading %.2f -> %.2f rad)" % (d, (b["utime"] - a["utime"]) / 1e6, a["pose"][2], b["pose"][2]))
+    print("while the controller was operational: swam %.3f m in %.1f s (heading %.2f -> %.2f rad)" % (d, (b["utime"] - a["utime"]) / 1e6, a["pose"][2], b["pose"][2]))
 if status:
     s = status[-1]
     print("actuate: %s, clamps %d magnitude / %d slew, %d refused messages" % (s["client_state"], s["magnitude_clamps"], s["slew_clamps"], s["commands_rejected"]))
