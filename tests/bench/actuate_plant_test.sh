@@ -16,7 +16,7 @@ ip route add 224.0.0.0/4 dev lo
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
 dir=$(mktemp -d)
 # Whatever happens, no node outlives the test (ctest would wait on their output).
-trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$dir"' EXIT
+trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$dir"' EXIT
 status=0
 for run in 1 2 3; do
   lcm-logger -q "$dir/run$run.lcm" &
