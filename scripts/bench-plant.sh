@@ -12,8 +12,7 @@ fi
 build=${1:-build/release}
 seconds=${2:-10}
 cd "$(dirname "$0")/.."
-ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
-export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
+source scripts/lcm-netns.sh
 "$build/swimbench" plant --can udp:127.0.0.1:29101@29100 --config examples/plant.yaml --seconds $((seconds + 3)) 2>/dev/null &
 plant=$!
 "$build/swimbench" actuate --can udp:127.0.0.1:29100@29101 --config examples/actuate.yaml --seconds $((seconds + 3)) 2>/dev/null &

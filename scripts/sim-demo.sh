@@ -12,11 +12,7 @@ fi
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
 gait=${2:-examples/serpenoid_low_re_a6.5.json}
-ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
-export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
-dir=$(mktemp -d)
-# Whatever happens, no node outlives the test (ctest would wait on their output).
-trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$dir"' EXIT
+source scripts/lcm-netns.sh
 lcm-logger -q "$dir/session.lcm" &
 logger=$!
 sleep 0.3

@@ -10,13 +10,7 @@ if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
   exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
 fi
 swimbench=$1 plant_yaml=$2 actuate_yaml=$3 gait=$4 types=$5 decoder=$6
-ip link set lo up
-ip link set lo multicast on
-ip route add 224.0.0.0/4 dev lo
-export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
-dir=$(mktemp -d)
-# Whatever happens, no node outlives the test (ctest would wait on their output).
-trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$dir"' EXIT
+source "$(dirname "$0")/../../scripts/lcm-netns.sh"
 status=0
 for run in 1 2 3; do
   lcm-logger -q "$dir/run$run.lcm" &

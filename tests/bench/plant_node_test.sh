@@ -9,14 +9,7 @@ if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
   exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
 fi
 swimbench=$1 probe=$2 config=$3 types=$4 decoder=$5
-ip link set lo up
-ip link set lo multicast on
-ip route add 224.0.0.0/4 dev lo
-# A 4 MB receive buffer (this kernel's rmem_max): a 640x480 frame is five 64 kB fragments.
-export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
-dir=$(mktemp -d)
-# Whatever happens, no node outlives the test (ctest would wait on their output).
-trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$dir"' EXIT
+source "$(dirname "$0")/../../scripts/lcm-netns.sh"
 lcm-logger -q "$dir/session.lcm" &
 logger=$!
 sleep 0.3

@@ -403,7 +403,6 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   out.failure = TrackFailure::kNone;
   last_head_px_ = mid.back();
   last_box_ = box + window.tl();
-  last_tail_px_ = mid.front();
   return out;
 }
 

@@ -77,7 +77,6 @@ class BodyTracker {
   // Per-frame buffers kept between frames: reallocating them costs more than using them.
   cv::Mat body_diff_, marker_diff_, body_mask_, marker_mask_, dark_mask_, marker_grown_;
   cv::Mat labels_, stats_, centroids_;
-  std::optional<cv::Point2f> last_tail_px_;
 };
 
 }  // namespace swimbench::vision
