@@ -14,6 +14,9 @@ add_library(swimbench_cli STATIC
   src/nodes/actuator_map.cpp
   src/nodes/gait_plan_message.cpp
   src/nodes/launch_command.cpp
+  src/nodes/lcm_frame_source.cpp
+  src/nodes/lcm_log.cpp
+  src/nodes/replay_command.cpp
   src/nodes/plant_node.cpp
   src/figures/paper_figures.cpp
 )

@@ -35,25 +35,10 @@ double percentile(std::vector<double> v, double p) {
 // A camera looking down at a slight tilt with barrel distortion: tank metres centred at the
 // image centre, about `ppm` pixels per metre.
 CameraCalibration tank_camera(int w, int h, double ppm) {
-  CameraCalibration c;
-  c.image_width = w;
-  c.image_height = h;
-  c.has_intrinsics = true;
-  const double f = 0.95 * w;
-  c.camera_matrix = cv::Matx33d(f, 0, w / 2.0, 0, f, h / 2.0, 0, 0, 1);
-  c.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
-  const double hw = 0.5 * w / ppm, hh = 0.5 * h / ppm;
-  const std::vector<cv::Point2f> tank = {{float(-hw), float(hh)},
-                                         {float(hw), float(hh)},
-                                         {float(hw), float(-hh)},
-                                         {float(-hw), float(-hh)}};
-  // Keystone: the far edge (top) a few percent narrower.
-  const float k = 0.04f * static_cast<float>(w);
-  const std::vector<cv::Point2f> px = {
-      {k, 0}, {float(w) - k, 0}, {float(w), float(h)}, {0, float(h)}};
-  const cv::Mat hm = cv::getPerspectiveTransform(px, tank);
-  c.tank_homography = cv::Matx33d(hm.ptr<double>());
-  return c;
+  LensModel lens;
+  lens.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
+  lens.keystone = 0.04;  // the far edge (top) a few percent narrower
+  return lens_camera(w, h, ppm, lens);
 }
 
 }  // namespace

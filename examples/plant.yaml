@@ -28,6 +28,8 @@ camera:
   fps: 60
   noise: 4               # grey levels
   pixels_per_metre: 533
+  distortion: [-0.1, 0.03, 0.0, 0.0, 0.0]  # k1 k2 p1 p2 k3 (OpenCV's order); omit for none
+  keystone: 0.03         # the tilt: the far (top) edge this fraction of the width shorter each end
 tank:
   x_min: -0.6
   x_max: 0.6

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The simulated set end to end, in a private network namespace (run as root): `swimbench launch`
-# starts the plant and the actuate node (UDP CAN + LCM), a gait file goes out as a GAIT_PLAN,
+# starts the plant, the actuate node (UDP CAN + LCM) and the tracker on the plant's camera, a
+# gait file goes out as a GAIT_PLAN,
 # lcm-logger records the session, and the decoded log is summarised: how far the simulated robot
-# swam under the plan, what the actuate node reported, and that the controller vented when the
-# nodes were stopped.
+# swam under the plan, how well the tracker followed it, what the actuate node reported, and that
+# the controller vented when the nodes were stopped.
 #   scripts/sim-demo.sh [BUILD_DIR=build/release] [GAIT=examples/serpenoid_low_re_a6.5.json]
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
@@ -37,6 +38,16 @@ if swim:
     a, b = swim[0], swim[-1]
     d = math.hypot(b["pose"][0] - a["pose"][0], b["pose"][1] - a["pose"][1])
     print("while the controller was operational: swam %.3f m in %.1f s (heading %.2f -> %.2f rad)" % (d, (b["utime"] - a["utime"]) / 1e6, a["pose"][2], b["pose"][2]))
+body = [e["fields"] for e in ev if e["channel"] == "BODY_STATE"]
+by_time = {t["utime"]: t for t in truth}
+err = sorted(math.hypot(b["centroid"][0] - sum(by_time[b["utime"]]["backbone_x"]) / len(by_time[b["utime"]]["backbone_x"]),
+                        b["centroid"][1] - sum(by_time[b["utime"]]["backbone_y"]) / len(by_time[b["utime"]]["backbone_y"]))
+             for b in body if b["valid"] and b["utime"] in by_time)
+if err:
+    print("tracker: %d BODY_STATE (%d valid); centre against the truth: median %.2f mm, max %.2f mm"
+          % (len(body), sum(b["valid"] for b in body), 1000 * err[len(err) // 2], 1000 * err[-1]))
+else:
+    print("tracker: no valid BODY_STATE")
 if status:
     s = status[-1]
     print("actuate: %s, clamps %d magnitude / %d slew, %d refused messages" % (s["client_state"], s["magnitude_clamps"], s["slew_clamps"], s["commands_rejected"]))

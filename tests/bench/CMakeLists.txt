@@ -26,3 +26,12 @@ swimbench_test(actuator_map_tests unit actuator_map_test.cpp)
 target_link_libraries(actuator_map_tests PRIVATE swimbench_lcmtypes)
 swimbench_test(launch_tests integration launch_test.cpp)
 add_dependencies(launch_tests swimbench)
+swimbench_test(lcm_log_tests integration lcm_log_test.cpp)
+add_dependencies(lcm_log_tests swimbench)
+target_link_libraries(lcm_log_tests PRIVATE swimbench_lcmtypes nlohmann_json::nlohmann_json)
+add_test(NAME track_node_lcm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/track_node_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples/plant.yaml ${PROJECT_SOURCE_DIR}/examples/actuate.yaml
+                 ${PROJECT_SOURCE_DIR}/examples/serpenoid_low_re_a6.5.json ${SWIMBENCH_LCM_PYTHON}
+                 ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
+set_tests_properties(track_node_lcm PROPERTIES LABELS integration TIMEOUT 90 RUN_SERIAL TRUE)

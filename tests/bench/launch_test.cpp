@@ -22,6 +22,10 @@ TEST(Launch, RestartsCrashedNodesAndStopsInReverseOrder) {
   - name: once
     command: [sh, -c, "echo done"]
     restart: false
+  - name: late
+    command: [sh, -c, "echo late up"]
+    restart: false
+    delay: 0.8
   - name: last
     command: [sh, -c, "trap 'echo last got TERM; exit 0' TERM; while true; do sleep 0.05; done"]
 )";
@@ -33,6 +37,13 @@ TEST(Launch, RestartsCrashedNodesAndStopsInReverseOrder) {
   EXPECT_NE(o.find("[launch] once exited with status 0; not restarted"), std::string::npos);
   EXPECT_NE(o.find("crashy exited with status 3; restarting in 0.5 s"), std::string::npos);
   EXPECT_NE(o.find("crashy exited with status 3; restarting in 1 s"), std::string::npos);
+  // `late` waits its delay (0.8 s): crashy says "restarting in 1 s" about 0.55 s in and
+  // "restarting in 2 s" about 1.6 s in; late starts between the two.
+  const auto late = o.find("[launch] started late");
+  ASSERT_NE(late, std::string::npos) << o;
+  EXPECT_NE(o.find("[late] late up"), std::string::npos);
+  EXPECT_GT(late, o.find("restarting in 1 s")) << o;
+  EXPECT_LT(late, o.find("restarting in 2 s")) << o;
   // Reverse order: `last` stops before `first`.
   const auto last = o.find("[launch] stopped last"), first = o.find("[launch] stopped first");
   ASSERT_NE(last, std::string::npos);

@@ -2,10 +2,16 @@
 // the displacement per cycle equals the model's exact displacement), its actuator dynamics
 // against their closed forms, and the robot-side controller inside it driven over the protocol.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "../drivers/sim_bus.hpp"
+#include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/bench/plant/simulated_plant.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
 #include "swimbench/vision/body_tracker.hpp"
@@ -174,6 +180,46 @@ TEST(Plant, ConfigurationMustAgreeAndWallsAreMeasured) {
   SimulatedPlant plant(two_actuator_plant());
   plant.reposition(SE2(0.5, 0.0, 0.0));  // a 0.3 m body centred 0.1 m from the x = 0.6 wall
   EXPECT_NEAR(plant.truth().wall_clearance, 0.6 - 0.5 - 0.15, 1e-9);
+}
+
+// The documented example reads as documented, and a changed key is refused by name.
+TEST(Plant, ExampleConfigurationAndBadKeysNamed) {
+  const std::string example = std::string(SWIMBENCH_EXAMPLES_DIR) + "/plant.yaml";
+  const PlantSetup s = read_plant_config(example);
+  EXPECT_EQ(s.camera.width, 640);
+  EXPECT_EQ(s.camera.lens.distortion, (std::vector<double>{-0.1, 0.03, 0.0, 0.0, 0.0}));
+  EXPECT_DOUBLE_EQ(s.camera.lens.keystone, 0.03);
+  ASSERT_EQ(s.plant.actuators.size(), 2U);
+  EXPECT_DOUBLE_EQ(s.plant.actuators[1].gain, 1.05);
+  std::stringstream text;
+  text << std::ifstream(example).rdbuf();
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* key;
+  };
+  const Case cases[] = {
+      {"distortion: \\[[^\\]]*\\]", "distortion: [-0.1, 0.03]", "camera.distortion"},
+      {"distortion: \\[-0.1", "distortion: [-3.0", "camera.distortion[0]"},
+      {"keystone: 0.03", "keystone: 0.5", "camera.keystone"},
+      {"keystone: 0.03", "keystone_deg: 2", "camera.keystone_deg"},
+      {"gain: \\[0.92, 1.05\\]", "gain: [0.92, 1.05, 1.0]", "actuators.gain"},
+      {"fps: 60", "fps: sixty", "camera.fps"},
+  };
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("sb-plant-config-" + std::to_string(::getpid()) + ".yaml");
+  for (const auto& c : cases) {
+    const std::string changed = std::regex_replace(text.str(), std::regex(c.from), c.to);
+    ASSERT_NE(changed, text.str()) << c.from;
+    std::ofstream(path) << changed;
+    try {
+      read_plant_config(path.string());
+      ADD_FAILURE() << "accepted " << c.to;
+    } catch (const PlantConfigError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -52,6 +52,37 @@ TEST(Calibration, PixelsToTankAndBackWithDistortion) {
   EXPECT_NEAR(ideal_camera(640, 480, 1000, {320, 240}).metres_per_pixel(), 1e-3, 1e-12);
 }
 
+TEST(Calibration, LensCameraKeystoneMapsTheCornersItClaims) {
+  // 640x480 at 500 px/m sees 1.28 m x 0.96 m; with keystone 0.05 the top image edge starts 32 px
+  // in, so the tank's far corners (+-0.64, 0.48) land at (32, 0) and (608, 0).
+  LensModel lens;
+  lens.keystone = 0.05;
+  const CameraCalibration c = lens_camera(640, 480, 500, lens);
+  EXPECT_FALSE(c.has_intrinsics);
+  const auto px = c.tank_to_pixels({{-0.64, 0.48}, {0.64, 0.48}, {0.64, -0.48}, {0.0, 0.0}});
+  EXPECT_NEAR(cv::norm(px[0] - cv::Point2f(32, 0)), 0, 1e-3);
+  EXPECT_NEAR(cv::norm(px[1] - cv::Point2f(608, 0)), 0, 1e-3);
+  EXPECT_NEAR(cv::norm(px[2] - cv::Point2f(640, 480)), 0, 1e-3);
+  EXPECT_NEAR(px[3].x, 320, 1e-3);  // left-right symmetry keeps the centre line
+  EXPECT_LT(px[3].y, 240);          // the far half is squeezed: the origin sits above centre
+  // No lens at all is the ideal camera.
+  const CameraCalibration plain = lens_camera(640, 480, 500, LensModel{});
+  const auto q = plain.tank_to_pixels({{0.1, -0.2}});
+  EXPECT_NEAR(cv::norm(q[0] - cv::Point2f(370, 340)), 0, 1e-3);
+}
+
+TEST(Calibration, LensCameraDistortionKeepsThePrincipalPointOnTheOrigin) {
+  LensModel lens;
+  lens.distortion = {-0.12, 0.04, 0, 0, 0};
+  const CameraCalibration c = lens_camera(640, 480, 500, lens);
+  ASSERT_TRUE(c.has_intrinsics);
+  const auto origin = c.pixels_to_tank({{320, 240}});
+  EXPECT_NEAR(cv::norm(origin[0]), 0, 1e-9);
+  // Barrel distortion: a tank corner appears closer to the centre than the ideal camera puts it.
+  const auto corner = c.tank_to_pixels({{0.6, 0.45}});
+  EXPECT_LT(cv::norm(corner[0] - cv::Point2f(320, 240)), std::hypot(0.6 * 500, 0.45 * 500));
+}
+
 TEST(Calibration, MalformedFilesNameTheField) {
   struct Case {
     const char* text;

@@ -1,10 +1,12 @@
 #include "swimbench/vision/camera_calibration.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace swimbench::vision {
 
@@ -167,6 +169,29 @@ CameraCalibration ideal_camera(int width, int height, double ppm, cv::Point2d or
   // x = (u - u0) / ppm, y = -(v - v0) / ppm
   c.tank_homography =
       cv::Matx33d(1 / ppm, 0, -origin.x / ppm, 0, -1 / ppm, origin.y / ppm, 0, 0, 1);
+  return c;
+}
+
+CameraCalibration lens_camera(int width, int height, double ppm, const LensModel& lens) {
+  CameraCalibration c = ideal_camera(width, height, ppm, {width / 2.0, height / 2.0});
+  const bool distorted =
+      std::any_of(lens.distortion.begin(), lens.distortion.end(), [](double k) { return k != 0; });
+  if (distorted) {
+    c.has_intrinsics = true;
+    const double f = lens.focal_scale * width;
+    c.camera_matrix = cv::Matx33d(f, 0, width / 2.0, 0, f, height / 2.0, 0, 0, 1);
+    c.distortion = lens.distortion;
+  }
+  if (lens.keystone != 0) {
+    const float w = static_cast<float>(width), h = static_cast<float>(height);
+    const float hw = static_cast<float>(0.5 * width / ppm),
+                hh = static_cast<float>(0.5 * height / ppm);
+    const std::vector<cv::Point2f> tank = {{-hw, hh}, {hw, hh}, {hw, -hh}, {-hw, -hh}};
+    const float k = static_cast<float>(lens.keystone) * w;
+    const std::vector<cv::Point2f> px = {{k, 0}, {w - k, 0}, {w, h}, {0, h}};
+    const cv::Mat hm = cv::getPerspectiveTransform(px, tank);
+    c.tank_homography = cv::Matx33d(hm.ptr<double>());
+  }
   return c;
 }
 

@@ -1,19 +1,26 @@
 // `swimbench track`: tracks the body curve from a camera, a video file or a folder of images and
 // writes the swimbench.track/1 JSON Lines of formats.md; `--show` draws the curve in a window,
 // `--record` writes that annotated video. `swimbench render` writes rendered frames with known
-// truth (and their calibration) so the tracker can be tried without a tank.
+// truth (and their calibration) so the tracker can be tried without a tank. SOURCE may also be
+// the LCM camera channel (`lcm:CAMERA`, a node then: BODY_STATE with --publish, NODE_STATUS at
+// 1 Hz, SIGINT/SIGTERM) or a recorded session (`lcm-log:FILE`, re-tracked offline).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 
+#include <lcm/lcm-cpp.hpp>
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <swimbench_lcm/node_status_t.hpp>
 
+#include "../nodes/body_state_message.hpp"
+#include "../nodes/node_support.hpp"
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/lcm_frame_source.hpp"
 #include "swimbench/vision/body_tracker.hpp"
 #include "swimbench/vision/cycle_analysis.hpp"
 #include "swimbench/vision/frame_renderer.hpp"
@@ -29,6 +36,7 @@ namespace fs = std::filesystem;
 
 struct TrackOptions {
   std::string source, calib, out, record, background;
+  std::string lcm_url, channel = "CAMERA", publish;
   vis::TrackerOptions tracker;
   vis::CameraSettings camera;
   double folder_fps = 60;
@@ -72,7 +80,35 @@ int run_track(TrackOptions o) {
     }
     tracker.set_background(bg);
   }
-  auto source = vis::open_frame_source(o.source, o.camera, o.folder_fps);
+  const bool live = o.source.rfind("lcm:", 0) == 0;
+  std::unique_ptr<lcm::LCM> lcm;
+  if (live || !o.publish.empty()) {
+    lcm = std::make_unique<lcm::LCM>(o.lcm_url);
+    if (!lcm->good()) throw vis::FrameSourceError("LCM provider did not start (multicast route?)");
+  }
+  long count = 0, valid = 0;
+  std::uint64_t next_status = 0;
+  std::unique_ptr<vis::FrameSource> source;
+  auto publish_status = [&] {
+    const std::uint64_t now = drivers::monotonic_now_us();
+    if (!live || now < next_status) return;
+    next_status = now + 1000000;
+    swimbench_lcm::node_status_t s;
+    s.utime = static_cast<std::int64_t>(drivers::realtime_now_us());
+    s.node = "track";
+    s.state = count == 0 ? "waiting for " + o.source.substr(4) : "running";
+    s.detail = std::to_string(valid) + " of " + std::to_string(count) + " frames valid";
+    s.messages_in = count;
+    s.messages_rejected = source ? source->lost_frames() : 0;
+    lcm->publish("NODE_STATUS", &s);
+  };
+  if (is_lcm_frame_source(o.source)) {
+    if (live) node::prepare_process();
+    source = open_lcm_frame_source(
+        o.source, o.lcm_url, o.channel, [] { return node::stop_flag().load(); }, publish_status);
+  } else {
+    source = vis::open_frame_source(o.source, o.camera, o.folder_fps);
+  }
   if (o.show && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
     std::cerr
         << "swimbench track: --show needs a display (DISPLAY is not set); use --record FILE.mp4\n";
@@ -91,10 +127,13 @@ int run_track(TrackOptions o) {
   std::vector<vis::Frame> learning;
   std::map<std::string, long> reasons;
   std::vector<vis::TrackedFrame> window;  // kept only for --period
-  long count = 0, valid = 0;
   const auto start = std::chrono::steady_clock::now();
   auto emit = [&](const vis::Frame& frame, const vis::TrackedFrame& t) {
     out << vis::track_json_line(t) << '\n';
+    if (!o.publish.empty()) {
+      const auto m = body_state_message(t, frame.utime);
+      lcm->publish(o.publish, &m);
+    }
     if (o.period > 0 && t.valid) window.push_back(t);
     ++count;
     if (t.valid)
@@ -148,6 +187,7 @@ int run_track(TrackOptions o) {
       continue;
     }
     emit(*frame, tracker.track(frame->image, frame->index, frame->t));
+    publish_status();
   }
   out.flush();
   const double seconds =
@@ -229,8 +269,12 @@ void add_track_command(CLI::App& app, int& status) {
   CLI::App* c =
       app.add_subcommand("track", "Track the body curve from a camera, video file or image folder");
   c->add_option("source", o->source,
-                "/dev/videoN or N (camera), a video file, or a folder of images")
+                "/dev/videoN or N (camera), a video file, a folder of images, lcm:CHANNEL (live) "
+                "or lcm-log:FILE (a recorded session)")
       ->required();
+  c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  c->add_option("--channel", o->channel, "camera channel in an lcm-log: source (default CAMERA)");
+  c->add_option("--publish", o->publish, "publish each result on this LCM channel (BODY_STATE)");
   c->add_option("--calib", o->calib, "calibration file (formats.md)")->required();
   c->add_option("--body-length", o->tracker.body_length, "body length in metres")
       ->check(CLI::PositiveNumber);

@@ -1,6 +1,8 @@
 // `swimbench launch FILE`: starts a set of nodes as child processes (the simulated set or the tank
 // set), prefixes every line they print with the node's name, restarts a node that dies with a
 // growing backoff, and shuts down in reverse order (SIGTERM, then SIGKILL after a grace period).
+// A node may start `delay` seconds after the others (a tracker after the camera that writes its
+// calibration).
 // Small, in the spirit of procman and roslaunch.
 #include <fcntl.h>
 #include <poll.h>
@@ -30,6 +32,8 @@ struct Node {
   std::string name;
   std::vector<std::string> command;
   bool restart = true;
+  double delay = 0;  // seconds after launch before the first start
+  bool started = false;
   pid_t pid = -1;
   int out = -1;  // read end of the node's stdout+stderr
   std::string partial;
@@ -60,7 +64,14 @@ std::vector<Node> read_launch_file(const std::string& path) {
       throw std::runtime_error(at + ".command: expected a list [program, arguments...]");
     }
     for (const auto& a : n["command"]) node.command.push_back(a.as<std::string>());
-    if (n["restart"]) node.restart = n["restart"].as<bool>();
+    try {
+      if (n["restart"]) node.restart = n["restart"].as<bool>();
+      if (n["delay"]) node.delay = n["delay"].as<double>();
+    } catch (const YAML::Exception&) {
+      throw std::runtime_error(at + ": restart must be true or false, delay a number of seconds");
+    }
+    if (!(node.delay >= 0 && node.delay <= 3600))
+      throw std::runtime_error(at + ".delay: expected seconds in [0, 3600]");
     nodes.push_back(node);
   }
   return nodes;
@@ -88,6 +99,7 @@ void start(Node& n, const std::string& self) {
   ::close(fds[1]);
   n.pid = pid;
   n.out = fds[0];
+  n.started = true;
   std::cout << "[launch] started " << n.name << " (pid " << pid << ")" << std::endl;
 }
 
@@ -116,7 +128,12 @@ int run_launch(const std::string& path, double seconds) {
   std::signal(SIGINT, node::on_stop_signal);
   std::signal(SIGTERM, node::on_stop_signal);
   const double t0 = seconds_now();
-  for (auto& n : nodes) start(n, me);
+  for (auto& n : nodes) {
+    if (n.delay > 0)
+      n.start_at = t0 + n.delay;
+    else
+      start(n, me);
+  }
   while (!node::stop_flag() && (seconds <= 0 || seconds_now() - t0 < seconds)) {
     std::vector<pollfd> fds;
     for (auto& n : nodes) {
@@ -142,9 +159,9 @@ int run_launch(const std::string& path, double seconds) {
           std::cout << "[launch] " << n.name << " " << how << "; not restarted" << std::endl;
         }
       }
-      if (n.pid < 0 && n.restart && n.start_at > 0 && seconds_now() >= n.start_at) {
+      if (n.pid < 0 && (n.restart || !n.started) && n.start_at > 0 && seconds_now() >= n.start_at) {
         n.start_at = 0;
-        ++n.restarts;
+        if (n.started) ++n.restarts;
         start(n, me);
       }
     }

@@ -3,18 +3,25 @@
 // actuators and the body run at 1 kHz; at the camera rate it publishes the rendered frame
 // (CAMERA) and the ground truth (PLANT_TRUTH); NODE_STATUS once a second. SIGINT/SIGTERM stop it
 // cleanly. The camera's calibration is written next to the run so the tracker can use it.
+// PLANT_RESET puts the robot back in the tank (what an operator does by hand). On exit it prints
+// how evenly the host's command frames arrived: the end-to-end command stream jitter.
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 #include <lcm/lcm-cpp.hpp>
 #include <swimbench_lcm/camera_image_t.hpp>
 #include <swimbench_lcm/node_status_t.hpp>
+#include <swimbench_lcm/plant_reset_t.hpp>
 #include <swimbench_lcm/plant_truth_t.hpp>
 
 #include "node_support.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/drivers/actuator_protocol.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 #include "swimbench/drivers/frame_description.hpp"
 
@@ -28,6 +35,46 @@ struct PlantNodeOptions {
   double seconds = 0;
 };
 
+// Arrival times of the first command frame of each host tick, to say how evenly the command
+// stream reaches the robot (the host's loop, its transport and this process's wake-ups in all).
+class CommandArrivals {
+ public:
+  explicit CommandArrivals(const drv::ProtocolConfig& p)
+      : id_((p.fd ? drv::kCommandFdBase : drv::kCommandBase) + p.node_id) {}
+  void on_frame(const drv::CanFrame& f, std::uint64_t t_us) {
+    if (f.id != id_ || f.len == 0 || (f.data[0] >> 4) != 0) return;
+    if (last_ != 0 && intervals_.size() < kMax)
+      intervals_.push_back(static_cast<double>(t_us - last_));
+    last_ = t_us;
+  }
+  void report(std::ostream& out) const {
+    if (intervals_.size() < 10) return;
+    std::vector<double> v = intervals_;
+    std::sort(v.begin(), v.end());
+    const double median = v[v.size() / 2];
+    std::vector<double> dev;
+    for (double x : intervals_) dev.push_back(std::abs(x - median));
+    std::sort(dev.begin(), dev.end());
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "command stream: %zu intervals, median %.3f ms; |interval - median| p50 %.0f us, "
+                  "p99 %.0f us, max %.0f us\n",
+                  v.size(), median / 1000.0, dev[dev.size() / 2], dev[dev.size() * 99 / 100],
+                  dev.back());
+    out << line;
+  }
+
+ private:
+  static constexpr std::size_t kMax = 2000000;  // about three hours at 200 Hz
+  std::uint32_t id_;
+  std::uint64_t last_ = 0;
+  std::vector<double> intervals_;
+};
+
+bool inside(const Tank& t, double x, double y) {
+  return x > t.x_min && x < t.x_max && y > t.y_min && y < t.y_max;
+}
+
 int run_plant(const PlantNodeOptions& o) {
   const PlantSetup setup = read_plant_config(o.config);
   SimulatedPlant plant(setup.plant);
@@ -40,8 +87,8 @@ int run_plant(const PlantNodeOptions& o) {
     return 1;
   }
   const CameraConfig& cam = setup.camera;
-  const vision::CameraCalibration cal = vision::ideal_camera(
-      cam.width, cam.height, cam.pixels_per_metre, {cam.width / 2.0, cam.height / 2.0});
+  const vision::CameraCalibration cal =
+      vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens);
   if (!o.calib_out.empty()) vision::write_calibration(o.calib_out, cal);
   vision::BodyAppearance look;
   look.max_half_width = setup.max_half_width;
@@ -49,6 +96,30 @@ int run_plant(const PlantNodeOptions& o) {
   effects.noise_sigma = cam.noise;
   vision::FrameRenderer renderer(cal, look, effects, setup.seed);
   node::prepare_process();
+
+  std::int64_t resets = 0, resets_rejected = 0;
+  node::Subscriptions subs(lcm.getUnderlyingLCM());
+  subs.add<swimbench_lcm::plant_reset_t>(
+      "PLANT_RESET",
+      [&](const swimbench_lcm::plant_reset_t& m) {
+        const Tank& tank = setup.plant.tank;
+        double x = m.pose[0], y = m.pose[1];
+        if (m.to_centre) {
+          x = 0.5 * (tank.x_min + tank.x_max);
+          y = 0.5 * (tank.y_min + tank.y_max);
+        }
+        if (!std::isfinite(m.pose[2]) || !std::isfinite(x) || !std::isfinite(y) ||
+            !inside(tank, x, y)) {
+          ++resets_rejected;
+          std::cerr
+              << "swimbench plant: PLANT_RESET refused: pose outside the tank or not finite\n";
+          return;
+        }
+        plant.reposition(optimizer::SE2(x, y, m.pose[2]));
+        ++resets;
+      },
+      [&] { ++resets_rejected; });
+  CommandArrivals arrivals(setup.plant.controller.protocol);
 
   const std::uint64_t start = drv::monotonic_now_us();
   const std::uint64_t frame_us = static_cast<std::uint64_t>(1e6 / cam.fps);
@@ -62,12 +133,17 @@ int run_plant(const PlantNodeOptions& o) {
     if (o.seconds > 0 && now - start >= static_cast<std::uint64_t>(o.seconds * 1e6)) break;
     const std::uint64_t deadline = std::min(next_physics, next_frame);
     if (now < deadline) {
-      node::wait_until({transport->fd()}, deadline);
+      node::wait_until({transport->fd(), lcm.getFileno()}, deadline);
       now = drv::monotonic_now_us();
+    }
+    while (lcm_handle_timeout(lcm.getUnderlyingLCM(), 0) > 0) {
     }
     in.clear();
     if (!transport->receive(in, 0)) break;
-    for (const auto& r : in) plant.on_frame(r.frame, now);
+    for (const auto& r : in) {
+      plant.on_frame(r.frame, now);
+      arrivals.on_frame(r.frame, now);
+    }
     rx += static_cast<std::int64_t>(in.size());
     if (now >= next_physics) {
       plant.step(now);
@@ -120,16 +196,19 @@ int run_plant(const PlantNodeOptions& o) {
       s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
       s.node = "plant";
       s.state = drv::describe(plant.controller().state());
-      s.detail = std::string("vent reason: ") + drv::describe(plant.controller().vent_reason());
-      s.messages_in = rx;
+      s.detail = std::string("vent reason: ") + drv::describe(plant.controller().vent_reason()) +
+                 "; resets " + std::to_string(resets) + ", refused " +
+                 std::to_string(resets_rejected);
+      s.messages_in = rx + resets;
       const auto& c = plant.controller().counters();
-      s.messages_rejected =
-          c.rejected_checksum + c.rejected_format + c.rejected_repeated + c.rejected_sequence;
+      s.messages_rejected = c.rejected_checksum + c.rejected_format + c.rejected_repeated +
+                            c.rejected_sequence + resets_rejected;
       lcm.publish("NODE_STATUS", &s);
     }
   }
   std::cerr << "swimbench plant: stopped after " << frames << " camera frames, controller "
             << drv::describe(plant.controller().state()) << "\n";
+  arrivals.report(std::cerr);
   return 0;
 }
 

@@ -15,5 +15,6 @@ void add_calibrate_command(CLI::App& app, int& status);
 void add_plant_command(CLI::App& app, int& status);
 void add_actuate_command(CLI::App& app, int& status);
 void add_launch_command(CLI::App& app, int& status);
+void add_replay_command(CLI::App& app, int& status);
 
 }  // namespace swimbench::bench

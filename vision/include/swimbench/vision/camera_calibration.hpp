@@ -44,4 +44,18 @@ void write_calibration(const std::string& path, const CameraCalibration& calibra
 // y up in the tank (image rows grow downwards).
 CameraCalibration ideal_camera(int width, int height, double pixels_per_metre, cv::Point2d origin);
 
+// How a real overhead camera departs from the ideal one: lens distortion (OpenCV's k1 k2 p1 p2
+// k3) and a slight tilt, seen as keystone (the tank's far edge, at the top of the image, appears
+// shorter by `keystone` of the image width at each end).
+struct LensModel {
+  std::vector<double> distortion;
+  double keystone = 0;
+  double focal_scale = 0.95;  // focal length in pixels over the image width
+};
+
+// A camera with `lens`, centred on the tank origin at about `pixels_per_metre`. With no
+// distortion and no keystone it is ideal_camera centred in the image.
+CameraCalibration lens_camera(int width, int height, double pixels_per_metre,
+                              const LensModel& lens);
+
 }  // namespace swimbench::vision

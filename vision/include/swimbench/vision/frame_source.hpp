@@ -1,6 +1,8 @@
 #pragma once
-// Where frames come from, behind one interface so that the LCM camera channel plugs in later:
-// a V4L2 camera (resolution, frame rate, exposure settable), a video file, or a folder of images.
+// Where frames come from, behind one interface: a V4L2 camera (resolution, frame rate, exposure
+// settable), a video file, or a folder of images here; the LCM camera channel, live or from a
+// log, in bench/ (which owns the message types).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -18,7 +20,8 @@ class FrameSourceError : public std::runtime_error {
 struct Frame {
   cv::Mat image;
   long index = 0;
-  double t = 0;  // seconds from the first frame
+  double t = 0;            // seconds from the first frame
+  std::int64_t utime = 0;  // capture time, microseconds since the epoch, where the source knows it
 };
 
 class FrameSource {

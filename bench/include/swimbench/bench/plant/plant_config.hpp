@@ -23,6 +23,7 @@ struct CameraConfig {
   double fps = 60;
   double noise = 4;
   double pixels_per_metre = 533;  // the 1.2 m tank across 640 pixels
+  vision::LensModel lens;         // distortion and keystone; none by default
 };
 
 struct PlantSetup {

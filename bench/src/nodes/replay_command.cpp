@@ -1,0 +1,90 @@
+// `swimbench replay LOG`: publishes a recorded session (an lcm-logger log) again, with its
+// original timing or scaled, optionally only some channels, so that any node can be fed from a
+// log: a tracker re-tracking recorded frames, a bench node re-scoring a trial. What is damaged in
+// the log is skipped and reported; every good event before and after it is still published.
+#include <lcm/lcm.h>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include "node_support.hpp"
+#include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/lcm_log.hpp"
+#include "swimbench/drivers/can_transport.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+struct ReplayOptions {
+  std::string log, lcm_url;
+  std::vector<std::string> channels;
+  double speed = 1.0;  // 0: as fast as the reader goes
+  double skip = 0;     // seconds of the log to skip at the start
+};
+
+int run_replay(const ReplayOptions& o) {
+  LcmLogReader reader(o.log);
+  lcm_t* lcm = lcm_create(o.lcm_url.empty() ? nullptr : o.lcm_url.c_str());
+  if (lcm == nullptr) {
+    std::cerr << "swimbench replay: LCM provider did not start (is there a multicast route?)\n";
+    return 1;
+  }
+  const std::unique_ptr<lcm_t, void (*)(lcm_t*)> guard(lcm, lcm_destroy);
+  node::prepare_process();
+  const std::set<std::string> only(o.channels.begin(), o.channels.end());
+  std::map<std::string, long> published;
+  std::int64_t log_start = -1;
+  std::uint64_t wall_start = 0;
+  while (!node::stop_flag()) {
+    auto e = reader.next();
+    if (!e) break;
+    if (log_start < 0) log_start = e->utime;
+    const double at = static_cast<double>(e->utime - log_start) * 1e-6;
+    if (at < o.skip || (!only.empty() && !only.count(e->channel))) continue;
+    if (o.speed > 0) {
+      if (wall_start == 0)
+        wall_start =
+            drivers::monotonic_now_us() - static_cast<std::uint64_t>((o.skip / o.speed) * 1e6);
+      const auto due = wall_start + static_cast<std::uint64_t>(at / o.speed * 1e6);
+      while (!node::stop_flag() && drivers::monotonic_now_us() < due) node::wait_until({}, due);
+    }
+    if (lcm_publish(lcm, e->channel.c_str(), e->data.data(),
+                    static_cast<unsigned>(e->data.size())) != 0) {
+      std::cerr << "swimbench replay: publishing on " << e->channel << " failed\n";
+      return 1;
+    }
+    ++published[e->channel];
+  }
+  long total = 0;
+  for (const auto& [ch, n] : published) total += n;
+  std::cerr << "swimbench replay: " << reader.summary() << "; published " << total;
+  for (const auto& [ch, n] : published) std::cerr << ", " << ch << " " << n;
+  std::cerr << "\n";
+  return reader.truncated() || reader.skipped_bytes() > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+void add_replay_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<ReplayOptions>();
+  CLI::App* c = app.add_subcommand("replay", "Publish a recorded LCM session again");
+  c->add_option("log", o->log, "an lcm-logger log")->required()->check(CLI::ExistingFile);
+  c->add_option("--channel", o->channels, "only these channels (repeat for several)");
+  c->add_option("--speed", o->speed, "time scale: 1 as recorded, 2 twice as fast, 0 no waiting")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--skip", o->skip, "skip the first S seconds of the log")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  c->callback([o, &status] {
+    try {
+      status = run_replay(*o);
+    } catch (const LcmLogError& e) {
+      std::cerr << "swimbench replay: " << e.what() << "\n";
+      status = 2;
+    }
+  });
+}
+
+}  // namespace swimbench::bench
