@@ -1,5 +1,6 @@
 # The bench: for now the command line over the model; trials, nodes and the simulated plant
 # come with their issues (see README.md in this folder).
+find_package(Threads REQUIRED)
 add_library(swimbench_cli STATIC
   src/cli/calibrate_command.cpp
   src/cli/can_command.cpp
@@ -25,7 +26,7 @@ target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMB
                                                  SWIMBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision swimbench_plant
                                            PkgConfig::YAML_CPP
-                                           swimbench_lcmtypes CLI11::CLI11
+                                           swimbench_lcmtypes CLI11::CLI11 Threads::Threads
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
 
 # LCM message types: C++11 headers and Python modules generated from the same .lcm files.

@@ -5,6 +5,7 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <array>
@@ -43,6 +44,10 @@ class UdpTransport final : public CanTransport {
       ::close(fd_);
       throw TransportError("udp: bind to local port " + std::to_string(local_port) + ": " + why);
     }
+    // The kernel's receive time, as on SocketCAN: what the frames' timestamps mean should not
+    // depend on the transport, nor on when this process got round to reading them.
+    const int on = 1;
+    ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMP, &on, sizeof on);
   }
   ~UdpTransport() override { ::close(fd_); }
 
@@ -50,9 +55,25 @@ class UdpTransport final : public CanTransport {
     const int ready = wait_readable(fd_, timeout_ms);
     if (ready <= 0) return ready == 0;
     for (;;) {
-      const ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
+      iovec iov{buffer_.data(), buffer_.size()};
+      alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval))];
+      msghdr msg{};
+      msg.msg_iov = &iov;
+      msg.msg_iovlen = 1;
+      msg.msg_control = control;
+      msg.msg_controllen = sizeof control;
+      const ssize_t n = ::recvmsg(fd_, &msg, 0);
       if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR;
-      const std::uint64_t now = realtime_now_us();
+      std::uint64_t now = 0;
+      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+          timeval tv{};
+          std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+          now = static_cast<std::uint64_t>(tv.tv_sec) * 1000000ULL +
+                static_cast<std::uint64_t>(tv.tv_usec);
+        }
+      }
+      if (now == 0) now = realtime_now_us();
       const CannelloniError e =
           decode_cannelloni({buffer_.data(), static_cast<std::size_t>(n)}, datagram_);
       if (e != CannelloniError::kNone) {

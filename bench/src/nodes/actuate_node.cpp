@@ -21,6 +21,7 @@
 #include "swimbench/bench/nodes/actuator_map.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
 #include "swimbench/drivers/can_transport.hpp"
+#include "swimbench/drivers/control_loops.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
 
 namespace swimbench::bench {
@@ -184,6 +185,7 @@ int run_actuate(const ActuateOptions& o) {
   std::uint64_t next_status = start, next_node_status = start;
   a.client_.enable(start);
   std::vector<drv::ReceivedFrame> rx;
+  drv::LatenessStats lateness;  // each tick's start minus its schedule, printed at the end
   while (!node::stop_flag()) {
     std::uint64_t now = drv::monotonic_now_us();
     if (o.seconds > 0 && now - start >= static_cast<std::uint64_t>(o.seconds * 1e6)) break;
@@ -196,6 +198,9 @@ int run_actuate(const ActuateOptions& o) {
     if (!transport->receive(rx, 0)) break;
     for (const auto& r : rx) a.client_.on_frame(r.frame, now);
     if (now >= a.client_.next_tick_us()) {
+      if (a.client_.next_tick_us() != 0 && lateness.lateness_us.size() < 2000000)
+        lateness.lateness_us.push_back(static_cast<std::uint32_t>(
+            std::min<std::uint64_t>(now - a.client_.next_tick_us(), UINT32_MAX)));
       const std::vector<double> t = a.targets(now);
       a.client_.set_targets(t.data(), static_cast<unsigned>(t.size()), now);
       a.client_.tick(now, *transport);
@@ -238,6 +243,11 @@ int run_actuate(const ActuateOptions& o) {
   }
   a.client_.disable(drv::monotonic_now_us(), *transport);  // leave the robot vented
   std::cerr << "swimbench actuate: stopped (" << a.rejected_ << " messages refused)\n";
+  if (!lateness.lateness_us.empty()) {
+    std::cerr << "tick lateness: " << lateness.lateness_us.size() << " ticks, p50 "
+              << lateness.percentile(50) << " us, p99 " << lateness.percentile(99) << " us, max "
+              << lateness.max() << " us\n";
+  }
   return 0;
 }
 

@@ -9,14 +9,18 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <lcm/lcm-cpp.hpp>
+#include <mutex>
+#include <optional>
 #include <swimbench_lcm/camera_image_t.hpp>
 #include <swimbench_lcm/node_status_t.hpp>
 #include <swimbench_lcm/plant_reset_t.hpp>
 #include <swimbench_lcm/plant_truth_t.hpp>
+#include <thread>
 
 #include "node_support.hpp"
 #include "swimbench/bench/commands.hpp"
@@ -35,8 +39,9 @@ struct PlantNodeOptions {
   double seconds = 0;
 };
 
-// Arrival times of the first command frame of each host tick, to say how evenly the command
-// stream reaches the robot (the host's loop, its transport and this process's wake-ups in all).
+// Arrival times (the kernel's receive stamps) of the first command frame of each host tick: how
+// evenly the command stream reaches the robot, the host's loop and the transport in all. The
+// plant's own loop is left out: on the robot the controller is a separate device.
 class CommandArrivals {
  public:
   explicit CommandArrivals(const drv::ProtocolConfig& p)
@@ -71,6 +76,81 @@ class CommandArrivals {
   std::vector<double> intervals_;
 };
 
+// One camera frame to render and publish, with the truth of the same instant.
+struct CameraJob {
+  std::int64_t utime = 0;
+  long frame = 0;
+  std::vector<cv::Point2d> backbone;
+  swimbench_lcm::plant_truth_t truth;
+};
+
+// Renders and publishes CAMERA and PLANT_TRUTH off the 1 kHz loop: rendering a distorted frame
+// takes milliseconds, and the robot's controller must not see its commands late because the
+// simulated camera was busy (on the robot they are separate devices). If rendering falls behind,
+// the newest frame wins and the skipped frame numbers show the gap.
+class CameraThread {
+ public:
+  CameraThread(vision::FrameRenderer renderer, lcm::LCM& lcm)
+      : renderer_(std::move(renderer)), lcm_(lcm), worker_([this] { run(); }) {}
+  ~CameraThread() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_one();
+    worker_.join();
+  }
+  CameraThread(const CameraThread&) = delete;
+  CameraThread& operator=(const CameraThread&) = delete;
+
+  void submit(CameraJob job) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (pending_) ++skipped_;
+      pending_ = std::move(job);
+    }
+    wake_.notify_one();
+  }
+  long skipped() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return skipped_;
+  }
+
+ private:
+  void run() {
+    for (;;) {
+      CameraJob job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [this] { return done_ || pending_.has_value(); });
+        if (!pending_) return;
+        job = std::move(*pending_);
+        pending_.reset();
+      }
+      const cv::Mat img = renderer_.render(job.backbone);
+      swimbench_lcm::camera_image_t m;
+      m.utime = job.utime;
+      m.frame = job.frame;
+      m.width = img.cols;
+      m.height = img.rows;
+      m.stride = static_cast<std::int32_t>(img.step[0]);
+      m.pixel_format = "GRAY8";
+      m.size = static_cast<std::int32_t>(img.total());
+      m.data.assign(img.data, img.data + img.total());
+      lcm_.publish("CAMERA", &m);
+      lcm_.publish("PLANT_TRUTH", &job.truth);
+    }
+  }
+  vision::FrameRenderer renderer_;
+  lcm::LCM& lcm_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<CameraJob> pending_;
+  bool done_ = false;
+  long skipped_ = 0;
+  std::thread worker_;
+};
+
 bool inside(const Tank& t, double x, double y) {
   return x > t.x_min && x < t.x_max && y > t.y_min && y < t.y_max;
 }
@@ -94,7 +174,7 @@ int run_plant(const PlantNodeOptions& o) {
   look.max_half_width = setup.max_half_width;
   vision::SceneEffects effects;
   effects.noise_sigma = cam.noise;
-  vision::FrameRenderer renderer(cal, look, effects, setup.seed);
+  CameraThread camera(vision::FrameRenderer(cal, look, effects, setup.seed), lcm);
   node::prepare_process();
 
   std::int64_t resets = 0, resets_rejected = 0;
@@ -142,7 +222,7 @@ int run_plant(const PlantNodeOptions& o) {
     if (!transport->receive(in, 0)) break;
     for (const auto& r : in) {
       plant.on_frame(r.frame, now);
-      arrivals.on_frame(r.frame, now);
+      arrivals.on_frame(r.frame, r.timestamp_us);
     }
     rx += static_cast<std::int64_t>(in.size());
     if (now >= next_physics) {
@@ -155,21 +235,13 @@ int run_plant(const PlantNodeOptions& o) {
     if (now >= next_frame) {
       next_frame += frame_us;
       if (now > next_frame + 5 * frame_us) next_frame = now + frame_us;
-      const std::int64_t utime = static_cast<std::int64_t>(drv::realtime_now_us());
-      const cv::Mat img = plant.camera_frame(renderer);
-      swimbench_lcm::camera_image_t m;
-      m.utime = utime;
-      m.frame = frames++;
-      m.width = img.cols;
-      m.height = img.rows;
-      m.stride = static_cast<std::int32_t>(img.step[0]);
-      m.pixel_format = "GRAY8";
-      m.size = static_cast<std::int32_t>(img.total());
-      m.data.assign(img.data, img.data + img.total());
-      lcm.publish("CAMERA", &m);
+      CameraJob job;
+      job.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+      job.frame = frames++;
+      job.backbone = plant.body().backbone(201);
       const PlantTruth t = plant.truth();
-      swimbench_lcm::plant_truth_t tm;
-      tm.utime = utime;
+      swimbench_lcm::plant_truth_t& tm = job.truth;
+      tm.utime = job.utime;
       tm.t = t.t;
       tm.pose[0] = t.pose.x();
       tm.pose[1] = t.pose.y();
@@ -188,7 +260,7 @@ int run_plant(const PlantNodeOptions& o) {
         tm.backbone_y.push_back(p.y);
       }
       tm.curvature = plant.body().curvature(50);
-      lcm.publish("PLANT_TRUTH", &tm);
+      camera.submit(std::move(job));
     }
     if (now >= next_status) {
       next_status += 1000000;
@@ -206,10 +278,25 @@ int run_plant(const PlantNodeOptions& o) {
       lcm.publish("NODE_STATUS", &s);
     }
   }
-  std::cerr << "swimbench plant: stopped after " << frames << " camera frames, controller "
-            << drv::describe(plant.controller().state()) << "\n";
+  std::cerr << "swimbench plant: stopped after " << frames << " camera frames (" << camera.skipped()
+            << " not rendered in time), controller " << drv::describe(plant.controller().state())
+            << "\n";
   arrivals.report(std::cerr);
   return 0;
+}
+
+int run_reset(const std::vector<double>& pose, const std::string& lcm_url) {
+  lcm::LCM lcm(lcm_url);
+  if (!lcm.good()) {
+    std::cerr
+        << "swimbench plant-reset: LCM provider did not start (is there a multicast route?)\n";
+    return 1;
+  }
+  swimbench_lcm::plant_reset_t m;
+  m.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+  m.to_centre = pose.empty();
+  for (std::size_t i = 0; i < 3; ++i) m.pose[i] = pose.empty() ? 0.0 : pose[i];
+  return lcm.publish("PLANT_RESET", &m) == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -225,6 +312,16 @@ void add_plant_command(CLI::App& app, int& status) {
   c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
   c->add_option("--write-calibration", o->calib_out, "write the camera's calibration file here");
   c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
+  auto pose = std::make_shared<std::vector<double>>();
+  auto reset_url = std::make_shared<std::string>();
+  CLI::App* rc = app.add_subcommand(
+      "plant-reset",
+      "Put the simulated robot back in the tank (PLANT_RESET), at the centre or a pose");
+  rc->add_option("--pose", *pose, "X Y THETA: metres and radians, the body's reported frame")
+      ->expected(3);
+  rc->add_option("--lcm-url", *reset_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  rc->callback([pose, reset_url, &status] { status = run_reset(*pose, *reset_url); });
+
   c->callback([o, &status] {
     try {
       status = run_plant(*o);
