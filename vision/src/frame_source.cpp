@@ -1,6 +1,7 @@
 #include "swimbench/vision/frame_source.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
@@ -112,7 +113,18 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const 
       cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);  // V4L2: 1 = manual
       cap.set(cv::CAP_PROP_EXPOSURE, cam.exposure);
     }
-    return std::make_unique<CaptureSource>(std::move(cap), source + " (camera)", true);
+    // Say what the driver actually gave: a camera may round a size or rate it cannot do.
+    const int w = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH));
+    const int h = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT));
+    const double fps = cap.get(cv::CAP_PROP_FPS);
+    std::string name = source + " (camera, " + std::to_string(w) + "x" + std::to_string(h);
+    if (fps > 0) name += " at " + std::to_string(static_cast<int>(std::lround(fps))) + " fps";
+    if ((cam.width > 0 && cam.width != w) || (cam.height > 0 && cam.height != h))
+      name += "; asked " + std::to_string(cam.width) + "x" + std::to_string(cam.height);
+    if (cam.fps > 0 && fps > 0 && std::abs(fps - cam.fps) > 0.5)
+      name += "; asked " + std::to_string(static_cast<int>(std::lround(cam.fps))) + " fps";
+    name += ")";
+    return std::make_unique<CaptureSource>(std::move(cap), name, true);
   }
   const fs::path p(source);
   if (fs::is_directory(p)) return std::make_unique<FolderSource>(p, folder_fps);
