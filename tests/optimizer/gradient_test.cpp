@@ -45,18 +45,47 @@ void check(const std::string& swimmer, const FluidModel& fluid, int segments,
 
 TEST(Gradient, ThreeLinkJoints) {
   check("three-link", low_re(), 30, {});
-  check("three-link", high_re(), 30, {0, 7, 13});
+  check("three-link", high_re(), 30, {});
 }
 TEST(Gradient, SerpenoidFourierModes) {
   check("serpenoid", low_re(), 40, {});
-  check("serpenoid", high_re(), 40, {2, 11, 19});
+  check("serpenoid", high_re(), 40, {});
 }
 TEST(Gradient, CoOptimisedSplineModes) {
   check("modes:2", low_re(), 40, {0, 4, 9, 13, 20, 31});  // mode and gait control points
-  check("modes:2", high_re(), 40, {1, 12, 25});
+  check("modes:2", high_re(), 40, {1, 12, 20, 25, 33, 39});
 }
 TEST(Gradient, FlexibleUnitModes) {
   check("flexible", low_re(), 30, {0, 33, 57, 99});
+  check("flexible", high_re(), 30, {0, 33, 57, 99});
+}
+
+// The high-Re cost alone, gait variables: the derivative built on the exact dM/db, with only the
+// second derivatives of M differenced per sample, against central differences of the cost.
+TEST(Gradient, HighReCostOfTheGait) {
+  for (const char* swimmer : {"serpenoid", "modes:3"}) {
+    const auto kind = parse_swimmer(swimmer);
+    const DesignVariables vars(starting_design(kind, high_re(), 10), free_modes(kind));
+    Eigen::VectorXd x = vars.initial();
+    for (int k = 0; k < x.size(); ++k) x(k) += 0.05 * std::cos(1.3 * k);
+    GradientOptions o;
+    o.segments = 30;
+    const PartsGradient g = parts_gradient(vars, x, o);
+    auto cost = [&](const Eigen::VectorXd& y) {
+      const GaitFile f = vars.to_file(y);
+      return gait_cost(SwimmerModel(f.modes, f.fluid, 30), f.make_gait(), o.time_samples);
+    };
+    EXPECT_NEAR(g.cost, cost(x), 1e-12 * cost(x));
+    const double scale = g.cost_gradient.cwiseAbs().maxCoeff();
+    for (int k = vars.gait_offset(0); k < x.size(); k += 3) {
+      const double h = 1e-5;
+      Eigen::VectorXd xp = x, xm = x;
+      xp(k) += h;
+      xm(k) -= h;
+      EXPECT_NEAR(g.cost_gradient(k), (cost(xp) - cost(xm)) / (2 * h), 1e-7 * scale)
+          << swimmer << " variable " << k;
+    }
+  }
 }
 
 }  // namespace

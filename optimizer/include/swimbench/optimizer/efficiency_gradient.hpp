@@ -6,8 +6,10 @@
 //   eta(1) = integral_0^1 Ad_{g(1)^-1 g(t)} dxi(t) dt      (body frame at the end),
 // integrated with Gauss-Legendre points inside every knot interval of the gait, at poses from
 // the adaptive integration; dxi comes from the directional derivatives of the connection.
-// Cost: low Re exactly from the directional derivatives of the reduced metric; high Re by central
-// differences of the cost alone (the covariant acceleration needs second derivatives of M).
+// Cost: low Re exactly from the directional derivatives of the reduced metric. High Re: the gait
+// variables from the exact dM/db with the second derivatives of M by central differences of dM/db
+// at each sample (the model has no third-order kinematics); the mode variables by central
+// differences of the cost.
 #include <Eigen/Core>
 
 #include "swimbench/optimizer/design_variables.hpp"
