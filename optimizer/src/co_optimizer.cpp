@@ -85,22 +85,24 @@ class Problem {
     } else {
       p.at = sample(p.x, nullptr, &schedule);
     }
-    // Central differences: of everything without exact gradients, and of the collision
-    // aggregate only where the constraint is within reach (it is flat elsewhere).
+    // The collision aggregate's gradient only where the constraint is within reach (it is flat
+    // elsewhere): exact with exact gradients, else by central differences with the rest.
     const bool collision_near = opt_.clearance > 0.0 && p.at.collision > -opt_.clearance;
-    if (!exact || collision_near) {
+    if (exact && collision_near) {
+      SelfCollisionOptions co;
+      co.clearance = opt_.clearance;
+      p.d_collision = self_collision_gradient(vars_, p.x, opt_.segments, co).gradient;
+    }
+    if (!exact) {
       auto work = [&](int first, int stride) {
         for (int k = first; k < n; k += stride) {
           const double h = 1e-6 * std::max(1.0, std::abs(p.x(k)));
           Eigen::VectorXd xk = p.x;
           xk(k) += h;
-          const Sample plus =
-              exact ? sample(xk, nullptr, nullptr, false) : sample(xk, &schedule, nullptr);
+          const Sample plus = sample(xk, &schedule, nullptr);
           xk(k) = p.x(k) - h;
-          const Sample minus =
-              exact ? sample(xk, nullptr, nullptr, false) : sample(xk, &schedule, nullptr);
+          const Sample minus = sample(xk, &schedule, nullptr);
           p.d_collision(k) = (plus.collision - minus.collision) / (2 * h);
-          if (exact) continue;
           for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
             p.d_displacement(static_cast<int>(d), k) =
                 (component(plus.displacement, d) - component(minus.displacement, d)) / (2 * h);
@@ -112,7 +114,7 @@ class Problem {
       for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
       work(0, threads);
       for (auto& th : pool) th.join();
-      if (!exact) evaluations_ += 1 + 2 * n;
+      evaluations_ += 1 + 2 * n;
     }
     cache_ = std::move(p);
     return cache_;
@@ -364,7 +366,8 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   r.gradient = options.gradient == "exact"
                    ? (r.file.fluid.re == Regime::Low
                           ? "exact (SE(2) variation of the displacement, derivative of the cost)"
-                          : "exact displacement; cost by central differences")
+                          : "exact displacement; cost: gait from exact dM/db with d2M by "
+                            "differences per sample, modes by central differences")
                    : "central differences on a frozen integration schedule";
   return r;
 }

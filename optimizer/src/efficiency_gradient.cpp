@@ -4,46 +4,15 @@
 #include <cmath>
 #include <map>
 
+#include "gait_basis.hpp"
 #include "gauss_legendre.hpp"
 
 namespace swimbench::optimizer {
 
 namespace {
 
-// The periodic cardinal splines of a row of n control points: B_j(t) and its rate.
-class GaitBasis {
- public:
-  PeriodicCubicSpline::Sample at(int n, int j, double t) {
-    auto& row = splines_[n];
-    if (row.empty())
-      for (int k = 0; k < n; ++k) {
-        std::vector<double> e(n, 0.0);
-        e[k] = 1.0;
-        row.emplace_back(e);
-      }
-    return row[j].sample(t);
-  }
-
- private:
-  std::map<int, std::vector<PeriodicCubicSpline>> splines_;
-};
-
-// The directions of every free mode control point: (mode, point, direction).
-struct ModePoint {
-  int mode, point, index;
-  ShapeMode basis;
-};
-
-std::vector<ModePoint> mode_points(const DesignVariables& vars) {
-  std::vector<ModePoint> out;
-  for (int i = 0; i < static_cast<int>(vars.start().modes.size()); ++i)
-    for (int j = 0; j < vars.mode_length(i); ++j) {
-      std::vector<double> e(vars.mode_length(i), 0.0);
-      e[j] = 1.0;
-      out.push_back({i, j, vars.mode_offset(i) + j, ShapeMode::spline(e)});
-    }
-  return out;
-}
+using detail::GaitBasis;
+using detail::mode_points;
 
 // High Re: cost = (mean_t r)^(1/4), r = F' M^-1 F with F = M bdd + C the generalised force and
 // C = (sum_k dM/db_k bd_k) bd - 1/2 (bd' dM/db_l bd)_l. A gait control point moves b, bd and

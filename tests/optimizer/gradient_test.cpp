@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "swimbench/optimizer/efficiency_gradient.hpp"
+#include "swimbench/optimizer/self_collision.hpp"
 #include "swimbench/optimizer/swimmer_catalog.hpp"
 #include "test_swimmers.hpp"
 
@@ -83,6 +84,40 @@ TEST(Gradient, HighReCostOfTheGait) {
       xp(k) += h;
       xm(k) -= h;
       EXPECT_NEAR(g.cost_gradient(k), (cost(xp) - cost(xm)) / (2 * h), 1e-7 * scale)
+          << swimmer << " variable " << k;
+    }
+  }
+}
+
+// The self-collision aggregate's gradient against central differences of the aggregate, on
+// gaits swung wide enough that the body nearly folds (so the smooth maximum has weight on
+// several close pairs), for joint, spline and unit modes.
+TEST(Gradient, SelfCollisionAggregate) {
+  for (const char* swimmer : {"three-link", "modes:2", "flexible"}) {
+    const auto kind = parse_swimmer(swimmer);
+    const DesignVariables vars(starting_design(kind, low_re(), 10), free_modes(kind));
+    Eigen::VectorXd x = vars.initial();
+    for (int k = 0; k < x.size(); ++k) {
+      const bool gait = k >= vars.gait_offset(0);
+      x(k) = (gait ? 1.8 : 1.0) * x(k) + 0.05 * std::sin(1.7 * k);
+    }
+    SelfCollisionOptions co;
+    co.clearance = 0.05;
+    co.sharpness = 200.0;  // a softer maximum than the optimiser's, so many pairs take part
+    const SelfCollisionGradient g = self_collision_gradient(vars, x, 40, co);
+    auto aggregate = [&](const Eigen::VectorXd& y) {
+      const GaitFile f = vars.to_file(y);
+      return self_collision(SwimmerModel(f.modes, f.fluid, 40), f.make_gait(), co).aggregate;
+    };
+    EXPECT_NEAR(g.value.aggregate, aggregate(x), 1e-14);
+    const double scale = g.gradient.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0) << swimmer;
+    for (int k = 0; k < x.size(); k += (x.size() > 40 ? 7 : 1)) {
+      const double h = 1e-6;
+      Eigen::VectorXd xp = x, xm = x;
+      xp(k) += h;
+      xm(k) -= h;
+      EXPECT_NEAR(g.gradient(k), (aggregate(xp) - aggregate(xm)) / (2 * h), 1e-5 * scale)
           << swimmer << " variable " << k;
     }
   }

@@ -1,6 +1,9 @@
 #pragma once
 // The no-self-collision constraint: over the whole period, body points far apart in arclength
 // stay at least a clearance apart (default two body radii, 0.02 L).
+#include <Eigen/Core>
+
+#include "swimbench/optimizer/design_variables.hpp"
 #include "swimbench/optimizer/gait.hpp"
 #include "swimbench/optimizer/swimmer_model.hpp"
 
@@ -24,5 +27,16 @@ struct SelfCollision {
 
 SelfCollision self_collision(const SwimmerModel& model, const Gait& gait,
                              const SelfCollisionOptions& o = {});
+
+// The aggregate and its exact gradient with respect to the decision variables: the smooth
+// maximum's weights back through each pair's distance, the interpolation between nodes and the
+// trapezoidal backbone to the tangent angles, then to the shape variables (gait control points)
+// and to the mode profiles (mode control points).
+struct SelfCollisionGradient {
+  SelfCollision value;
+  Eigen::RowVectorXd gradient;
+};
+SelfCollisionGradient self_collision_gradient(const DesignVariables& vars, const Eigen::VectorXd& x,
+                                              int segments, const SelfCollisionOptions& o = {});
 
 }  // namespace swimbench::optimizer
