@@ -367,7 +367,7 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
                    ? (r.file.fluid.re == Regime::Low
                           ? "exact (SE(2) variation of the displacement, derivative of the cost)"
                           : "exact displacement; cost: gait from exact dM/db with d2M by "
-                            "differences per sample, modes by central differences")
+                            "differences per sample, modes by forward differences")
                    : "central differences on a frozen integration schedule";
   return r;
 }

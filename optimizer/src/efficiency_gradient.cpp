@@ -18,11 +18,13 @@ using detail::mode_points;
 // C = (sum_k dM/db_k bd_k) bd - 1/2 (bd' dM/db_l bd)_l. A gait control point moves b, bd and
 // bdd by (beta, beta', beta'') along one shape variable i, so with a = M^-1 F,
 //   dr = beta X_i + beta' Y_i + beta'' Z_i,
-//   X_i = 2 a'(dM_i bdd + (sum_k H_ki bd_k) bd - 1/2 (bd' H_li bd)_l) - a' dM_i a,
+//   X_i = 2 a' dM_i bdd + 2 a' (D_bd dM_i) bd - bd' (D_a dM_i) bd - a' dM_i a,
 //   Y_i = 2 a'(dM_i bd + Mdot e_i - ((dM_l bd)_i)_l),   Z_i = 2 F_i,
-// with H_ki the second derivatives of M, taken per sample by central differences of the exact
-// dM/db (the model has no third-order kinematics). Mode control points: central differences of
-// the whole cost, whose sample grid is fixed so it is a smooth function of them.
+// where D_v dM_i is the derivative of dM/db_i along v: the second derivatives of M enter only
+// along bd and along a, taken per sample by central differences of the exact dM/db (the model
+// has no third-order kinematics), four evaluations whatever the number of modes. Mode control
+// points: forward differences of the whole cost, whose sample grid is fixed so it is a smooth
+// function of them.
 void high_re_cost_gradient(const DesignVariables& vars, const Eigen::VectorXd& x,
                            const SwimmerModel& model, const Gait& gait, const GradientOptions& o,
                            GaitBasis& basis, PartsGradient& out) {
@@ -31,7 +33,22 @@ void high_re_cost_gradient(const DesignVariables& vars, const Eigen::VectorXd& x
   auto ws = model.make_workspace();
   LocalQuantities lq, plus, minus;
   Eigen::VectorXd b(m), bd(m), bdd(m), bp(m);
-  std::vector<std::vector<Eigen::MatrixXd>> h(m, std::vector<Eigen::MatrixXd>(m));  // H[k][i]
+  std::vector<Eigen::MatrixXd> d_bd(m), d_a(m);
+  // D_v dM_i for every i, by central differences along v.
+  auto along = [&](const Eigen::VectorXd& v, std::vector<Eigen::MatrixXd>& out_d) {
+    const double norm = v.norm();
+    if (!(norm > 0.0)) {
+      for (auto& d : out_d) d = Eigen::MatrixXd::Zero(m, m);
+      return;
+    }
+    const double step = 1e-4 * std::max(1.0, b.norm()) / norm;
+    bp = b + step * v;
+    model.evaluate(bp.data(), Need::MetricDerivative, plus, ws);
+    bp = b - step * v;
+    model.evaluate(bp.data(), Need::MetricDerivative, minus, ws);
+    for (int i = 0; i < m; ++i)
+      out_d[i] = (plus.metric_derivative[i] - minus.metric_derivative[i]) / (2 * step);
+  };
   Eigen::RowVectorXd grad = Eigen::RowVectorXd::Zero(vars.size());
   double mean_r = 0.0;
   for (int q = 0; q < samples; ++q) {
@@ -40,38 +57,20 @@ void high_re_cost_gradient(const DesignVariables& vars, const Eigen::VectorXd& x
     model.evaluate(b.data(), Need::MetricDerivative, lq, ws);
     const Eigen::MatrixXd& mm = lq.metric;
     const std::vector<Eigen::MatrixXd>& dm = lq.metric_derivative;
-    for (int i = 0; i < m; ++i) {
-      const double step = 1e-4 * std::max(1.0, std::abs(b(i)));
-      bp = b;
-      bp(i) += step;
-      model.evaluate(bp.data(), Need::MetricDerivative, plus, ws);
-      bp(i) -= 2 * step;
-      model.evaluate(bp.data(), Need::MetricDerivative, minus, ws);
-      for (int k = 0; k < m; ++k)
-        h[k][i] = (plus.metric_derivative[k] - minus.metric_derivative[k]) / (2 * step);
-    }
-    // Mixed partials are symmetric; averaging the two differences halves their error.
-    for (int k = 0; k < m; ++k)
-      for (int i = k + 1; i < m; ++i) {
-        const Eigen::MatrixXd avg = 0.5 * (h[k][i] + h[i][k]);
-        h[k][i] = avg;
-        h[i][k] = avg;
-      }
     Eigen::MatrixXd mdot = Eigen::MatrixXd::Zero(m, m);
     for (int k = 0; k < m; ++k) mdot += dm[k] * bd(k);
     Eigen::VectorXd force = mm * bdd + mdot * bd;
     for (int l = 0; l < m; ++l) force(l) -= 0.5 * bd.dot(dm[l] * bd);
     const Eigen::VectorXd a = mm.ldlt().solve(force);
     mean_r += a.dot(force) / samples;
+    along(bd, d_bd);
+    along(a, d_a);
     for (int i = 0; i < m; ++i) {
-      Eigen::MatrixXd hbd = Eigen::MatrixXd::Zero(m, m);
-      for (int k = 0; k < m; ++k) hbd += h[k][i] * bd(k);
-      Eigen::VectorXd dx = dm[i] * bdd + hbd * bd, dy = dm[i] * bd + mdot.col(i);
-      for (int l = 0; l < m; ++l) {
-        dx(l) -= 0.5 * bd.dot(h[l][i] * bd);
-        dy(l) -= (dm[l] * bd)(i);
-      }
-      const double xi = 2 * a.dot(dx) - a.dot(dm[i] * a), yi = 2 * a.dot(dy), zi = 2 * force(i);
+      Eigen::VectorXd dy = dm[i] * bd + mdot.col(i);
+      for (int l = 0; l < m; ++l) dy(l) -= (dm[l] * bd)(i);
+      const double xi =
+          2 * a.dot(dm[i] * bdd) + 2 * a.dot(d_bd[i] * bd) - bd.dot(d_a[i] * bd) - a.dot(dm[i] * a);
+      const double yi = 2 * a.dot(dy), zi = 2 * force(i);
       const int rows = static_cast<int>(f.gait[i].size());
       for (int j = 0; j < rows; ++j) {
         const auto bj = basis.at(rows, j, t);
@@ -83,19 +82,18 @@ void high_re_cost_gradient(const DesignVariables& vars, const Eigen::VectorXd& x
   out.cost = std::pow(std::max(0.0, mean_r), 0.25);
   const double outer = mean_r > 0 ? 0.25 * std::pow(mean_r, -0.75) : 0.0;
   out.cost_gradient = outer * grad;
+  // Forward differences from the cost at x (computed above): one sweep per mode control point,
+  // with an error of order step * (second derivative) / 2, about 1e-8 relative here.
   for (int i = 0; i < static_cast<int>(f.modes.size()); ++i)
     for (int j = 0; j < vars.mode_length(i); ++j) {
       const int k = vars.mode_offset(i) + j;
-      const double step = 1e-6 * std::max(1.0, std::abs(x(k)));
-      Eigen::VectorXd xp = x, xm = x;
+      const double step = 1e-7 * std::max(1.0, std::abs(x(k)));
+      Eigen::VectorXd xp = x;
       xp(k) += step;
-      xm(k) -= step;
-      const GaitFile fp = vars.to_file(xp), fm = vars.to_file(xm);
+      const GaitFile fp = vars.to_file(xp);
       const double cp =
           gait_cost(SwimmerModel(fp.modes, fp.fluid, o.segments), fp.make_gait(), o.time_samples);
-      const double cm =
-          gait_cost(SwimmerModel(fm.modes, fm.fluid, o.segments), fm.make_gait(), o.time_samples);
-      out.cost_gradient(k) = (cp - cm) / (2 * step);
+      out.cost_gradient(k) = (cp - out.cost) / step;
     }
 }
 

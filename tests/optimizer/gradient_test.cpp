@@ -61,8 +61,9 @@ TEST(Gradient, FlexibleUnitModes) {
   check("flexible", high_re(), 30, {0, 33, 57, 99});
 }
 
-// The high-Re cost alone, gait variables: the derivative built on the exact dM/db, with only the
-// second derivatives of M differenced per sample, against central differences of the cost.
+// The high-Re cost alone: gait variables from the exact dM/db, with only the second derivatives
+// of M differenced per sample; mode variables by forward differences; against central
+// differences of the cost.
 TEST(Gradient, HighReCostOfTheGait) {
   for (const char* swimmer : {"serpenoid", "modes:3"}) {
     const auto kind = parse_swimmer(swimmer);
@@ -78,7 +79,7 @@ TEST(Gradient, HighReCostOfTheGait) {
     };
     EXPECT_NEAR(g.cost, cost(x), 1e-12 * cost(x));
     const double scale = g.cost_gradient.cwiseAbs().maxCoeff();
-    for (int k = vars.gait_offset(0); k < x.size(); k += 3) {
+    for (int k = 0; k < x.size(); k += 3) {
       const double h = 1e-5;
       Eigen::VectorXd xp = x, xm = x;
       xp(k) += h;

@@ -8,7 +8,7 @@
 // the adaptive integration; dxi comes from the directional derivatives of the connection.
 // Cost: low Re exactly from the directional derivatives of the reduced metric. High Re: the gait
 // variables from the exact dM/db with the second derivatives of M by central differences of dM/db
-// at each sample (the model has no third-order kinematics); the mode variables by central
+// at each sample (the model has no third-order kinematics); the mode variables by forward
 // differences of the cost.
 #include <Eigen/Core>
 
