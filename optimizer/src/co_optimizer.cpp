@@ -69,12 +69,14 @@ class Problem {
     p.d_cost.setZero(n);
     p.d_collision.setZero(n);
     std::vector<double> schedule;
-    const bool exact = opt_.gradient == "exact";
+    const bool bracket = opt_.gradient == "lie-bracket";
+    const bool exact = opt_.gradient == "exact" || bracket;
     if (exact) {
       GradientOptions go;
       go.segments = opt_.segments;
       go.time_samples = opt_.time_samples;
       go.tolerance = opt_.tolerance;
+      go.displacement_gradient = !bracket;
       const PartsGradient g = parts_gradient(vars_, p.x, go);
       p.at = sample(p.x, nullptr, nullptr, false);
       p.at.displacement = g.displacement;
@@ -82,6 +84,7 @@ class Problem {
       p.d_displacement = g.displacement_gradient;
       p.d_cost = g.cost_gradient;
       evaluations_ += 1;
+      if (bracket) p.d_displacement = bracket_gradient(p.x);
     } else {
       p.at = sample(p.x, nullptr, &schedule);
     }
@@ -118,6 +121,36 @@ class Problem {
     }
     cache_ = std::move(p);
     return cache_;
+  }
+
+  // The paper's search direction: d(x, y, theta)/dx of exp(Lie-bracket estimate), by central
+  // differences of the estimate (a smooth function of x: fixed quadrature, no step control).
+  Eigen::Matrix<double, 3, Eigen::Dynamic> bracket_gradient(const Eigen::VectorXd& x) const {
+    const int n = static_cast<int>(x.size());
+    Eigen::Matrix<double, 3, Eigen::Dynamic> d(3, n);
+    auto estimate = [&](const Eigen::VectorXd& y) {
+      const GaitFile f = vars_.to_file(y);
+      const SwimmerModel model(f.modes, f.fluid, opt_.segments);
+      return SE2::exp(lie_bracket_estimate(model, f.make_gait(), opt_.time_samples));
+    };
+    auto work = [&](int first, int stride) {
+      for (int k = first; k < n; k += stride) {
+        const double h = 1e-6 * std::max(1.0, std::abs(x(k)));
+        Eigen::VectorXd xk = x;
+        xk(k) += h;
+        const SE2 plus = estimate(xk);
+        xk(k) = x(k) - h;
+        const SE2 minus = estimate(xk);
+        for (Direction dir : {Direction::X, Direction::Y, Direction::Theta})
+          d(static_cast<int>(dir), k) = (component(plus, dir) - component(minus, dir)) / (2 * h);
+      }
+    };
+    const int threads = std::max(1, opt_.threads);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+    work(0, threads);
+    for (auto& th : pool) th.join();
+    return d;
   }
 
   // d(signed efficiency)/dx from the probe's parts.
@@ -311,9 +344,10 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   if (options.straight)
     for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
       if (d != options.direction) others.push_back({&ctx, d});
-  if (options.gradient != "exact" && options.gradient != "differences")
+  if (options.gradient != "exact" && options.gradient != "lie-bracket" &&
+      options.gradient != "differences")
     throw std::invalid_argument("unknown gradient '" + options.gradient +
-                                "' (expected exact or differences)");
+                                "' (expected exact, lie-bracket or differences)");
   if ((!scales.empty() || !others.empty()) && !equality_ok)
     throw std::invalid_argument(
         "algorithm '" + options.algorithm +
@@ -363,7 +397,9 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.algorithm = options.algorithm;
   r.termination = term;
-  r.gradient = options.gradient == "exact"
+  r.gradient = options.gradient == "lie-bracket"
+                   ? "lie-bracket (displacement from the Lie-bracket estimate; cost as exact)"
+               : options.gradient == "exact"
                    ? (r.file.fluid.re == Regime::Low
                           ? "exact (SE(2) variation of the displacement, derivative of the cost)"
                           : "exact displacement; cost: gait from exact dM/db with d2M by "

@@ -140,7 +140,7 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
   to_coordinates.topLeftCorner<2, 2>() << std::cos(g1.theta()), -std::sin(g1.theta()),
       std::sin(g1.theta()), std::cos(g1.theta());
   Eigen::VectorXd b(m), bd(m);
-  for (std::size_t q = 0; q < times.size(); ++q) {
+  for (std::size_t q = 0; o.displacement_gradient && q < times.size(); ++q) {
     const double t = times[q];
     gait.sample(t, b.data(), bd.data());
     const Eigen::Matrix3d w = weights[q] * to_coordinates * (g1_inv * poses[q]).adjoint();

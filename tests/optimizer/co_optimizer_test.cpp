@@ -66,6 +66,32 @@ TEST(CoOptimizer, ImprovesOnTheCircleAndReportsWhatEvaluateFinds) {
   EXPECT_FALSE(r.termination.empty());
 }
 
+// The paper's Lie-bracket search direction: the objective it climbs is still the exact
+// efficiency (what evaluate finds for the result); it improves on the circle, and from the same
+// start it does not end above the search with the exact gradient, which stops only where the
+// exact efficiency stops improving.
+TEST(CoOptimizer, LieBracketGradientClimbsTheExactEfficiency) {
+  const auto kind = parse_swimmer("serpenoid");
+  const GaitFile start = starting_design(kind, low_re(), 10);
+  OptimizeOptions o = quick(40);
+  o.gradient = "lie-bracket";
+  const auto bracket = co_optimize(DesignVariables(start, free_modes(kind)), o);
+  o.gradient = "exact";
+  const auto exact = co_optimize(DesignVariables(start, free_modes(kind)), o);
+  const double again =
+      evaluate(SwimmerModel(bracket.file.modes, bracket.file.fluid, 40), bracket.file.make_gait())
+          .efficiency;
+  EXPECT_NEAR(again, bracket.evaluation.efficiency, 1e-7 * again);
+  EXPECT_NE(bracket.gradient.find("lie-bracket"), std::string::npos);
+  const double before =
+      evaluate(SwimmerModel(start.modes, start.fluid, 40), start.make_gait()).efficiency;
+  EXPECT_GT(bracket.evaluation.efficiency, before);
+  EXPECT_LE(bracket.evaluation.efficiency, exact.evaluation.efficiency * (1 + 1e-5));
+  OptimizeOptions bad = quick(5);
+  bad.gradient = "bracket";
+  EXPECT_THROW(co_optimize(DesignVariables(start, free_modes(kind)), bad), std::invalid_argument);
+}
+
 // Turning is best done by coiling up: without the constraint the search folds the body onto
 // itself; with it, the body keeps its clearance.
 TEST(CoOptimizer, CollisionConstraintKeepsTheBodyClear) {

@@ -17,7 +17,7 @@ namespace {
 struct OptimizeArgs {
   std::string swimmer, re = "low", direction = "x", init, out, algorithm = "slsqp",
                        gradient = "exact";
-  int control_points = 10, segments = 100, max_evaluations = 400;
+  int control_points = 10, segments = 100, max_evaluations = 400, threads = 2;
   double clearance = 0.02, drag_ratio = 2.0, slenderness = 100.0;
   bool straight = false, verbose = false;
 };
@@ -44,8 +44,12 @@ void add_optimize_command(CLI::App& app, int& status) {
       ->check(CLI::Range(1.0, 1e6));
   cmd->add_option("--max-evaluations", a->max_evaluations, "objective evaluations at most")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--gradient", a->gradient, "exact or differences")
-      ->check(CLI::IsMember({"exact", "differences"}));
+  cmd->add_option("--gradient", a->gradient,
+                  "exact, lie-bracket (the paper's: the displacement's gradient from the "
+                  "Lie-bracket estimate) or differences")
+      ->check(CLI::IsMember({"exact", "lie-bracket", "differences"}));
+  cmd->add_option("--threads", a->threads, "threads for gradients taken by differences")
+      ->check(CLI::Range(1, 64));
   cmd->add_flag("--straight", a->straight, "hold the net motion in the other directions at zero");
   cmd->add_flag("--verbose", a->verbose, "one line per iteration");
   cmd->callback([a, &status] {
@@ -58,6 +62,7 @@ void add_optimize_command(CLI::App& app, int& status) {
     req.options.direction = parse_direction(a->direction);
     req.options.algorithm = a->algorithm;
     req.options.gradient = a->gradient;
+    req.options.threads = a->threads;
     req.options.segments = a->segments;
     req.options.clearance = a->clearance;
     req.options.straight = a->straight;

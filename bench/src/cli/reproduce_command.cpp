@@ -111,8 +111,10 @@ void add_reproduce_command(CLI::App& app, int& status) {
         if (!seed.empty()) req.seed = best.at(seed);
         req.options.segments = a->segments;
         req.options.max_evaluations = a->max_evaluations;
-        // At high Re the cost gradient is still taken by differences, which for the 100 variables
-        // of the flexible swimmer costs minutes per dozen iterations: give it a small budget.
+        // The paper has no high-Re flexible swimmer. Run to convergence it takes about 160
+        // iterations (half a minute here) for little: its cost counts the force along all ten
+        // unit modes, where a two-mode robot's structure carries the other eight for free. A
+        // small budget keeps it in the table without doubling the run.
         if (re == "high" && swimmer == "flexible")
           req.options.max_evaluations = std::min(a->max_evaluations, 12);
         std::string name = re + "_" + swimmer;

@@ -31,6 +31,7 @@ struct GradientOptions {
   int time_samples = 100;
   double tolerance = 1e-9;
   int gauss_points = 8;  // per knot interval of the gait (4 leave ~1e-5 relative error)
+  bool displacement_gradient = true;  // false: the displacement's value only
 };
 
 PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd& x,
