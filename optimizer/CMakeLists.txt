@@ -14,6 +14,7 @@ add_library(swimbench_optimizer
   src/co_optimizer.cpp
   src/curvature_field.cpp
   src/efficiency_gradient.cpp
+  src/displacement_gradient_field.cpp
 )
 add_library(swimbench::optimizer ALIAS swimbench_optimizer)
 target_include_directories(swimbench_optimizer PUBLIC include)

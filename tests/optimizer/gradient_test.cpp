@@ -2,6 +2,7 @@
 // integrated to 1e-12), for joint, fourier, co-optimised spline and unit modes, at both Re.
 #include <gtest/gtest.h>
 
+#include "swimbench/optimizer/displacement_gradient_field.hpp"
 #include "swimbench/optimizer/efficiency_gradient.hpp"
 #include "swimbench/optimizer/self_collision.hpp"
 #include "swimbench/optimizer/swimmer_catalog.hpp"
@@ -88,6 +89,61 @@ TEST(Gradient, HighReCostOfTheGait) {
           << swimmer << " variable " << k;
     }
   }
+}
+
+// The field G(s, t) of Fig. 3 integrated against a curvature change gives the displacement's
+// change: for a gait control point the change is kappa_i(s) B_j(t), for a mode control point
+// b_i(t) phi_p(s). Compared with the exact gradient, whose formula differs (mode directions,
+// no integration by parts, Gauss points in time). The field samples the connection at the nodes,
+// which the model integrates piecewise linearly, so the two agree to first order in 1/N: at
+// N = 100 to about 0.5 % of the largest column (seen: 0.1 % for gait points, 0.46 % for mode
+// points; not refined further, the field is for reading, the search uses the exact gradient).
+TEST(Gradient, DisplacementGradientFieldIntegratesToTheGradient) {
+  const auto kind = parse_swimmer("modes:2");
+  const DesignVariables vars(starting_design(kind, low_re(), 10), free_modes(kind));
+  Eigen::VectorXd x = vars.initial();
+  for (int k = 0; k < x.size(); ++k) x(k) += 0.05 * std::sin(1.7 * k);
+  const GaitFile f = vars.to_file(x);
+  const int segments = 100;
+  const SwimmerModel model(f.modes, f.fluid, segments);
+  const Gait gait = f.make_gait();
+  const auto field = displacement_gradient_field(model, gait, Direction::X, 100);
+  GradientOptions o;
+  o.segments = segments;
+  o.tolerance = 1e-11;
+  const PartsGradient g = parts_gradient(vars, x, o);
+  const double scale = g.displacement_gradient.row(0).cwiseAbs().maxCoeff();
+  const int nodes = model.node_count(), nt = static_cast<int>(field.t.size());
+  std::vector<double> ds(nodes, 0.0);  // trapezoid weights on the nodes
+  for (int n = 0; n + 1 < nodes; ++n) {
+    const double h = field.s[n + 1] - field.s[n];
+    ds[n] += h / 2;
+    ds[n + 1] += h / 2;
+  }
+  auto integrate = [&](auto&& change) {
+    double sum = 0.0;
+    for (int q = 0; q < nt; ++q)
+      for (int n = 0; n < nodes; ++n) sum += field.field(q, n) * change(q, n) * ds[n] / nt;
+    return sum;
+  };
+  for (int i = 0; i < 2; ++i)
+    for (int j : {0, 3, 7}) {
+      std::vector<double> e(10, 0.0);
+      e[j] = 1.0;
+      const Gait basis({e});
+      const double v = integrate([&](int q, int n) {
+        return f.modes[i].curvature(field.s[n]) * basis.shape(field.t[q])(0);
+      });
+      EXPECT_NEAR(v, g.displacement_gradient(0, vars.gait_offset(i) + j), 1e-2 * scale)
+          << "gait point " << i << "," << j;
+      std::vector<double> p(10, 0.0);
+      p[j] = 1.0;
+      const ShapeMode phi = ShapeMode::spline(p);
+      const double w = integrate(
+          [&](int q, int n) { return gait.shape(field.t[q])(i) * phi.curvature(field.s[n]); });
+      EXPECT_NEAR(w, g.displacement_gradient(0, vars.mode_offset(i) + j), 1e-2 * scale)
+          << "mode point " << i << "," << j;
+    }
 }
 
 // The self-collision aggregate's gradient against central differences of the aggregate, on

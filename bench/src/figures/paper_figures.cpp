@@ -1,5 +1,7 @@
 #include "paper_figures.hpp"
 
+#include "swimbench/optimizer/displacement_gradient_field.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include <stdexcept>
 
 #include "swimbench/optimizer/curvature_field.hpp"
+#include "swimbench/optimizer/displacement_gradient_field.hpp"
 #include "swimbench/optimizer/swimmer_model.hpp"
 
 namespace swimbench::bench {
@@ -161,6 +164,7 @@ void connection_field_map(const std::string& path, const std::string& title, con
   const SwimmerModel model(f.modes, f.fluid, segments);
   const Gait gait = f.make_gait();
   const int nt = 100;
+  const auto grad = displacement_gradient_field(model, gait, Direction::X, nt);
   Eigen::MatrixXd ax(nt, model.node_count()), flux(nt, model.node_count());
   for (int r = 0; r < nt; ++r) {
     Eigen::VectorXd b(model.mode_count()), bd(model.mode_count());
@@ -174,13 +178,16 @@ void connection_field_map(const std::string& path, const std::string& title, con
       flux(r, n) = field(0, n) * kdot;  // where along the body, and when, forward speed is made
     }
   }
-  const int w = 320, h = 300;
-  cv::Mat img(h + 110, 2 * (w + 80) + 40, CV_8UC3, kWhite);
-  heat_map(img, cv::Rect(60, 40, w, h), ax, std::max(1e-12, ax.cwiseAbs().maxCoeff()),
-           "A_x(s, t): local connection", "s", "t");
-  heat_map(img, cv::Rect(60 + w + 80, 40, w, h), flux, std::max(1e-12, flux.cwiseAbs().maxCoeff()),
-           "A_x(s,t) dkappa/dt(s,t): forward speed made", "s", "t");
-  text(img, title + "   (red > 0, black < 0)", {60, h + 95}, 0.45);
+  const int w = 300, h = 280;
+  cv::Mat img(h + 110, 3 * (w + 70) + 40, CV_8UC3, kWhite);
+  auto scale = [](const Eigen::MatrixXd& m) { return std::max(1e-12, m.cwiseAbs().maxCoeff()); };
+  heat_map(img, cv::Rect(50, 40, w, h), ax, scale(ax), "A_x(s, t): local connection", "s", "t");
+  heat_map(img, cv::Rect(50 + w + 70, 40, w, h), flux, scale(flux),
+           "A_x dkappa/dt: forward speed made", "s", "t");
+  heat_map(img, cv::Rect(50 + 2 * (w + 70), 40, w, h), grad.field, scale(grad.field),
+           "d(x per cycle)/d kappa(s, t)", "s", "t");
+  text(img, title + "   (red > 0, black < 0; right: where bending more raises the displacement)",
+       {50, h + 95}, 0.45);
   save(path, img);
 }
 
