@@ -109,9 +109,12 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const 
     if (cam.width > 0) cap.set(cv::CAP_PROP_FRAME_WIDTH, cam.width);
     if (cam.height > 0) cap.set(cv::CAP_PROP_FRAME_HEIGHT, cam.height);
     if (cam.fps > 0) cap.set(cv::CAP_PROP_FPS, cam.fps);
+    bool exposure_refused = false;
     if (cam.exposure > 0) {
-      cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);  // V4L2: 1 = manual
-      cap.set(cv::CAP_PROP_EXPOSURE, cam.exposure);
+      // V4L2 through OpenCV: 1 = manual. A camera without these controls refuses them; say so
+      // rather than run on automatic exposure while the operator thinks it is fixed.
+      const bool manual = cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);
+      exposure_refused = !cap.set(cv::CAP_PROP_EXPOSURE, cam.exposure) || !manual;
     }
     // Say what the driver actually gave: a camera may round a size or rate it cannot do.
     const int w = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH));
@@ -123,6 +126,7 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const 
       name += "; asked " + std::to_string(cam.width) + "x" + std::to_string(cam.height);
     if (cam.fps > 0 && fps > 0 && std::abs(fps - cam.fps) > 0.5)
       name += "; asked " + std::to_string(static_cast<int>(std::lround(cam.fps))) + " fps";
+    if (exposure_refused) name += "; manual exposure refused by the camera";
     name += ")";
     return std::make_unique<CaptureSource>(std::move(cap), name, true);
   }

@@ -115,6 +115,20 @@ int main(int argc, char** argv) {
     check("v4l2_resize", false, e.what());
   }
 
+  // vivid has no exposure control: asking for a manual exposure must be reported, not ignored.
+  cam.width = 640;
+  cam.height = 480;
+  cam.exposure = 100;
+  try {
+    auto fixed = vis::open_frame_source(device, cam, 0);
+    const bool said = fixed->describe().find("exposure refused") != std::string::npos;
+    const auto f = grab(*fixed, 2);
+    check("v4l2_exposure_refusal_reported", said && f.size() == 2, fixed->describe());
+  } catch (const vis::FrameSourceError& e) {
+    check("v4l2_exposure_refusal_reported", false, e.what());
+  }
+  cam.exposure = 0;
+
   // No such device: a clear error, not a crash or an empty stream.
   try {
     vis::open_frame_source("/dev/video9", cam, 0);
