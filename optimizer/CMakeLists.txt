@@ -15,6 +15,7 @@ add_library(swimbench_optimizer
   src/curvature_field.cpp
   src/efficiency_gradient.cpp
   src/displacement_gradient_field.cpp
+  src/measured_cost.cpp
 )
 add_library(swimbench::optimizer ALIAS swimbench_optimizer)
 target_include_directories(swimbench_optimizer PUBLIC include)

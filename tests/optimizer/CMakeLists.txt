@@ -14,6 +14,7 @@ swimbench_test(optimizer_physics_tests integration
   small_gait_test.cpp
   physics_residual_test.cpp
   parametrisation_test.cpp
+  measured_cost_test.cpp
 )
 swimbench_test(optimizer_gradient_tests integration gradient_test.cpp)
 # Whole searches, seconds each: `ctest -LE slow` skips them for a quick local run.
