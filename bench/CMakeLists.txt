@@ -12,7 +12,6 @@ add_library(swimbench_cli STATIC
   src/cli/reproduce_command.cpp
   src/cli/track_command.cpp
   src/nodes/actuate_node.cpp
-  src/nodes/actuator_map.cpp
   src/nodes/gait_plan_message.cpp
   src/nodes/launch_command.cpp
   src/nodes/lcm_frame_source.cpp
@@ -58,12 +57,18 @@ add_library(swimbench_plant STATIC
   src/plant/actuator_dynamics.cpp
   src/plant/plant_config.cpp
   src/plant/simulated_plant.cpp
+  src/nodes/actuator_map.cpp
   src/plant/swimming_body.cpp
 )
 target_include_directories(swimbench_plant PUBLIC include)
 target_link_libraries(swimbench_plant PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision
                                       PRIVATE PkgConfig::YAML_CPP
                                       PRIVATE swimbench_flags)
+
+# Trials: a design and gait run and measured (for now on the simulated plant, in one process).
+add_library(swimbench_trial STATIC src/trial/simulated_trial.cpp)
+target_include_directories(swimbench_trial PUBLIC include)
+target_link_libraries(swimbench_trial PUBLIC swimbench_plant PRIVATE swimbench_flags)
 
 add_executable(swimbench src/cli/main.cpp)
 target_compile_definitions(swimbench PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")

@@ -35,3 +35,5 @@ add_test(NAME track_node_lcm
                  ${PROJECT_SOURCE_DIR}/examples/serpenoid_low_re_a6.5.json ${SWIMBENCH_LCM_PYTHON}
                  ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(track_node_lcm PROPERTIES LABELS integration TIMEOUT 90 RUN_SERIAL TRUE)
+swimbench_test(simulated_trial_tests integration simulated_trial_test.cpp)
+target_link_libraries(simulated_trial_tests PRIVATE swimbench_trial)

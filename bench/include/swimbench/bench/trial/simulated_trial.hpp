@@ -1,0 +1,45 @@
+#pragma once
+// One trial on the simulated plant, in one process and in simulated time (faster than real
+// time): the host's actuator client streams the plan through the actuator map to the plant's own
+// controller frame by frame, the plant's camera renders every frame and the tracker measures it,
+// as on the bench. The trial ramps the gait in over its first cycles, lets it settle, then
+// measures: displacement per cycle from the tracked body, cost from the measured curvature field
+// with the model's reduced metric, their ratio the measured efficiency. The plant's own pose is
+// kept beside it, to grade the measurement (never used by it).
+#include <Eigen/Core>
+#include <string>
+
+#include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/optimizer/fluid.hpp"
+#include "swimbench/optimizer/gait.hpp"
+#include "swimbench/optimizer/shape_mode.hpp"
+
+namespace swimbench::bench {
+
+struct TrialSpec {
+  optimizer::Design modes;  // the design and gait to run (curvature in 1/L)
+  optimizer::Gait gait{std::vector<std::vector<double>>{{0.0, 0.0, 0.0}}};
+  double period_s = 1.0;
+  int ramp_cycles = 1;     // amplitude from 0 to 1 over these
+  int settle_cycles = 1;   // then at full amplitude before measuring
+  int measure_cycles = 3;  // measured
+  int phase_bins = 20;     // measured curvature field: phases
+  int field_points = 20;   // and points along the body, for the cost
+};
+
+struct TrialResult {
+  bool valid = false;
+  std::string reason;               // why not valid
+  double displacement = 0.0;        // measured, body lengths per cycle, forward (x)
+  double cost = 0.0;                // from the measured curvature field
+  double efficiency = 0.0;          // displacement / cost
+  double truth_displacement = 0.0;  // the plant's own, same window (simulation only)
+  int frames = 0, valid_frames = 0;
+  Eigen::MatrixXd measured_field;  // phase x s, 1/L
+};
+
+// `model_fluid`: the fluid the cost is computed with (the model's, not the plant's).
+TrialResult run_simulated_trial(const PlantSetup& plant, const TrialSpec& spec,
+                                const optimizer::FluidModel& model_fluid);
+
+}  // namespace swimbench::bench

@@ -1,0 +1,72 @@
+// A trial on the simulated plant, in one process: what the bench measures through the camera
+// against the plant's own truth, and against the model where the plant has no mismatch.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/bench/trial/simulated_trial.hpp"
+#include "swimbench/optimizer/evaluation.hpp"
+#include "swimbench/optimizer/gait_file.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+// The example plant with no mismatch: ideal actuators (no lag, gain 1, no dead band), the model's
+// water, and an ideal camera lens.
+PlantSetup ideal_plant() {
+  PlantSetup s = read_plant_config(std::string(SWIMBENCH_EXAMPLES_DIR) + "/plant.yaml");
+  for (auto& a : s.plant.actuators) {
+    a.time_constant = 0.0;
+    a.gain = 1.0;
+    a.dead_band = 0.0;
+  }
+  s.plant.fluid = {optimizer::Regime::Low, 2.0, 100.0};
+  return s;
+}
+
+TrialSpec serpenoid_trial() {
+  const auto f = optimizer::read_gait_file(std::string(SWIMBENCH_EXAMPLES_DIR) +
+                                           "/serpenoid_low_re_a6.5.json");
+  TrialSpec t;
+  t.modes = f.modes;
+  t.gait = f.make_gait();
+  t.period_s = 1.0;
+  return t;
+}
+
+TEST(SimulatedTrial, MeasuredDisplacementAgreesWithThePlantsTruth) {
+  // The example plant as configured: lag, gain errors, dead band, lens distortion and keystone.
+  const PlantSetup plant = read_plant_config(std::string(SWIMBENCH_EXAMPLES_DIR) + "/plant.yaml");
+  const TrialResult r =
+      run_simulated_trial(plant, serpenoid_trial(), {optimizer::Regime::Low, 2.0, 100.0});
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_EQ(r.valid_frames, r.frames);
+  EXPECT_GT(std::abs(r.truth_displacement), 0.1);
+  EXPECT_NEAR(r.displacement, r.truth_displacement, 0.02 * std::abs(r.truth_displacement));
+}
+
+TEST(SimulatedTrial, WithoutMismatchTheMeasuredEfficiencyIsTheModels) {
+  const TrialSpec t = serpenoid_trial();
+  const TrialResult r = run_simulated_trial(ideal_plant(), t, {optimizer::Regime::Low, 2.0, 100.0});
+  ASSERT_TRUE(r.valid) << r.reason;
+  // conventions.md's anchor for this gait: abs(x) = 0.1747 L per cycle, S = 0.690,
+  // eta = 0.253 (the example's wave sends it towards -x).
+  EXPECT_NEAR(std::abs(r.truth_displacement), 0.1747, 0.01 * 0.1747);
+  EXPECT_NEAR(std::abs(r.displacement), 0.1747, 0.02 * 0.1747);
+  EXPECT_NEAR(r.cost, 0.690, 0.03 * 0.690);
+  EXPECT_NEAR(std::abs(r.efficiency), 0.253, 0.04 * 0.253);
+}
+
+TEST(SimulatedTrial, ALostBodyMakesTheTrialInvalidWithItsReason) {
+  PlantSetup plant = ideal_plant();
+  plant.camera.pixels_per_metre = 4000;  // a 0.16 m view of a 0.3 m body: never whole in frame
+  const TrialResult r =
+      run_simulated_trial(plant, serpenoid_trial(), {optimizer::Regime::Low, 2.0, 100.0});
+  EXPECT_FALSE(r.valid);
+  EXPECT_NE(r.reason.find("tracking lost"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.efficiency, 0.0);
+}
+
+}  // namespace
+}  // namespace swimbench::bench
