@@ -40,6 +40,7 @@ find_package(Threads REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 find_program(LCM_GEN lcm-gen REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED IMPORTED_TARGET yaml-cpp)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 
 # Debian 12 ships OpenCV's CMake config only with the full libopencv-dev; the figures need just
 # core, imgproc and imgcodecs, so find those three directly.

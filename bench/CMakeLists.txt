@@ -10,6 +10,7 @@ add_library(swimbench_cli STATIC
   src/cli/optimize_command.cpp
   src/cli/optimize_support.cpp
   src/cli/reproduce_command.cpp
+  src/cli/run_command.cpp
   src/cli/track_command.cpp
   src/nodes/actuate_node.cpp
   src/nodes/gait_plan_message.cpp
@@ -24,6 +25,7 @@ target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                                  SWIMBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision swimbench_plant
+                                           swimbench_trial
                                            PkgConfig::YAML_CPP
                                            swimbench_lcmtypes CLI11::CLI11 Threads::Threads
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
@@ -66,9 +68,12 @@ target_link_libraries(swimbench_plant PUBLIC swimbench::optimizer swimbench::dri
                                       PRIVATE swimbench_flags)
 
 # Trials: a design and gait run and measured (for now on the simulated plant, in one process).
-add_library(swimbench_trial STATIC src/trial/simulated_trial.cpp)
+add_library(swimbench_trial STATIC src/trial/simulated_trial.cpp src/trial/trial_store.cpp
+                                   src/trial/gait_refiner.cpp)
 target_include_directories(swimbench_trial PUBLIC include)
-target_link_libraries(swimbench_trial PUBLIC swimbench_plant PRIVATE swimbench_flags)
+target_link_libraries(swimbench_trial PUBLIC swimbench_plant PkgConfig::NLOPT
+                                      PRIVATE PkgConfig::SQLITE3 nlohmann_json::nlohmann_json
+                                              swimbench_flags)
 
 add_executable(swimbench src/cli/main.cpp)
 target_compile_definitions(swimbench PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@ packages=(
   libopencv-calib3d-dev libopencv-videoio-dev libopencv-highgui-dev libopencv-contrib-dev  # vision
   liblcm-dev liblcm-bin libglib2.0-dev  # LCM messaging (lcm-gen, lcm-logger); glib for pkg-config lcm
   libyaml-cpp-dev      # the plant's configuration
+  libsqlite3-dev sqlite3  # the trial store (sqlite3: to read it by hand)
   python3              # generated LCM modules decode logs in lab scripts (and a test)
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format

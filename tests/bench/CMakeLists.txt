@@ -37,3 +37,11 @@ add_test(NAME track_node_lcm
 set_tests_properties(track_node_lcm PROPERTIES LABELS integration TIMEOUT 90 RUN_SERIAL TRUE)
 swimbench_test(simulated_trial_tests integration simulated_trial_test.cpp)
 target_link_libraries(simulated_trial_tests PRIVATE swimbench_trial)
+swimbench_test(trial_store_tests integration trial_store_test.cpp)
+target_link_libraries(trial_store_tests PRIVATE swimbench_trial)
+add_test(NAME run_kill_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(run_kill_resume PROPERTIES LABELS integration TIMEOUT 240)
+swimbench_test(gait_refiner_tests unit gait_refiner_test.cpp)
+target_link_libraries(gait_refiner_tests PRIVATE swimbench_trial)

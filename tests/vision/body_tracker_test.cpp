@@ -206,5 +206,25 @@ TEST(BodyTracker, ASuddenHeadTailFlipIsFlagged) {
   EXPECT_EQ(out.failure, TrackFailure::kFlip);
 }
 
+TEST(BodyTracker, AMarkerThatKeepsDisagreeingWinsOnTheThirdFrame) {
+  // The robot turned round by hand: the marker is now, and stays, at the old tail end.
+  Scene s;
+  ASSERT_TRUE(s.frame(0.0).valid);
+  for (int f = 1; f <= 4; ++f) {
+    auto reversed = s.swimmer.backbone(f / 60.0);
+    std::reverse(reversed.begin(), reversed.end());
+    const TrackedFrame out =
+        s.tracker.track(render_frame(s.cal, reversed, s.body, s.effects, s.rng), f, f / 60.0);
+    if (f < 3) {
+      EXPECT_FALSE(out.valid) << "frame " << f;
+      EXPECT_EQ(out.failure, TrackFailure::kFlip);
+    } else {
+      ASSERT_TRUE(out.valid) << "frame " << f << ": " << describe(out.failure);
+      EXPECT_TRUE(out.head_from_marker);
+      EXPECT_LT(cv::norm(out.backbone.back() - reversed.back()), 0.01) << "frame " << f;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swimbench::vision

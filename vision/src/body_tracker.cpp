@@ -363,8 +363,12 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
     const bool ends_moved_little =
         std::min(cv::norm(h - mid.front()), cv::norm(h - mid.back())) < 0.25 * length_px;
     if (from_marker && continuity_reversed != reversed && ends_moved_little) {
-      return fail(TrackFailure::kFlip, "marker at the end that was the tail in the last frame");
+      // A marker that disagrees for one or two frames is a reflection or a misread; one that
+      // keeps disagreeing is right (the robot was turned round or put back by hand).
+      if (++marker_disagreements_ < kMarkerFramesToOverrule)
+        return fail(TrackFailure::kFlip, "marker at the end that was the tail in the last frame");
     }
+    marker_disagreements_ = 0;
     if (!from_marker) reversed = continuity_reversed;
   } else if (!from_marker) {
     return fail(TrackFailure::kHeadUnknown, "no head marker seen yet");

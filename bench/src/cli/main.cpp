@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   swimbench::bench::add_calibrate_command(app, status);
   swimbench::bench::add_plant_command(app, status);
   swimbench::bench::add_replay_command(app, status);
+  swimbench::bench::add_run_command(app, status);
   swimbench::bench::add_actuate_command(app, status);
   swimbench::bench::add_launch_command(app, status);
   try {

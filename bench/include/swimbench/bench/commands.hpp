@@ -16,5 +16,6 @@ void add_plant_command(CLI::App& app, int& status);
 void add_actuate_command(CLI::App& app, int& status);
 void add_launch_command(CLI::App& app, int& status);
 void add_replay_command(CLI::App& app, int& status);
+void add_run_command(CLI::App& app, int& status);
 
 }  // namespace swimbench::bench

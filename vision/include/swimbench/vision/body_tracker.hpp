@@ -73,7 +73,9 @@ class BodyTracker {
   cv::Mat background_;
   double metres_per_pixel_;
   std::optional<cv::Point2f> last_head_px_;
-  cv::Rect last_box_;  // the body's bounding box in the last valid frame
+  static constexpr int kMarkerFramesToOverrule = 3;
+  int marker_disagreements_ = 0;  // consecutive frames the marker contradicted continuity
+  cv::Rect last_box_;             // the body's bounding box in the last valid frame
   // Per-frame buffers kept between frames: reallocating them costs more than using them.
   cv::Mat body_diff_, marker_diff_, body_mask_, marker_mask_, dark_mask_, marker_grown_;
   cv::Mat labels_, stats_, centroids_;

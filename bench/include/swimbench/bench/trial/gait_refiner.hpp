@@ -1,0 +1,36 @@
+#pragma once
+// Measured, derivative-free refinement of a gait around its open-loop form: NLopt's BOBYQA in a
+// small subspace (each shape variable's amplitude scale, the second one's phase relative to the
+// first), each point one trial, trusted by measured efficiency alone. Trials come from a callback,
+// so the same search runs on the simulated plant or the tank. Resumable: a search with the same
+// start replays the same points, so a caller that returns stored measurements for trials already
+// made continues exactly where a killed run stopped.
+#include <functional>
+#include <vector>
+
+#include "swimbench/optimizer/gait_file.hpp"
+
+namespace swimbench::bench {
+
+// The gait at subspace point p = (scale_0, ..., scale_{m-1}, phase_1 in cycles).
+optimizer::GaitFile gait_at(const optimizer::GaitFile& start, const std::vector<double>& p);
+std::vector<double> open_loop_point(const optimizer::GaitFile& start);
+
+struct RefineStep {
+  bool valid = false;
+  double efficiency = 0.0;  // measured, signed
+};
+
+struct RefineResult {
+  std::vector<double> best;  // subspace point
+  double best_efficiency = 0.0;
+  int trials = 0;
+};
+
+// Runs at most `budget` trials, the first at the open-loop point, whose direction of travel (the
+// sign of its efficiency) is the one improved. An invalid trial is never a number to the search:
+// it gets the worst efficiency seen so far, and never becomes the best.
+RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
+                         const std::function<RefineStep(const std::vector<double>& point)>& trial);
+
+}  // namespace swimbench::bench

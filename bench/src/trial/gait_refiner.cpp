@@ -1,0 +1,87 @@
+#include "swimbench/bench/trial/gait_refiner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlopt.hpp>
+#include <stdexcept>
+
+namespace swimbench::bench {
+
+std::vector<double> open_loop_point(const optimizer::GaitFile& start) {
+  std::vector<double> p(start.gait.size(), 1.0);
+  p.push_back(0.0);
+  return p;
+}
+
+optimizer::GaitFile gait_at(const optimizer::GaitFile& start, const std::vector<double>& p) {
+  const std::size_t m = start.gait.size();
+  if (p.size() != m + 1) throw std::invalid_argument("subspace point of the wrong size");
+  optimizer::GaitFile f = start;
+  const optimizer::Gait g = start.make_gait();
+  std::vector<double> b(m), bd(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t n = start.gait[i].size();
+    for (std::size_t k = 0; k < n; ++k) {
+      double t = static_cast<double>(k) / static_cast<double>(n) - (i == 1 ? p[m] : 0.0);
+      t -= std::floor(t);
+      g.sample(t, b.data(), bd.data());
+      f.gait[i][k] = p[i] * b[i];
+    }
+  }
+  return f;
+}
+
+RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
+                         const std::function<RefineStep(const std::vector<double>&)>& trial) {
+  const std::vector<double> x0 = open_loop_point(start);
+  const unsigned n = static_cast<unsigned>(x0.size());
+  RefineResult out;
+  out.best = x0;
+  double worst = 0.0, sign = 0.0;
+  bool have_best = false;
+  auto objective = [&](const std::vector<double>& x) {
+    const RefineStep s = trial(x);
+    ++out.trials;
+    if (!s.valid) return worst;
+    if (sign == 0.0) sign = s.efficiency < 0 ? -1.0 : 1.0;
+    const double value = sign * s.efficiency;
+    worst = have_best ? std::min(worst, value) : value;
+    if (!have_best || value > sign * out.best_efficiency) {
+      have_best = true;
+      out.best = x;
+      out.best_efficiency = s.efficiency;
+    }
+    return value;
+  };
+  struct Data {
+    std::function<double(const std::vector<double>&)> f;
+    unsigned n;
+  } data{objective, n};
+  nlopt::opt opt(nlopt::LN_BOBYQA, n);
+  std::vector<double> lo(n, 0.5), hi(n, 1.5);
+  lo[n - 1] = -0.15;  // a phase shift of up to 0.15 cycle either way
+  hi[n - 1] = 0.15;
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  std::vector<double> step(n, 0.15);
+  step[n - 1] = 0.04;
+  opt.set_initial_step(step);
+  opt.set_maxeval(budget);
+  opt.set_xtol_abs(1e-3);
+  opt.set_max_objective(
+      [](unsigned, const double* x, double*, void* d) {
+        const auto* self = static_cast<Data*>(d);
+        return self->f(std::vector<double>(x, x + self->n));
+      },
+      &data);
+  std::vector<double> x = x0;
+  double value = 0.0;
+  try {
+    opt.optimize(x, value);
+  } catch (const nlopt::roundoff_limited&) {
+    // BOBYQA stops so when measurements are noisier than its steps: the best so far stands.
+  }
+  return out;
+}
+
+}  // namespace swimbench::bench

@@ -1,0 +1,83 @@
+// The refinement search on objectives whose optimum is known, standing in for measured trials:
+// it starts at the open-loop point, improves, never takes an invalid trial as a number, repeats
+// itself exactly (what --resume relies on), and its subspace means what it says.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swimbench/bench/trial/gait_refiner.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+optimizer::GaitFile two_variable_gait() {
+  optimizer::GaitFile f;
+  f.modes = {optimizer::ShapeMode::spline({1, 1, 1, 1}),
+             optimizer::ShapeMode::spline({0, 1, 0, 1})};
+  for (int i = 0; i < 2; ++i) {
+    std::vector<double> row;
+    for (int k = 0; k < 10; ++k) row.push_back(std::cos(2 * M_PI * (k / 10.0 - 0.25 * i)));
+    f.gait.push_back(row);
+  }
+  return f;
+}
+
+// A bowl with its top at scales (1.2, 0.9) and phase 0.05, swimming towards -x as the example.
+RefineStep bowl(const std::vector<double>& p) {
+  const double d = std::pow(p[0] - 1.2, 2) + std::pow(p[1] - 0.9, 2) + 4 * std::pow(p[2] - 0.05, 2);
+  return {true, -(0.25 - d)};
+}
+
+TEST(GaitRefiner, StartsAtTheOpenLoopPointAndClimbs) {
+  std::vector<std::vector<double>> asked;
+  const RefineResult r = refine_gait(two_variable_gait(), 30, [&](const std::vector<double>& p) {
+    asked.push_back(p);
+    return bowl(p);
+  });
+  ASSERT_FALSE(asked.empty());
+  EXPECT_EQ(asked[0], (std::vector<double>{1.0, 1.0, 0.0}));
+  EXPECT_LE(r.trials, 30);
+  // Towards -x: "better" is more negative.
+  EXPECT_LT(r.best_efficiency, bowl(asked[0]).efficiency);
+  EXPECT_NEAR(r.best[0], 1.2, 0.05);
+  EXPECT_NEAR(r.best[1], 0.9, 0.05);
+  EXPECT_NEAR(r.best[2], 0.05, 0.03);
+}
+
+TEST(GaitRefiner, AnInvalidTrialIsNeverTheBestAndTheSearchRepeatsItself) {
+  auto with_hole = [](const std::vector<double>& p) {
+    RefineStep s = bowl(p);
+    if (p[0] > 1.1) s = {false, -99.0};  // an aborted trial's number must not be used
+    return s;
+  };
+  std::vector<std::vector<double>> first, second;
+  const RefineResult a = refine_gait(two_variable_gait(), 20, [&](const std::vector<double>& p) {
+    first.push_back(p);
+    return with_hole(p);
+  });
+  const RefineResult b = refine_gait(two_variable_gait(), 20, [&](const std::vector<double>& p) {
+    second.push_back(p);
+    return with_hole(p);
+  });
+  EXPECT_GT(a.best_efficiency, -1.0);
+  EXPECT_LE(a.best[0], 1.1);
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(a.best, b.best);
+}
+
+TEST(GaitRefiner, TheSubspaceScalesAndShiftsTheGait) {
+  const optimizer::GaitFile f = two_variable_gait();
+  const optimizer::GaitFile same = gait_at(f, open_loop_point(f));
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 10; ++k) EXPECT_NEAR(same.gait[i][k], f.gait[i][k], 1e-12);
+  // Scale 0.5 on the first variable; the second a quarter cycle later: cos(2 pi (t - 0.5)).
+  const optimizer::GaitFile g = gait_at(f, {0.5, 1.0, 0.25});
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_NEAR(g.gait[0][k], 0.5 * f.gait[0][k], 1e-12);
+    EXPECT_NEAR(g.gait[1][k], std::cos(2 * M_PI * (k / 10.0 - 0.5)), 2e-3);
+  }
+  EXPECT_THROW(gait_at(f, {1.0, 1.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace swimbench::bench
