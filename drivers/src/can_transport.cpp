@@ -3,6 +3,7 @@
 #include <poll.h>
 
 #include <cerrno>
+#include <cstring>
 #include <ctime>
 
 #include "transports.hpp"
@@ -46,6 +47,18 @@ int wait_readable(int fd, int timeout_ms) {
   const int r = ::poll(&p, 1, timeout_ms);
   if (r < 0) return errno == EINTR ? 0 : -1;
   return r > 0 ? 1 : 0;
+}
+
+std::uint64_t receive_time_us(msghdr& msg) {
+  for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+      timeval tv{};
+      std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+      return static_cast<std::uint64_t>(tv.tv_sec) * 1000000ULL +
+             static_cast<std::uint64_t>(tv.tv_usec);
+    }
+  }
+  return realtime_now_us();
 }
 
 std::uint64_t realtime_now_us() {

@@ -82,15 +82,7 @@ class SocketCanTransport final : public CanTransport {
         last_error_ = "short read from the CAN socket";
         continue;
       }
-      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
-        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
-          timeval tv{};
-          std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-          rf.timestamp_us = static_cast<std::uint64_t>(tv.tv_sec) * 1000000ULL +
-                            static_cast<std::uint64_t>(tv.tv_usec);
-        }
-      }
-      if (rf.timestamp_us == 0) rf.timestamp_us = realtime_now_us();
+      rf.timestamp_us = receive_time_us(msg);
       out.push_back(rf);
       ++counters_.received;
     }

@@ -64,16 +64,7 @@ class UdpTransport final : public CanTransport {
       msg.msg_controllen = sizeof control;
       const ssize_t n = ::recvmsg(fd_, &msg, 0);
       if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR;
-      std::uint64_t now = 0;
-      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
-        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
-          timeval tv{};
-          std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-          now = static_cast<std::uint64_t>(tv.tv_sec) * 1000000ULL +
-                static_cast<std::uint64_t>(tv.tv_usec);
-        }
-      }
-      if (now == 0) now = realtime_now_us();
+      const std::uint64_t now = receive_time_us(msg);
       const CannelloniError e =
           decode_cannelloni({buffer_.data(), static_cast<std::size_t>(n)}, datagram_);
       if (e != CannelloniError::kNone) {

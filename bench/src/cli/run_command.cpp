@@ -33,13 +33,8 @@ struct RunConfig {
 };
 
 RunConfig read_run_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw PlantConfigError(path, "file", std::string("a readable YAML file (") + e.what() + ")");
-  }
   const YamlReader r{path};
+  const YAML::Node root = r.load();
   r.only(root, "", {"plant", "gait", "period_s", "trials", "measure_cycles"});
   RunConfig c;
   const fs::path here = fs::path(path).parent_path();

@@ -37,13 +37,8 @@ struct ActuateConfig {
 };
 
 ActuateConfig read_actuate_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw PlantConfigError(path, "file", std::string("a readable YAML file (") + e.what() + ")");
-  }
   const YamlReader r{path};
+  const YAML::Node root = r.load();
   r.only(root, "",
          {"controller", "rate_hz", "actuators", "envelope", "recovery", "command_timeout_ms"});
   ActuateConfig c;

@@ -37,15 +37,8 @@ optimizer::Design nominal_actuator_shapes(int count, const std::string& kind, do
 }
 
 PlantSetup read_plant_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw PlantConfigError(path, "file", "a readable YAML file");
-  } catch (const YAML::Exception& e) {
-    throw PlantConfigError(path, "file", std::string("valid YAML (") + e.what() + ")");
-  }
   const YamlReader r{path};
+  const YAML::Node root = r.load();
   r.only(root, "", {"seed", "body", "fluid", "actuators", "controller", "camera", "tank"});
   PlantSetup s;
   s.seed = static_cast<std::uint32_t>(r.number(root["seed"], "seed", 1, 0, 4294967295.0));

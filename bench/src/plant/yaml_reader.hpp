@@ -14,6 +14,17 @@ namespace swimbench::bench {
 struct YamlReader {
   const std::string& file;
 
+  // The file's top node; a file that cannot be read or parsed is refused by name.
+  YAML::Node load() const {
+    try {
+      return YAML::LoadFile(file);
+    } catch (const YAML::BadFile&) {
+      throw PlantConfigError(file, "file", "a readable YAML file");
+    } catch (const YAML::Exception& e) {
+      throw PlantConfigError(file, "file", std::string("valid YAML (") + e.what() + ")");
+    }
+  }
+
   void only(const YAML::Node& n, const std::string& at, const std::set<std::string>& keys) const {
     if (!n.IsMap()) throw PlantConfigError(file, at.empty() ? "(top)" : at, "a mapping");
     for (const auto& kv : n) {
