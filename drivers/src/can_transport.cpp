@@ -1,6 +1,8 @@
 #include "swimbench/drivers/can_transport.hpp"
 
 #include <poll.h>
+#include <sys/socket.h>
+#include <sys/uio.h>
 
 #include <cerrno>
 #include <cstring>
@@ -49,16 +51,27 @@ int wait_readable(int fd, int timeout_ms) {
   return r > 0 ? 1 : 0;
 }
 
-std::uint64_t receive_time_us(msghdr& msg) {
+ssize_t receive_stamped(int fd, void* buffer, std::size_t size, std::uint64_t& time_us) {
+  iovec iov{buffer, size};
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval))];
+  msghdr msg{};
+  msg.msg_iov = &iov;
+  msg.msg_iovlen = 1;
+  msg.msg_control = control;
+  msg.msg_controllen = sizeof control;
+  const ssize_t n = ::recvmsg(fd, &msg, 0);
+  time_us = 0;
+  if (n < 0) return n;
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
       timeval tv{};
       std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-      return static_cast<std::uint64_t>(tv.tv_sec) * 1000000ULL +
-             static_cast<std::uint64_t>(tv.tv_usec);
+      time_us = static_cast<std::uint64_t>(tv.tv_sec) * 1000000ULL +
+                static_cast<std::uint64_t>(tv.tv_usec);
     }
   }
-  return realtime_now_us();
+  if (time_us == 0) time_us = realtime_now_us();
+  return n;
 }
 
 std::uint64_t realtime_now_us() {

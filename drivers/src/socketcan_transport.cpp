@@ -57,14 +57,8 @@ class SocketCanTransport final : public CanTransport {
     if (ready <= 0) return ready == 0;
     for (;;) {
       canfd_frame raw{};
-      iovec iov{&raw, sizeof raw};
-      alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval))];
-      msghdr msg{};
-      msg.msg_iov = &iov;
-      msg.msg_iovlen = 1;
-      msg.msg_control = control;
-      msg.msg_controllen = sizeof control;
-      const ssize_t n = ::recvmsg(fd_, &msg, 0);
+      std::uint64_t stamp = 0;
+      const ssize_t n = receive_stamped(fd_, &raw, sizeof raw, stamp);
       if (n < 0) {
         if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return true;
         last_error_ = std::strerror(errno);
@@ -82,7 +76,7 @@ class SocketCanTransport final : public CanTransport {
         last_error_ = "short read from the CAN socket";
         continue;
       }
-      rf.timestamp_us = receive_time_us(msg);
+      rf.timestamp_us = stamp;
       out.push_back(rf);
       ++counters_.received;
     }

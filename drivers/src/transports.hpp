@@ -1,7 +1,8 @@
 #pragma once
 // The concrete transports behind open_transport().
-#include <sys/socket.h>
+#include <sys/types.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -15,9 +16,9 @@ std::unique_ptr<CanTransport> open_socketcan(const std::string& interface);
 std::unique_ptr<CanTransport> open_udp(const std::string& spec);
 // Waits for the descriptor to be readable: 1 ready, 0 timed out (or interrupted), -1 error.
 int wait_readable(int fd, int timeout_ms);
-// The kernel's receive time of a message read with recvmsg from a socket with SO_TIMESTAMP
+// recv() on a socket with SO_TIMESTAMP that also returns the kernel's receive time
 // (microseconds since the epoch), or now if the kernel gave none.
-std::uint64_t receive_time_us(msghdr& msg);
+ssize_t receive_stamped(int fd, void* buffer, std::size_t size, std::uint64_t& time_us);
 // Whether a frame passes a filter list the way the kernel's CAN_RAW_FILTER decides it.
 bool passes_filters(const std::vector<CanFilter>& filters, const CanFrame& frame);
 

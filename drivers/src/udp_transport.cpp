@@ -55,16 +55,9 @@ class UdpTransport final : public CanTransport {
     const int ready = wait_readable(fd_, timeout_ms);
     if (ready <= 0) return ready == 0;
     for (;;) {
-      iovec iov{buffer_.data(), buffer_.size()};
-      alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval))];
-      msghdr msg{};
-      msg.msg_iov = &iov;
-      msg.msg_iovlen = 1;
-      msg.msg_control = control;
-      msg.msg_controllen = sizeof control;
-      const ssize_t n = ::recvmsg(fd_, &msg, 0);
+      std::uint64_t now = 0;
+      const ssize_t n = receive_stamped(fd_, buffer_.data(), buffer_.size(), now);
       if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR;
-      const std::uint64_t now = receive_time_us(msg);
       const CannelloniError e =
           decode_cannelloni({buffer_.data(), static_cast<std::size_t>(n)}, datagram_);
       if (e != CannelloniError::kNone) {
