@@ -69,11 +69,13 @@ target_link_libraries(swimbench_plant PUBLIC swimbench::optimizer swimbench::dri
 
 # Trials: a design and gait run and measured (for now on the simulated plant, in one process).
 add_library(swimbench_trial STATIC src/trial/simulated_trial.cpp src/trial/trial_store.cpp
-                                   src/trial/gait_refiner.cpp)
+                                   src/trial/actuator_identification.cpp src/trial/command_planner.cpp
+                                   src/trial/gait_refiner.cpp src/trial/experiment.cpp)
 target_include_directories(swimbench_trial PUBLIC include)
+target_compile_definitions(swimbench_trial PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swimbench_trial PUBLIC swimbench_plant PkgConfig::NLOPT
-                                      PRIVATE PkgConfig::SQLITE3 nlohmann_json::nlohmann_json
-                                              swimbench_flags)
+                                      PRIVATE PkgConfig::SQLITE3 PkgConfig::YAML_CPP
+                                              nlohmann_json::nlohmann_json swimbench_flags)
 
 add_executable(swimbench src/cli/main.cpp)
 target_compile_definitions(swimbench PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")

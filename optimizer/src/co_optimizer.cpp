@@ -1,5 +1,6 @@
 #include "swimbench/optimizer/co_optimizer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -331,6 +332,19 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   ctx.problem = &problem;
   ctx.start = start;
   opt.set_max_objective(objective, &ctx);
+  if (options.gait_bound > 0.0) {
+    std::vector<double> lo(static_cast<std::size_t>(n), -HUGE_VAL),
+        hi(static_cast<std::size_t>(n), HUGE_VAL);
+    for (std::size_t i = 0; i < vars.start().gait.size(); ++i)
+      for (std::size_t k = 0; k < vars.start().gait[i].size(); ++k) {
+        const auto j = static_cast<std::size_t>(vars.gait_offset(static_cast<int>(i))) + k;
+        lo[j] = -options.gait_bound;
+        hi[j] = options.gait_bound;
+        x(static_cast<Eigen::Index>(j)) = std::clamp(x(static_cast<Eigen::Index>(j)), lo[j], hi[j]);
+      }
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+  }
   if (options.clearance > 0.0)
     opt.add_inequality_constraint(collision_constraint, &ctx, 0.1 * Context::kFeasible);
 

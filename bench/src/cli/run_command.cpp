@@ -1,22 +1,21 @@
-// `swimbench run CONFIG --out DIR [--resume]`: a closed-loop refinement experiment on the
-// simulated plant. Trial 0 runs the open-loop gait; then BOBYQA refines it on measured
-// efficiency (gait_refiner.hpp). Every trial is committed to DIR/trials.sqlite as it ends; after a
-// crash or a kill, --resume replays the search against the stored trials (the search is
-// deterministic) and continues with the first trial not stored, so none is repeated or lost.
-// At the end: DIR/best_gait.json and DIR/summary.json.
-#include <yaml-cpp/yaml.h>
+// `swimbench run CONFIG --out DIR [--resume]`: a closed-loop experiment on the simulated plant
+// (trial/experiment.hpp). Progress on stderr, one line per trial. The e-stop: `e` and Enter on
+// the terminal, or Ctrl-C: the trial in flight vents the actuators and is recorded as aborted,
+// the experiment stops, and --resume continues it.
+#include <poll.h>
+#include <unistd.h>
 
-#include <chrono>
-#include <cmath>
-#include <filesystem>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <thread>
 
-#include "../plant/yaml_reader.hpp"
+#include "run_support.hpp"
 #include "swimbench/bench/commands.hpp"
-#include "swimbench/bench/trial/gait_refiner.hpp"
-#include "swimbench/bench/trial/simulated_trial.hpp"
-#include "swimbench/bench/trial/trial_store.hpp"
+#include "swimbench/bench/trial/experiment.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
 
 namespace swimbench::bench {
@@ -25,129 +24,93 @@ namespace {
 namespace fs = std::filesystem;
 namespace opt = swimbench::optimizer;
 
-struct RunConfig {
-  fs::path plant, gait;
-  double period_s = 1.0;
-  int trials = 12;
-  int measure_cycles = 3;
-};
-
-RunConfig read_run_config(const std::string& path) {
-  const YamlReader r{path};
-  const YAML::Node root = r.load();
-  r.only(root, "", {"plant", "gait", "period_s", "trials", "measure_cycles"});
-  RunConfig c;
-  const fs::path here = fs::path(path).parent_path();
-  for (const char* key : {"plant", "gait"}) {
-    if (!root[key] || !root[key].IsScalar())
-      throw PlantConfigError(path, key, "a file name (relative to this file)");
-    const fs::path p = here / root[key].as<std::string>();
-    if (!fs::exists(p)) throw PlantConfigError(path, key, "an existing file (" + p.string() + ")");
-    (std::string(key) == "plant" ? c.plant : c.gait) = p;
-  }
-  c.period_s = r.number(root["period_s"], "period_s", 1.0, 0.1, 60);
-  c.trials = static_cast<int>(r.number(root["trials"], "trials", 12, 1, 1000));
-  c.measure_cycles = static_cast<int>(r.number(root["measure_cycles"], "measure_cycles", 3, 1, 50));
-  return c;
-}
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-int run_experiment(const std::string& config_path, const fs::path& dir, bool resume) {
-  const RunConfig cfg = read_run_config(config_path);
-  const PlantSetup plant = read_plant_config(cfg.plant.string());
-  const opt::GaitFile start = opt::read_gait_file(cfg.gait);
-  const fs::path store_path = dir / "trials.sqlite";
-  if (!resume && fs::exists(store_path)) {
-    std::cerr << "swimbench run: " << dir.string()
-              << " already holds an experiment; --resume continues it\n";
-    return 2;
-  }
-  if (resume && !fs::exists(store_path)) {
-    std::cerr << "swimbench run: nothing to resume in " << dir.string() << "\n";
-    return 2;
-  }
-  fs::create_directories(dir);
-  TrialStore store(store_path.string());
-  if (!resume) {
-    fs::copy_file(config_path, dir / "config.yaml", fs::copy_options::overwrite_existing);
-    store.set_meta("version", SWIMBENCH_VERSION);
-    store.set_meta("config", fs::absolute(config_path).string());
-  }
-  const std::vector<StoredTrial> done = store.trials();
-  int next = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  int ran = 0;
-  auto trial = [&](const std::vector<double>& p) {
-    const int i = next++;
-    StoredTrial t;
-    if (i < static_cast<int>(done.size())) {
-      t = done[static_cast<std::size_t>(i)];
-      // The search is deterministic: a different point here means a different experiment.
-      for (std::size_t k = 0; k < p.size(); ++k)
-        if (t.parameters.size() != p.size() || std::abs(t.parameters[k] - p[k]) > 1e-12)
-          throw TrialStoreError("trial " + std::to_string(i) +
-                                " in the store is not the one this search asks for");
-    } else {
-      TrialSpec spec;
-      const opt::GaitFile g = gait_at(start, p);
-      spec.modes = g.modes;
-      spec.gait = g.make_gait();
-      spec.period_s = cfg.period_s;
-      spec.measure_cycles = cfg.measure_cycles;
-      t.index = i;
-      t.kind = i == 0 ? "open-loop" : "refine";
-      t.parameters = p;
-      t.started_s = now_s();
-      const TrialResult r = run_simulated_trial(plant, spec, start.fluid);
-      t.finished_s = now_s();
-      t.valid = r.valid;
-      t.reason = r.reason;
-      t.displacement = r.valid ? r.displacement : std::nan("");
-      t.cost = r.valid ? r.cost : std::nan("");
-      t.efficiency = r.valid ? r.efficiency : std::nan("");
-      t.truth_displacement = r.truth_displacement;
-      store.record(t);
-      ++ran;
-    }
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "trial %d of %d: %s%s (%.0f s left at this pace)\n", i + 1, cfg.trials,
-                 t.valid ? ("efficiency " + std::to_string(t.efficiency)).c_str()
-                         : ("invalid: " + t.reason).c_str(),
-                 i < static_cast<int>(done.size()) ? ", stored" : "",
-                 ran > 0 ? elapsed / ran * (cfg.trials - i - 1) : 0.0);
-    return RefineStep{t.valid, t.valid ? t.efficiency : 0.0};
-  };
-  const RefineResult best = refine_gait(start, cfg.trials, trial);
-
-  const std::vector<StoredTrial> all = store.trials();
-  int valid = 0;
-  for (const auto& t : all) valid += t.valid ? 1 : 0;
-  const opt::GaitFile best_gait = gait_at(start, best.best);
-  opt::write_json_file(dir / "best_gait.json", opt::to_json(best_gait));
-  nlohmann::json summary = {
-      {"open_loop_efficiency",
-       all.empty() || !all[0].valid ? nlohmann::json(nullptr) : nlohmann::json(all[0].efficiency)},
-      {"best_efficiency", best.best_efficiency},
-      {"trials", static_cast<int>(all.size())},
-      {"valid_trials", valid},
-      {"best_gait", (dir / "best_gait.json").string()},
-      {"best_parameters", best.best}};
-  opt::write_json_file(dir / "summary.json", summary);
-  std::cout << "open-loop efficiency " << summary["open_loop_efficiency"] << ", best "
-            << best.best_efficiency << " after " << all.size() << " trials (" << valid
-            << " valid); " << (dir / "summary.json").string() << "\n";
-  return 0;
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
 }
 
 }  // namespace
 
+EstopSources::EstopSources(bool keyboard) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (keyboard && ::isatty(STDIN_FILENO)) {
+    keyboard_ = std::thread([this] {
+      char line[64];
+      while (!quit_) {
+        pollfd p{STDIN_FILENO, POLLIN, 0};
+        if (::poll(&p, 1, 100) <= 0) continue;
+        if (!std::fgets(line, sizeof line, stdin)) return;
+        if (line[0] == 'e' || line[0] == 'E') {
+          std::lock_guard<std::mutex> lock(mutex_);
+          reason_ = "e-stop (keyboard)";
+        }
+      }
+    });
+  }
+}
+
+EstopSources::~EstopSources() {
+  quit_ = true;
+  if (keyboard_.joinable()) keyboard_.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+std::string EstopSources::poll() {
+  const int sig = g_signal.load();
+  if (sig != 0) return sig == SIGINT ? "e-stop (Ctrl-C)" : "stopped by SIGTERM";
+  std::lock_guard<std::mutex> lock(mutex_);
+  return reason_;
+}
+
+void print_progress(const TrialProgress& p) {
+  if (p.valid)
+    std::fprintf(stderr, "trial %d of %d (%s): efficiency %.4f, best %.4f%s, %.0f s left\n",
+                 p.index + 1, p.budget, p.kind.c_str(), p.efficiency, p.best,
+                 p.stored ? " (stored)" : "", p.seconds_left);
+  else
+    std::fprintf(stderr, "trial %d of %d (%s): invalid: %s%s\n", p.index + 1, p.budget,
+                 p.kind.c_str(), p.reason.c_str(), p.stored ? " (stored)" : "");
+}
+
+int run_and_summarise(const std::string& config, const fs::path& out, bool resume,
+                      const std::optional<fs::path>& gait, std::ostream& os) {
+  EstopSources estop(true);
+  ExperimentHooks hooks;
+  hooks.abort_requested = [&estop] { return estop.poll(); };
+  hooks.progress = print_progress;
+  hooks.log = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
+  const ExperimentSummary s = run_experiment(config, out, resume, hooks, gait);
+  auto num = [](const std::optional<double>& v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4f", v ? *v : std::nan(""));
+    return std::string(v ? b : "-");
+  };
+  os << "\n| quantity | value |\n|---|---|\n"
+     << "| trials (valid) | " << s.trials << " (" << s.valid_trials << ") |\n"
+     << "| open-loop model optimum, measured | " << num(s.open_loop_efficiency) << " |\n"
+     << "| best measured | " << num(s.best_efficiency) << " (trial " << s.best_trial + 1 << ") |\n"
+     << "| plant's own optimum, measured | " << num(s.plant_optimum_efficiency) << " |\n";
+  if (s.open_loop_efficiency && s.best_efficiency)
+    os << "| best / open loop | " << num(*s.best_efficiency / *s.open_loop_efficiency) << " |\n";
+  if (s.plant_optimum_efficiency && s.best_efficiency)
+    os << "| best / plant optimum | " << num(*s.best_efficiency / *s.plant_optimum_efficiency)
+       << " |\n";
+  os << "| trials to 1.15x open loop and 95 % of the plant optimum | "
+     << (s.trials_to_target > 0 ? std::to_string(s.trials_to_target) : "not reached") << " |\n";
+  os << (out / "summary.json").string() << "\n";
+  if (s.stopped) {
+    os << "stopped: " << s.stop_reason << "; `--resume` continues the experiment\n";
+    return 3;
+  }
+  return 0;
+}
+
 void add_run_command(CLI::App& app, int& status) {
   auto config = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  auto gait = std::make_shared<std::string>();
   auto resume = std::make_shared<bool>(false);
   CLI::App* c = app.add_subcommand(
       "run", "Refine a gait in closed loop on the simulated plant (trials in an SQLite store)");
@@ -155,20 +118,15 @@ void add_run_command(CLI::App& app, int& status) {
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--out", *out, "experiment directory")->required();
+  c->add_option("--gait", *gait, "the open-loop gait instead of the configuration's")
+      ->check(CLI::ExistingFile);
   c->add_flag("--resume", *resume, "continue the experiment in --out after a crash or a kill");
-  c->callback([config, out, resume, &status] {
-    try {
-      status = run_experiment(*config, *out, *resume);
-    } catch (const PlantConfigError& e) {
-      std::cerr << "swimbench run: " << e.what() << "\n";
-      status = 2;
-    } catch (const opt::GaitFileError& e) {
-      std::cerr << "swimbench run: " << e.what() << "\n";
-      status = 2;
-    } catch (const TrialStoreError& e) {
-      std::cerr << "swimbench run: " << e.what() << "\n";
-      status = 1;
-    }
+  c->callback([config, out, gait, resume, &status] {
+    status = guarded_run("swimbench run", [&] {
+      return run_and_summarise(*config, *out, *resume,
+                               gait->empty() ? std::nullopt : std::optional<fs::path>(*gait),
+                               std::cout);
+    });
   });
 }
 

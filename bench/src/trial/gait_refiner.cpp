@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <nlopt.hpp>
 #include <stdexcept>
 
@@ -32,16 +33,32 @@ optimizer::GaitFile gait_at(const optimizer::GaitFile& start, const std::vector<
 }
 
 RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
-                         const std::function<RefineStep(const std::vector<double>&)>& trial) {
+                         const std::function<RefineStep(const std::vector<double>&)>& trial,
+                         const RefineStep* known_start) {
   const std::vector<double> x0 = open_loop_point(start);
   const unsigned n = static_cast<unsigned>(x0.size());
   RefineResult out;
   out.best = x0;
   double worst = 0.0, sign = 0.0;
   bool have_best = false;
+  bool first = true;
+  std::exception_ptr failure;
   auto objective = [&](const std::vector<double>& x) {
-    const RefineStep s = trial(x);
-    ++out.trials;
+    RefineStep s;
+    if (first && known_start) {
+      s = *known_start;
+    } else {
+      try {
+        s = trial(x);
+      } catch (const RefineStop&) {
+        throw nlopt::forced_stop();
+      } catch (...) {
+        failure = std::current_exception();
+        throw nlopt::forced_stop();
+      }
+      ++out.trials;
+    }
+    first = false;
     if (!s.valid) return worst;
     if (sign == 0.0) sign = s.efficiency < 0 ? -1.0 : 1.0;
     const double value = sign * s.efficiency;
@@ -66,7 +83,7 @@ RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
   std::vector<double> step(n, 0.15);
   step[n - 1] = 0.04;
   opt.set_initial_step(step);
-  opt.set_maxeval(budget);
+  opt.set_maxeval(budget + (known_start ? 1 : 0));
   opt.set_xtol_abs(1e-3);
   opt.set_max_objective(
       [](unsigned, const double* x, double*, void* d) {
@@ -80,6 +97,8 @@ RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
     opt.optimize(x, value);
   } catch (const nlopt::roundoff_limited&) {
     // BOBYQA stops so when measurements are noisier than its steps: the best so far stands.
+  } catch (const nlopt::forced_stop&) {
+    if (failure) std::rethrow_exception(failure);
   }
   return out;
 }

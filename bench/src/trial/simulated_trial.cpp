@@ -42,7 +42,8 @@ Eigen::MatrixXd resample_field(const vis::MeasuredCurvatureField& f, int points,
 }  // namespace
 
 TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
-                                const optimizer::FluidModel& model_fluid) {
+                                const optimizer::FluidModel& model_fluid,
+                                const SimulatedFaults& faults) {
   SimulatedPlant plant(setup.plant);
   const int channels = static_cast<int>(setup.plant.actuators.size());
   drv::ActuatorClientConfig cc;
@@ -65,6 +66,8 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
   to.body_length = setup.plant.body_length;
   to.max_half_width = setup.max_half_width;
   vis::BodyTracker tracker(cal, to);
+  const cv::Mat empty_tank =
+      faults.camera_dark_at_s >= 0 ? vis::render_background(cal, look, effects) : cv::Mat();
 
   TrialResult r;
   const double period = spec.period_s;
@@ -78,10 +81,26 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
   FrameQueue to_robot;
   std::vector<vis::TrackedFrame> tracked;
   optimizer::SE2 pose_start, pose_end;
+  double measure_t0 = 0.0;
   bool measuring = false;
+  int lost_in_a_row = 0;
   const std::uint64_t give_up = 5000000;  // the controller must be streaming within 5 s
+  auto abort = [&](const std::string& why) {
+    to_robot.frames.clear();
+    client.estop(now, to_robot);
+    for (const auto& frame : to_robot.frames) plant.on_frame(frame, now);
+    plant.step(now + 1000);
+    r.aborted = true;
+    r.reason = why;
+    return r;
+  };
+  auto since_start = [&] { return started ? static_cast<double>(now - plan_start) * 1e-6 : 0.0; };
   for (;;) {
     now += 1000;
+    if (spec.abort_requested) {
+      const std::string why = spec.abort_requested();
+      if (!why.empty()) return abort(why);
+    }
     drv::CanFrame f;
     while (plant.pop_frame(f)) client.on_frame(f, now);
     if (!started && client.state() == drv::ClientState::kStreaming) {
@@ -99,27 +118,42 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
       if (cycles >= total) break;
       const double ramp = spec.ramp_cycles > 0 ? std::min(1.0, cycles / spec.ramp_cycles) : 1.0;
       targets = map.setpoints(spec.modes, ramp * spec.gait.shape(std::fmod(cycles, 1.0)));
-      if (client.state() != drv::ClientState::kStreaming) {
-        r.reason = std::string("actuator client left streaming: ") + drv::describe(client.state());
-        return r;
-      }
+      if (client.state() != drv::ClientState::kStreaming)
+        return abort(std::string("actuator fault or lost heartbeat: the client left streaming (") +
+                     drv::describe(client.state()) + ")");
     }
     client.set_targets(targets.data(), static_cast<unsigned>(channels), now);
     to_robot.frames.clear();
     client.tick(now, to_robot);
-    for (const auto& frame : to_robot.frames) plant.on_frame(frame, now);
+    const bool bus_cut =
+        faults.bus_cut_at_s >= 0 && started && since_start() >= faults.bus_cut_at_s;
+    if (!bus_cut)
+      for (const auto& frame : to_robot.frames) plant.on_frame(frame, now);
     plant.step(now);
     if (started && cycles >= before && !measuring) {
       measuring = true;
       pose_start = plant.body().pose();
+      measure_t0 = static_cast<double>(plan_start) * 1e-6 + before * period;
     }
+    if (started && plant.body().wall_clearance(setup.plant.tank) < 0.5 * setup.wall_margin)
+      return abort("the body reached the wall (" +
+                   std::to_string(plant.body().wall_clearance(setup.plant.tank)) + " m)");
     if (now >= next_frame) {
       next_frame += frame_us;
       if (measuring) {
-        const cv::Mat img = plant.camera_frame(renderer);
+        const bool dark = faults.camera_dark_at_s >= 0 && since_start() >= faults.camera_dark_at_s;
+        const cv::Mat img = dark ? empty_tank : plant.camera_frame(renderer);
         const double t = static_cast<double>(now) * 1e-6;
         tracked.push_back(tracker.track(img, r.frames++, t));
-        if (tracked.back().valid) ++r.valid_frames;
+        const vis::TrackedFrame& tf = tracked.back();
+        if (tf.valid) {
+          ++r.valid_frames;
+          lost_in_a_row = 0;
+          r.trajectory.push_back({t - measure_t0, tf.body.centre.x, tf.body.centre.y});
+        } else if (++lost_in_a_row >= spec.max_lost_frames) {
+          return abort("tracking lost: " + std::to_string(lost_in_a_row) +
+                       " frames in a row without the body (" + vis::describe(tf.failure) + ")");
+        }
       }
     }
   }
@@ -136,7 +170,9 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
                std::to_string(r.frames) + " frames valid";
     return r;
   }
-  const double t0 = valid.front().t;
+  // Phases count from the plan's own cycle start, so the measured field lines up with the
+  // commanded setpoints (the identification depends on it).
+  const double t0 = measure_t0;
   const vis::CycleDisplacement d = vis::displacement_per_cycle(valid, period, t0, 3.0 / cam.fps);
   if (!d.valid) {
     r.reason = "displacement per cycle: " + d.reason;

@@ -47,7 +47,8 @@ TrialStore::TrialStore(const std::string& path) : path_(path) {
         "CREATE TABLE IF NOT EXISTS trials ("
         " trial INTEGER PRIMARY KEY, kind TEXT NOT NULL, parameters TEXT NOT NULL,"
         " started REAL, finished REAL, valid INTEGER NOT NULL, reason TEXT NOT NULL,"
-        " displacement REAL, cost REAL, efficiency REAL, truth_displacement REAL)");
+        " displacement REAL, cost REAL, efficiency REAL, truth_displacement REAL,"
+        " predicted REAL, details TEXT NOT NULL DEFAULT '{}')");
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -96,8 +97,8 @@ void TrialStore::record(const StoredTrial& t) {
                           std::to_string(next_index()) + ")");
   auto s = prepare(db_,
                    "INSERT INTO trials (trial, kind, parameters, started, finished, valid, reason,"
-                   " displacement, cost, efficiency, truth_displacement)"
-                   " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                   " displacement, cost, efficiency, truth_displacement, predicted, details)"
+                   " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                    path_);
   const std::string params = nlohmann::json(t.parameters).dump();
   sqlite3_bind_int(s.get(), 1, t.index);
@@ -107,22 +108,27 @@ void TrialStore::record(const StoredTrial& t) {
   sqlite3_bind_double(s.get(), 5, t.finished_s);
   sqlite3_bind_int(s.get(), 6, t.valid ? 1 : 0);
   sqlite3_bind_text(s.get(), 7, t.reason.c_str(), -1, SQLITE_TRANSIENT);
-  const double values[] = {t.displacement, t.cost, t.efficiency, t.truth_displacement};
-  for (int i = 0; i < 4; ++i) {
+  const double values[] = {t.displacement, t.cost, t.efficiency, t.truth_displacement,
+                           t.predicted_efficiency};
+  for (int i = 0; i < 5; ++i) {
     if (std::isfinite(values[i]))
       sqlite3_bind_double(s.get(), 8 + i, values[i]);
     else
       sqlite3_bind_null(s.get(), 8 + i);
   }
+  if (nlohmann::json::parse(t.details, nullptr, false).is_discarded())
+    throw TrialStoreError(path_ + ": trial " + std::to_string(t.index) + ": details are not JSON");
+  sqlite3_bind_text(s.get(), 13, t.details.c_str(), -1, SQLITE_TRANSIENT);
   if (sqlite3_step(s.get()) != SQLITE_DONE)
     throw TrialStoreError(path_ + ": " + sqlite3_errmsg(db_));
 }
 
 std::vector<StoredTrial> TrialStore::trials() const {
-  auto s = prepare(db_,
-                   "SELECT trial, kind, parameters, started, finished, valid, reason, displacement,"
-                   " cost, efficiency, truth_displacement FROM trials ORDER BY trial",
-                   path_);
+  auto s = prepare(
+      db_,
+      "SELECT trial, kind, parameters, started, finished, valid, reason, displacement,"
+      " cost, efficiency, truth_displacement, predicted, details FROM trials ORDER BY trial",
+      path_);
   std::vector<StoredTrial> out;
   while (sqlite3_step(s.get()) == SQLITE_ROW) {
     StoredTrial t;
@@ -146,6 +152,8 @@ std::vector<StoredTrial> TrialStore::trials() const {
     t.cost = column_double(s.get(), 8);
     t.efficiency = column_double(s.get(), 9);
     t.truth_displacement = column_double(s.get(), 10);
+    t.predicted_efficiency = column_double(s.get(), 11);
+    t.details = column_text(s.get(), 12);
     out.push_back(std::move(t));
   }
   return out;

@@ -27,6 +27,8 @@ struct OptimizeOptions {
   int max_evaluations = 400;  // objective evaluations (each with its gradient)
   double xtol_rel = 1e-5, ftol_rel = 1e-6;  // step size and optimality, as the paper stops
   int threads = 2;                          // for the gradient's finite differences
+  // > 0: every gait control point stays within [-gait_bound, gait_bound] (an actuator's reach).
+  double gait_bound = 0.0;
   // "exact": the SE(2) variation of the displacement and the derivative of the cost (see
   // efficiency_gradient.hpp); "lie-bracket": the paper's, the displacement's gradient from its
   // Lie-bracket estimate (by central differences of the estimate), the cost's as "exact", while

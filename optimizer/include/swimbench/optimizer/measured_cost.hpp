@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "swimbench/optimizer/fluid.hpp"
+#include "swimbench/optimizer/se2.hpp"
 
 namespace swimbench::optimizer {
 
@@ -16,5 +17,10 @@ namespace swimbench::optimizer {
 // 3), curvature in 1/L. Throws std::invalid_argument for a grid too small or not finite.
 double measured_cost(const Eigen::MatrixXd& kappa, const FluidModel& fluid, int segments = 100,
                      int time_samples = 100);
+
+// The net motion per cycle the model predicts for the same field (body lengths, radians): what a
+// robot that made exactly this curvature would swim in `fluid`.
+SE2 measured_displacement(const Eigen::MatrixXd& kappa, const FluidModel& fluid,
+                          int segments = 100);
 
 }  // namespace swimbench::optimizer

@@ -29,8 +29,12 @@ struct RefineResult {
 
 // Runs at most `budget` trials, the first at the open-loop point, whose direction of travel (the
 // sign of its efficiency) is the one improved. An invalid trial is never a number to the search:
-// it gets the worst efficiency seen so far, and never becomes the best.
+// it gets the worst efficiency seen so far, and never becomes the best. `known_start`: the start
+// was measured already (it is the best trial of an earlier stage), so it costs no trial. An
+// exception from `trial` stops the search and is rethrown; `Stop` ends it quietly.
+struct RefineStop {};
 RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
-                         const std::function<RefineStep(const std::vector<double>& point)>& trial);
+                         const std::function<RefineStep(const std::vector<double>& point)>& trial,
+                         const RefineStep* known_start = nullptr);
 
 }  // namespace swimbench::bench

@@ -7,7 +7,10 @@
 // with the model's reduced metric, their ratio the measured efficiency. The plant's own pose is
 // kept beside it, to grade the measurement (never used by it).
 #include <Eigen/Core>
+#include <array>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/optimizer/fluid.hpp"
@@ -25,6 +28,16 @@ struct TrialSpec {
   int measure_cycles = 3;  // measured
   int phase_bins = 20;     // measured curvature field: phases
   int field_points = 20;   // and points along the body, for the cost
+  // The safety supervisor's outside inputs: polled every millisecond; a non-empty answer (an
+  // e-stop from the keyboard or LCM, say) vents the actuators and aborts the trial with it.
+  std::function<std::string()> abort_requested;
+  int max_lost_frames = 30;  // consecutive untracked frames that abort the trial (0.5 s at 60)
+};
+
+// Faults a test injects into the simulated plant (seconds from the start of the plan; < 0: none).
+struct SimulatedFaults {
+  double bus_cut_at_s = -1;      // no host frame reaches the robot from then on
+  double camera_dark_at_s = -1;  // the camera sees an empty tank from then on
 };
 
 struct TrialResult {
@@ -36,10 +49,14 @@ struct TrialResult {
   double truth_displacement = 0.0;  // the plant's own, same window (simulation only)
   int frames = 0, valid_frames = 0;
   Eigen::MatrixXd measured_field;  // phase x s, 1/L
+  // The tracked centre over the measured cycles: (t from the start of measuring, x, y), metres.
+  std::vector<std::array<double, 3>> trajectory;
+  bool aborted = false;  // by the safety supervisor (the reason says why)
 };
 
 // `model_fluid`: the fluid the cost is computed with (the model's, not the plant's).
 TrialResult run_simulated_trial(const PlantSetup& plant, const TrialSpec& spec,
-                                const optimizer::FluidModel& model_fluid);
+                                const optimizer::FluidModel& model_fluid,
+                                const SimulatedFaults& faults = {});
 
 }  // namespace swimbench::bench

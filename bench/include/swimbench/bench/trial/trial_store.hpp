@@ -25,7 +25,11 @@ struct StoredTrial {
   bool valid = false;
   std::string reason;  // why not valid
   double displacement = 0.0, cost = 0.0, efficiency = 0.0;
-  double truth_displacement = 0.0;  // simulation only; NaN in the tank
+  double truth_displacement = 0.0;    // simulation only; NaN in the tank
+  double predicted_efficiency = 0.0;  // what the host's model said this trial would do
+  // JSON: what the report and a resumed run need beyond the numbers (the commanded gait file,
+  // the measured curvature field, the tracked trajectory, what planning identified).
+  std::string details = "{}";
 };
 
 class TrialStore {

@@ -1,0 +1,70 @@
+#pragma once
+// A closed-loop experiment on the simulated plant: the open-loop model optimum, an identification
+// trial, re-optimisation on the identified model, then measured derivative-free steps around the
+// best so far, every trial committed to the trial store as it ends. Resumable: every decision is
+// a deterministic function of the stored measurements, so a resumed run replays the stored trials
+// (checking each is the one it would run) and goes on with the first one missing.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "swimbench/bench/trial/simulated_trial.hpp"
+#include "swimbench/bench/trial/trial_store.hpp"
+#include "swimbench/optimizer/gait_file.hpp"
+
+namespace swimbench::bench {
+
+struct ExperimentConfig {
+  std::filesystem::path plant, gait;  // the plant's YAML; the open-loop gait (a model optimum)
+  double period_s = 1.0;
+  int trials = 20;  // the budget, open-loop and identification trials included
+  int measure_cycles = 3;
+  bool identify = true;  // identification and re-optimisation before the measured steps
+  bool grade = true;     // also measure the plant's own optimum (simulation only, not counted)
+};
+
+// Reads the YAML; paths in it are relative to the file. PlantConfigError names a bad key.
+ExperimentConfig read_experiment_config(const std::string& path);
+
+struct TrialProgress {
+  int index = 0, budget = 0;
+  std::string kind;
+  bool valid = false, stored = false;  // stored: replayed from the store on --resume
+  std::string reason;
+  double efficiency = 0.0, best = 0.0, seconds_left = 0.0;
+};
+
+struct ExperimentHooks {
+  std::function<std::string()> abort_requested;  // e-stops (keyboard, LCM)
+  std::function<void(const TrialProgress&)> progress;
+  std::function<SimulatedFaults(int index)> faults;  // tests inject faults into chosen trials
+  std::function<void(const std::string&)> log;       // one line per planning step
+};
+
+struct ExperimentSummary {
+  int trials = 0, valid_trials = 0;
+  std::optional<double> open_loop_efficiency, best_efficiency, plant_optimum_efficiency;
+  int best_trial = -1;
+  // The first trial after which the best so far reached 1.15 x open loop and 95 % of the plant's
+  // optimum (-1: never).
+  int trials_to_target = -1;
+  bool stopped = false;  // by an e-stop: --resume continues
+  std::string stop_reason;
+};
+
+class ExperimentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs (or resumes) the experiment in `dir`: DIR/trials.sqlite, DIR/config.yaml, DIR/plant.yaml,
+// DIR/open_loop_gait.json, DIR/best_gait.json, DIR/summary.json.
+ExperimentSummary run_experiment(const std::string& config_path, const std::filesystem::path& dir,
+                                 bool resume, const ExperimentHooks& hooks = {},
+                                 const std::optional<std::filesystem::path>& gait_override = {});
+
+// The efficiency the host's model predicts for a command gait (its believed shapes and fluid).
+double predicted_efficiency(const optimizer::GaitFile& command);
+
+}  // namespace swimbench::bench

@@ -1,0 +1,61 @@
+#pragma once
+// Shared by `run` and `demo`: the e-stop sources of a terminal session and the experiment's run
+// with its summary table.
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/bench/trial/experiment.hpp"
+#include "swimbench/optimizer/gait_file.hpp"
+
+namespace swimbench::bench {
+
+// Ctrl-C, SIGTERM and, on a terminal, `e` + Enter.
+class EstopSources {
+ public:
+  explicit EstopSources(bool keyboard);
+  ~EstopSources();
+  EstopSources(const EstopSources&) = delete;
+  EstopSources& operator=(const EstopSources&) = delete;
+  std::string poll();  // empty while nobody asked
+
+ private:
+  std::thread keyboard_;
+  std::atomic<bool> quit_{false};
+  std::mutex mutex_;
+  std::string reason_;
+};
+
+void print_progress(const TrialProgress& p);
+
+// Runs the experiment, prints the summary table; 0, or 3 when stopped by an e-stop.
+int run_and_summarise(const std::string& config, const std::filesystem::path& out, bool resume,
+                      const std::optional<std::filesystem::path>& gait, std::ostream& os);
+
+// Bad configuration or files: 2 with the message; a store or experiment mismatch: 1.
+template <class F>
+int guarded_run(const char* who, F&& f) {
+  try {
+    return f();
+  } catch (const PlantConfigError& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    return 2;
+  } catch (const optimizer::GaitFileError& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    return 2;
+  } catch (const ExperimentError& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    return 2;
+  } catch (const TrialStoreError& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace swimbench::bench

@@ -1,0 +1,397 @@
+#include "swimbench/bench/trial/experiment.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "../plant/yaml_reader.hpp"
+#include "swimbench/bench/trial/actuator_identification.hpp"
+#include "swimbench/bench/trial/command_planner.hpp"
+#include "swimbench/bench/trial/gait_refiner.hpp"
+#include "swimbench/optimizer/evaluation.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+namespace opt = swimbench::optimizer;
+using nlohmann::json;
+
+constexpr int kSetpointSamples = 1000;  // one cycle of commanded setpoints, for identification
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::vector<double> flatten(const opt::GaitFile& g) {
+  std::vector<double> v;
+  for (const auto& row : g.gait) v.insert(v.end(), row.begin(), row.end());
+  return v;
+}
+
+json matrix_json(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+Eigen::MatrixXd matrix_from_json(const json& rows) {
+  if (!rows.is_array() || rows.empty() || !rows[0].is_array()) return {};
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
+                    static_cast<Eigen::Index>(rows[0].size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!rows[i].is_array() || rows[i].size() != rows[0].size()) return {};
+    for (std::size_t j = 0; j < rows[i].size(); ++j) {
+      if (!rows[i][j].is_number()) return {};
+      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j].get<double>();
+    }
+  }
+  return m;
+}
+
+// Clamped as the client's envelope clamps them, which is what the robot really got.
+Eigen::MatrixXd sent_setpoints(const PlantSetup& plant, const opt::GaitFile& command) {
+  return command_setpoints(plant, command, kSetpointSamples).cwiseMax(-1.0).cwiseMin(1.0);
+}
+
+class TrialRunner {
+ public:
+  TrialRunner(const ExperimentConfig& cfg, const PlantSetup& plant, const opt::FluidModel& fluid,
+              TrialStore& store, const ExperimentHooks& hooks)
+      : cfg_(cfg),
+        plant_(plant),
+        fluid_(fluid),
+        store_(store),
+        hooks_(hooks),
+        done_(store.trials()),
+        t0_(std::chrono::steady_clock::now()) {}
+
+  // Runs trial `next` (or returns it from the store when resuming). `counts`: part of the
+  // budget and a candidate for the best (the grading trial is neither).
+  StoredTrial run(const std::string& kind, const opt::GaitFile& command, json extra,
+                  bool counts = true) {
+    const int i = next_++;
+    const std::vector<double> p = flatten(command);
+    StoredTrial t;
+    bool stored = false;
+    if (i < static_cast<int>(done_.size())) {
+      t = done_[static_cast<std::size_t>(i)];
+      bool same = t.kind == kind && t.parameters.size() == p.size();
+      for (std::size_t k = 0; same && k < p.size(); ++k)
+        same = std::abs(t.parameters[k] - p[k]) <= 1e-9 * (1.0 + std::abs(p[k]));
+      // Every decision is a function of the stored trials: a mismatch is a different experiment.
+      if (!same)
+        throw ExperimentError("trial " + std::to_string(i) + " in the store (" + t.kind +
+                              ") is not the one this experiment runs next (" + kind + ")");
+      stored = true;
+    } else {
+      TrialSpec spec;
+      spec.modes = command.modes;
+      spec.gait = command.make_gait();
+      spec.period_s = cfg_.period_s;
+      spec.measure_cycles = cfg_.measure_cycles;
+      spec.abort_requested = [this]() -> std::string {
+        if (!hooks_.abort_requested) return {};
+        std::string why = hooks_.abort_requested();
+        if (!why.empty()) estop_ = why;
+        return why;
+      };
+      const SimulatedFaults faults = hooks_.faults ? hooks_.faults(i) : SimulatedFaults{};
+      t.index = i;
+      t.kind = kind;
+      t.parameters = p;
+      t.started_s = now_s();
+      const TrialResult r = run_simulated_trial(plant_, spec, fluid_, faults);
+      t.finished_s = now_s();
+      t.valid = r.valid;
+      t.reason = r.reason;
+      t.displacement = r.valid ? r.displacement : std::nan("");
+      t.cost = r.valid ? r.cost : std::nan("");
+      t.efficiency = r.valid ? r.efficiency : std::nan("");
+      t.truth_displacement = r.truth_displacement;
+      t.predicted_efficiency = predicted_efficiency(command);
+      json d = std::move(extra);
+      d["command"] = opt::to_json(command);
+      d["field"] = r.valid ? matrix_json(r.measured_field) : json(nullptr);
+      json traj = json::array();
+      for (const auto& q : r.trajectory) traj.push_back({q[0], q[1], q[2]});
+      d["trajectory"] = traj;
+      d["frames"] = r.frames;
+      d["valid_frames"] = r.valid_frames;
+      d["aborted"] = r.aborted;
+      t.details = d.dump();
+      store_.record(t);
+      ++ran_;
+    }
+    if (counts && t.valid) {
+      if (sign_ == 0.0) sign_ = t.efficiency < 0 ? -1.0 : 1.0;
+      if (best_index_ < 0 || sign_ * t.efficiency > sign_ * best_) {
+        best_ = t.efficiency;
+        best_index_ = i;
+        best_command_ = command;
+      }
+    }
+    if (hooks_.progress) {
+      TrialProgress pr;
+      pr.index = i;
+      pr.budget = cfg_.trials;
+      pr.kind = kind;
+      pr.valid = t.valid;
+      pr.stored = stored;
+      pr.reason = t.reason;
+      pr.efficiency = t.efficiency;
+      pr.best = best_;
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+      pr.seconds_left = ran_ > 0 ? elapsed / ran_ * std::max(0, cfg_.trials - i - 1) : 0.0;
+      hooks_.progress(pr);
+    }
+    return t;
+  }
+
+  int next() const { return next_; }
+  bool stopped() const { return !estop_.empty(); }
+  const std::string& stop_reason() const { return estop_; }
+  int best_index() const { return best_index_; }
+  double best() const { return best_; }
+  const opt::GaitFile& best_command() const { return best_command_; }
+
+ private:
+  const ExperimentConfig& cfg_;
+  const PlantSetup& plant_;
+  opt::FluidModel fluid_;
+  TrialStore& store_;
+  const ExperimentHooks& hooks_;
+  std::vector<StoredTrial> done_;
+  std::chrono::steady_clock::time_point t0_;
+  int next_ = 0, ran_ = 0, best_index_ = -1;
+  double sign_ = 0.0, best_ = 0.0;
+  opt::GaitFile best_command_;
+  std::string estop_;
+};
+
+// Everything the valid trials so far say about the actuators and the fluid.
+struct Evidence {
+  std::vector<ActuatorEvidence> actuators;
+  std::vector<double> drag_ratios;
+};
+
+Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
+                const opt::FluidModel& model_fluid) {
+  Evidence e;
+  for (const auto& t : trials) {
+    if (!t.valid || t.kind == "plant-optimum") continue;
+    const json d = json::parse(t.details, nullptr, false);
+    if (d.is_discarded() || !d.contains("command") || !d.contains("field")) continue;
+    const Eigen::MatrixXd field = matrix_from_json(d["field"]);
+    if (field.size() == 0) continue;
+    const opt::GaitFile command = opt::parse_gait_json(d["command"], "trial command");
+    e.actuators.push_back({field, sent_setpoints(plant, command)});
+    // A trial that hardly moved says little about the drag.
+    if (model_fluid.re == opt::Regime::Low && std::abs(t.displacement) > 0.01) {
+      try {
+        e.drag_ratios.push_back(identify_drag_ratio(field, t.displacement, model_fluid));
+      } catch (const IdentificationError&) {
+      }
+    }
+  }
+  return e;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+double predicted_efficiency(const opt::GaitFile& command) {
+  const opt::SwimmerModel model(command.modes, command.fluid, 60);
+  return opt::evaluate(model, command.make_gait()).efficiency;
+}
+
+ExperimentConfig read_experiment_config(const std::string& path) {
+  const YamlReader r{path};
+  const YAML::Node root = r.load();
+  r.only(root, "", {"plant", "gait", "period_s", "trials", "measure_cycles", "identify", "grade"});
+  ExperimentConfig c;
+  const fs::path here = fs::path(path).parent_path();
+  for (const char* key : {"plant", "gait"}) {
+    if (!root[key] || !root[key].IsScalar())
+      throw PlantConfigError(path, key, "a file name (relative to this file)");
+    const fs::path p = here / root[key].as<std::string>();
+    if (!fs::exists(p)) throw PlantConfigError(path, key, "an existing file (" + p.string() + ")");
+    (std::string(key) == "plant" ? c.plant : c.gait) = p;
+  }
+  c.period_s = r.number(root["period_s"], "period_s", 1.0, 0.1, 60);
+  c.trials = static_cast<int>(r.number(root["trials"], "trials", 20, 1, 1000));
+  c.measure_cycles = static_cast<int>(r.number(root["measure_cycles"], "measure_cycles", 3, 1, 50));
+  for (const char* key : {"identify", "grade"}) {
+    const YAML::Node n = root[key];
+    bool v = true;
+    if (n) {
+      if (!n.IsScalar() || (n.as<std::string>() != "true" && n.as<std::string>() != "false"))
+        throw PlantConfigError(path, key, "true or false");
+      v = n.as<std::string>() == "true";
+    }
+    (std::string(key) == "identify" ? c.identify : c.grade) = v;
+  }
+  return c;
+}
+
+ExperimentSummary run_experiment(const std::string& config_path, const fs::path& dir, bool resume,
+                                 const ExperimentHooks& hooks,
+                                 const std::optional<fs::path>& gait_override) {
+  ExperimentConfig cfg = read_experiment_config(config_path);
+  const fs::path store_path = dir / "trials.sqlite";
+  if (!resume && fs::exists(store_path))
+    throw ExperimentError(dir.string() + " already holds an experiment; --resume continues it");
+  if (resume && !fs::exists(store_path))
+    throw ExperimentError("nothing to resume in " + dir.string());
+  if (resume) {
+    // The experiment's own copies: the one that was started is the one continued.
+    cfg.plant = dir / "plant.yaml";
+    cfg.gait = dir / "open_loop_gait.json";
+  } else if (gait_override) {
+    cfg.gait = *gait_override;
+  }
+  const PlantSetup plant = read_plant_config(cfg.plant.string());
+  const opt::GaitFile start = opt::read_gait_file(cfg.gait);
+  fs::create_directories(dir);
+  TrialStore store(store_path.string());
+  if (!resume) {
+    fs::copy_file(config_path, dir / "config.yaml", fs::copy_options::overwrite_existing);
+    fs::copy_file(cfg.plant, dir / "plant.yaml", fs::copy_options::overwrite_existing);
+    opt::write_json_file(dir / "open_loop_gait.json", opt::to_json(start));
+    store.set_meta("version", SWIMBENCH_VERSION);
+    store.set_meta("config", fs::absolute(config_path).string());
+  }
+  auto log = [&](const std::string& s) {
+    if (hooks.log) hooks.log(s);
+  };
+  const opt::FluidModel model_fluid = start.fluid;
+  TrialRunner runner(cfg, plant, model_fluid, store, hooks);
+  const int m = static_cast<int>(plant.plant.actuator_shapes.size());
+  PlannerOptions po;
+  po.period_s = cfg.period_s;
+
+  runner.run("open-loop", start, json::object());
+  if (!runner.stopped() && cfg.identify && cfg.trials >= 3) {
+    // Each actuator on its own harmonic, within the envelope's slew (0.05 per 5 ms tick).
+    const Eigen::MatrixXd u = identification_setpoints(m, kSetpointSamples, 0.6, 8.0, cfg.period_s);
+    runner.run("identify", setpoint_gait(plant, u, 40, model_fluid), json::object());
+    for (int round = 0; round < 2 && !runner.stopped() && runner.next() < cfg.trials; ++round) {
+      std::vector<StoredTrial> so_far = store.trials();
+      so_far.resize(std::min(so_far.size(), static_cast<std::size_t>(runner.next())));
+      const Evidence e = gather(so_far, plant, model_fluid);
+      try {
+        const IdentifiedActuators ia = identify_actuators(e.actuators, cfg.period_s);
+        ActuatorFluidModel model{ia.design(), ia.time_constant, model_fluid};
+        if (!e.drag_ratios.empty()) model.fluid.drag_ratio = median(e.drag_ratios);
+        const Eigen::MatrixXd from = runner.best_index() >= 0
+                                         ? sent_setpoints(plant, runner.best_command())
+                                         : sent_setpoints(plant, start);
+        const CommandPlan plan = plan_commands(model, plant.plant.actuator_shapes, from, po);
+        char line[256];
+        std::snprintf(line, sizeof line,
+                      "identified: lag %.0f ms, drag ratio %.3g (%zu estimates), fit residual "
+                      "%.1f %% of the field; re-optimised: predicted %.4f, envelope scale %.2f",
+                      1e3 * ia.time_constant, model.fluid.drag_ratio, e.drag_ratios.size(),
+                      100 * ia.residual_rms / ia.field_rms, plan.predicted_efficiency,
+                      plan.envelope_scale);
+        log(line);
+        json ident = {{"time_constant_s", ia.time_constant},
+                      {"drag_ratio", model.fluid.drag_ratio},
+                      {"drag_ratio_estimates", e.drag_ratios},
+                      {"residual_rms", ia.residual_rms},
+                      {"field_rms", ia.field_rms},
+                      {"shapes", matrix_json(ia.shapes)},
+                      {"predicted_on_identified", plan.predicted_efficiency},
+                      {"envelope_scale", plan.envelope_scale}};
+        runner.run("model-refit", plan.command, {{"identified", ident}});
+      } catch (const IdentificationError& ex) {
+        log(std::string("identification skipped: ") + ex.what());
+        break;
+      }
+    }
+  }
+  const int left = cfg.trials - runner.next();
+  if (!runner.stopped() && left > 0 && runner.best_index() >= 0) {
+    const opt::GaitFile around = runner.best_command();
+    const RefineStep known{true, runner.best()};
+    refine_gait(
+        around, left,
+        [&](const std::vector<double>& p) {
+          const StoredTrial t = runner.run("refine", gait_at(around, p), {{"subspace", p}});
+          if (runner.stopped()) throw RefineStop{};
+          return RefineStep{t.valid, t.valid ? t.efficiency : 0.0};
+        },
+        &known);
+  }
+
+  std::optional<double> plant_optimum;
+  if (!runner.stopped() && cfg.grade) {
+    const CommandPlan best_possible = plan_commands(plant_truth(plant), plant.plant.actuator_shapes,
+                                                    sent_setpoints(plant, start), po);
+    opt::write_json_file(dir / "plant_optimum_gait.json", opt::to_json(best_possible.command));
+    const StoredTrial g =
+        runner.run("plant-optimum", best_possible.command,
+                   {{"predicted_on_truth", best_possible.predicted_efficiency}}, false);
+    if (g.valid) plant_optimum = g.efficiency;
+  }
+
+  ExperimentSummary s;
+  s.stopped = runner.stopped();
+  s.stop_reason = runner.stop_reason();
+  const std::vector<StoredTrial> all = store.trials();
+  double sign = 0.0, best = 0.0;
+  bool have = false;
+  for (const auto& t : all) {
+    if (t.kind == "plant-optimum") continue;
+    ++s.trials;
+    if (!t.valid) continue;
+    ++s.valid_trials;
+    if (t.kind == "open-loop") s.open_loop_efficiency = t.efficiency;
+    if (sign == 0.0) sign = t.efficiency < 0 ? -1.0 : 1.0;
+    if (!have || sign * t.efficiency > sign * best) {
+      best = t.efficiency;
+      have = true;
+      s.best_trial = t.index;
+    }
+    if (s.trials_to_target < 0 && s.open_loop_efficiency && plant_optimum &&
+        best / *s.open_loop_efficiency >= 1.15 && best / *plant_optimum >= 0.95)
+      s.trials_to_target = s.trials;
+  }
+  if (have) s.best_efficiency = best;
+  s.plant_optimum_efficiency = plant_optimum;
+  if (runner.best_index() >= 0)
+    opt::write_json_file(dir / "best_gait.json", opt::to_json(runner.best_command()));
+
+  auto opt_num = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  json summary = {{"open_loop_efficiency", opt_num(s.open_loop_efficiency)},
+                  {"best_efficiency", opt_num(s.best_efficiency)},
+                  {"best_trial", s.best_trial},
+                  {"trials", s.trials},
+                  {"valid_trials", s.valid_trials},
+                  {"best_gait", fs::absolute(dir / "best_gait.json").string()},
+                  {"plant_optimum_efficiency", opt_num(plant_optimum)},
+                  {"trials_to_target", s.trials_to_target},
+                  {"stopped", s.stopped},
+                  {"stop_reason", s.stop_reason}};
+  if (s.open_loop_efficiency && s.best_efficiency)
+    summary["improvement_over_open_loop"] = *s.best_efficiency / *s.open_loop_efficiency;
+  if (plant_optimum && s.best_efficiency)
+    summary["fraction_of_plant_optimum"] = *s.best_efficiency / *plant_optimum;
+  opt::write_json_file(dir / "summary.json", summary);
+  return s;
+}
+
+}  // namespace swimbench::bench
