@@ -20,6 +20,9 @@ add_library(swimbench_cli STATIC
   src/nodes/replay_command.cpp
   src/nodes/plant_node.cpp
   src/figures/paper_figures.cpp
+  src/figures/experiment_figures.cpp
+  src/cli/report_command.cpp
+  src/cli/demo_command.cpp
 )
 target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"

@@ -20,6 +20,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer targets for the CAN decoders
   # kernel tests: Debian's kernel under qemu, with busybox, can-utils' candump, ip and tc
   qemu-system-x86 busybox-static can-utils iproute2 file
+  chromium             # `swimbench report` is checked in a real browser (headless screenshot)
 )
 
 missing=()

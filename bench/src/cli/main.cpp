@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   swimbench::bench::add_plant_command(app, status);
   swimbench::bench::add_replay_command(app, status);
   swimbench::bench::add_run_command(app, status);
+  swimbench::bench::add_report_command(app, status);
+  swimbench::bench::add_demo_command(app, status);
   swimbench::bench::add_actuate_command(app, status);
   swimbench::bench::add_launch_command(app, status);
   try {

@@ -75,13 +75,14 @@ void print_progress(const TrialProgress& p) {
 }
 
 int run_and_summarise(const std::string& config, const fs::path& out, bool resume,
-                      const std::optional<fs::path>& gait, std::ostream& os) {
+                      const ExperimentOverrides& overrides, std::ostream& os) {
+  os.flush();  // progress goes to stderr: keep the two in order on a terminal
   EstopSources estop(true);
   ExperimentHooks hooks;
   hooks.abort_requested = [&estop] { return estop.poll(); };
   hooks.progress = print_progress;
   hooks.log = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
-  const ExperimentSummary s = run_experiment(config, out, resume, hooks, gait);
+  const ExperimentSummary s = run_experiment(config, out, resume, hooks, overrides);
   auto num = [](const std::optional<double>& v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.4f", v ? *v : std::nan(""));
@@ -90,7 +91,7 @@ int run_and_summarise(const std::string& config, const fs::path& out, bool resum
   os << "\n| quantity | value |\n|---|---|\n"
      << "| trials (valid) | " << s.trials << " (" << s.valid_trials << ") |\n"
      << "| open-loop model optimum, measured | " << num(s.open_loop_efficiency) << " |\n"
-     << "| best measured | " << num(s.best_efficiency) << " (trial " << s.best_trial + 1 << ") |\n"
+     << "| best measured | " << num(s.best_efficiency) << " (trial " << s.best_trial << ") |\n"
      << "| plant's own optimum, measured | " << num(s.plant_optimum_efficiency) << " |\n";
   if (s.open_loop_efficiency && s.best_efficiency)
     os << "| best / open loop | " << num(*s.best_efficiency / *s.open_loop_efficiency) << " |\n";
@@ -112,6 +113,7 @@ void add_run_command(CLI::App& app, int& status) {
   auto out = std::make_shared<std::string>();
   auto gait = std::make_shared<std::string>();
   auto resume = std::make_shared<bool>(false);
+  auto trials = std::make_shared<int>(0);
   CLI::App* c = app.add_subcommand(
       "run", "Refine a gait in closed loop on the simulated plant (trials in an SQLite store)");
   c->add_option("config", *config, "experiment configuration (examples/refine.yaml)")
@@ -120,13 +122,15 @@ void add_run_command(CLI::App& app, int& status) {
   c->add_option("--out", *out, "experiment directory")->required();
   c->add_option("--gait", *gait, "the open-loop gait instead of the configuration's")
       ->check(CLI::ExistingFile);
+  c->add_option("--trials", *trials, "the trial budget instead of the configuration's")
+      ->check(CLI::Range(1, 1000));
   c->add_flag("--resume", *resume, "continue the experiment in --out after a crash or a kill");
-  c->callback([config, out, gait, resume, &status] {
-    status = guarded_run("swimbench run", [&] {
-      return run_and_summarise(*config, *out, *resume,
-                               gait->empty() ? std::nullopt : std::optional<fs::path>(*gait),
-                               std::cout);
-    });
+  c->callback([config, out, gait, resume, trials, &status] {
+    ExperimentOverrides o;
+    if (!gait->empty()) o.gait = fs::path(*gait);
+    if (*trials > 0) o.trials = *trials;
+    status = guarded_run("swimbench run",
+                         [&] { return run_and_summarise(*config, *out, *resume, o, std::cout); });
   });
 }
 

@@ -36,7 +36,7 @@ void print_progress(const TrialProgress& p);
 
 // Runs the experiment, prints the summary table; 0, or 3 when stopped by an e-stop.
 int run_and_summarise(const std::string& config, const std::filesystem::path& out, bool resume,
-                      const std::optional<std::filesystem::path>& gait, std::ostream& os);
+                      const ExperimentOverrides& overrides, std::ostream& os);
 
 // Bad configuration or files: 2 with the message; a store or experiment mismatch: 1.
 template <class F>

@@ -118,4 +118,31 @@ CommandPlan plan_commands(const ActuatorFluidModel& model, const opt::Design& co
   return plan;
 }
 
+CommandPlan plant_optimum(const PlantSetup& plant, const Eigen::MatrixXd& start, double sign,
+                          const PlannerOptions& o) {
+  const ActuatorFluidModel truth = plant_truth(plant);
+  const Eigen::Index n = start.rows(), m = start.cols();
+  std::vector<Eigen::MatrixXd> starts;
+  if (start.cwiseAbs().maxCoeff() > 1e-6) starts.push_back(start);
+  for (double way : {1.0, -1.0}) {
+    Eigen::MatrixXd w(n, m);
+    for (Eigen::Index k = 0; k < n; ++k)
+      for (Eigen::Index i = 0; i < m; ++i)
+        w(k, i) = 0.5 * std::sin(2 * M_PI *
+                                 (static_cast<double>(k) / static_cast<double>(n) +
+                                  way * static_cast<double>(i) / static_cast<double>(m)));
+    starts.push_back(w);
+  }
+  CommandPlan best;
+  bool have = false;
+  for (const auto& s : starts) {
+    CommandPlan p = plan_commands(truth, plant.plant.actuator_shapes, s, o);
+    if (!have || sign * p.predicted_efficiency > sign * best.predicted_efficiency) {
+      best = std::move(p);
+      have = true;
+    }
+  }
+  return best;
+}
+
 }  // namespace swimbench::bench

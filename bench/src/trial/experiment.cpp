@@ -161,6 +161,7 @@ class TrialRunner {
   const std::string& stop_reason() const { return estop_; }
   int best_index() const { return best_index_; }
   double best() const { return best_; }
+  double sign() const { return sign_ == 0.0 ? 1.0 : sign_; }
   const opt::GaitFile& best_command() const { return best_command_; }
 
  private:
@@ -249,7 +250,7 @@ ExperimentConfig read_experiment_config(const std::string& path) {
 
 ExperimentSummary run_experiment(const std::string& config_path, const fs::path& dir, bool resume,
                                  const ExperimentHooks& hooks,
-                                 const std::optional<fs::path>& gait_override) {
+                                 const ExperimentOverrides& overrides) {
   ExperimentConfig cfg = read_experiment_config(config_path);
   const fs::path store_path = dir / "trials.sqlite";
   if (!resume && fs::exists(store_path))
@@ -260,14 +261,18 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     // The experiment's own copies: the one that was started is the one continued.
     cfg.plant = dir / "plant.yaml";
     cfg.gait = dir / "open_loop_gait.json";
-  } else if (gait_override) {
-    cfg.gait = *gait_override;
+  } else {
+    if (overrides.gait) cfg.gait = *overrides.gait;
+    if (overrides.trials) cfg.trials = *overrides.trials;
   }
   const PlantSetup plant = read_plant_config(cfg.plant.string());
   const opt::GaitFile start = opt::read_gait_file(cfg.gait);
   fs::create_directories(dir);
   TrialStore store(store_path.string());
-  if (!resume) {
+  if (resume) {
+    if (const auto t = store.meta("trials")) cfg.trials = std::stoi(*t);
+  } else {
+    store.set_meta("trials", std::to_string(cfg.trials));
     fs::copy_file(config_path, dir / "config.yaml", fs::copy_options::overwrite_existing);
     fs::copy_file(cfg.plant, dir / "plant.yaml", fs::copy_options::overwrite_existing);
     opt::write_json_file(dir / "open_loop_gait.json", opt::to_json(start));
@@ -337,15 +342,15 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
         &known);
   }
 
-  std::optional<double> plant_optimum;
+  std::optional<double> plant_best;
   if (!runner.stopped() && cfg.grade) {
-    const CommandPlan best_possible = plan_commands(plant_truth(plant), plant.plant.actuator_shapes,
-                                                    sent_setpoints(plant, start), po);
+    const CommandPlan best_possible =
+        plant_optimum(plant, sent_setpoints(plant, start), runner.sign(), po);
     opt::write_json_file(dir / "plant_optimum_gait.json", opt::to_json(best_possible.command));
     const StoredTrial g =
         runner.run("plant-optimum", best_possible.command,
                    {{"predicted_on_truth", best_possible.predicted_efficiency}}, false);
-    if (g.valid) plant_optimum = g.efficiency;
+    if (g.valid) plant_best = g.efficiency;
   }
 
   ExperimentSummary s;
@@ -364,14 +369,14 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     if (!have || sign * t.efficiency > sign * best) {
       best = t.efficiency;
       have = true;
-      s.best_trial = t.index;
+      s.best_trial = t.index + 1;
     }
-    if (s.trials_to_target < 0 && s.open_loop_efficiency && plant_optimum &&
-        best / *s.open_loop_efficiency >= 1.15 && best / *plant_optimum >= 0.95)
+    if (s.trials_to_target < 0 && s.open_loop_efficiency && plant_best &&
+        best / *s.open_loop_efficiency >= 1.15 && best / *plant_best >= 0.95)
       s.trials_to_target = s.trials;
   }
   if (have) s.best_efficiency = best;
-  s.plant_optimum_efficiency = plant_optimum;
+  s.plant_optimum_efficiency = plant_best;
   if (runner.best_index() >= 0)
     opt::write_json_file(dir / "best_gait.json", opt::to_json(runner.best_command()));
 
@@ -382,14 +387,14 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
                   {"trials", s.trials},
                   {"valid_trials", s.valid_trials},
                   {"best_gait", fs::absolute(dir / "best_gait.json").string()},
-                  {"plant_optimum_efficiency", opt_num(plant_optimum)},
+                  {"plant_optimum_efficiency", opt_num(plant_best)},
                   {"trials_to_target", s.trials_to_target},
                   {"stopped", s.stopped},
                   {"stop_reason", s.stop_reason}};
   if (s.open_loop_efficiency && s.best_efficiency)
     summary["improvement_over_open_loop"] = *s.best_efficiency / *s.open_loop_efficiency;
-  if (plant_optimum && s.best_efficiency)
-    summary["fraction_of_plant_optimum"] = *s.best_efficiency / *plant_optimum;
+  if (plant_best && s.best_efficiency)
+    summary["fraction_of_plant_optimum"] = *s.best_efficiency / *plant_best;
   opt::write_json_file(dir / "summary.json", summary);
   return s;
 }

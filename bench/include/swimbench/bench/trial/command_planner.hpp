@@ -50,6 +50,12 @@ Eigen::MatrixXd command_setpoints(const PlantSetup& plant, const optimizer::Gait
 optimizer::GaitFile setpoint_gait(const PlantSetup& plant, const Eigen::MatrixXd& setpoints,
                                   int points, const optimizer::FluidModel& fluid);
 
+// The plant's optimum on its own truth, the best of several starts (the search is local): the
+// given setpoints (the open-loop model optimum's, say) and a travelling wave along the actuators
+// each way. Compared by efficiency in the direction `sign` (+1 forward, -1 backward).
+CommandPlan plant_optimum(const PlantSetup& plant, const Eigen::MatrixXd& start, double sign,
+                          const PlannerOptions& options);
+
 // The simulated plant's own truth as an ActuatorFluidModel (its shapes times its gains, its lag,
 // its fluid): what `optimize --plant-config` optimises against.
 ActuatorFluidModel plant_truth(const PlantSetup& plant);

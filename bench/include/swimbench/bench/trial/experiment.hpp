@@ -45,7 +45,7 @@ struct ExperimentHooks {
 struct ExperimentSummary {
   int trials = 0, valid_trials = 0;
   std::optional<double> open_loop_efficiency, best_efficiency, plant_optimum_efficiency;
-  int best_trial = -1;
+  int best_trial = 0;  // its number as progress prints it (from 1); 0: none valid
   // The first trial after which the best so far reached 1.15 x open loop and 95 % of the plant's
   // optimum (-1: never).
   int trials_to_target = -1;
@@ -58,11 +58,17 @@ class ExperimentError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What the command line may change of a configuration (kept with the experiment for --resume).
+struct ExperimentOverrides {
+  std::optional<std::filesystem::path> gait;
+  std::optional<int> trials;
+};
+
 // Runs (or resumes) the experiment in `dir`: DIR/trials.sqlite, DIR/config.yaml, DIR/plant.yaml,
 // DIR/open_loop_gait.json, DIR/best_gait.json, DIR/summary.json.
 ExperimentSummary run_experiment(const std::string& config_path, const std::filesystem::path& dir,
                                  bool resume, const ExperimentHooks& hooks = {},
-                                 const std::optional<std::filesystem::path>& gait_override = {});
+                                 const ExperimentOverrides& overrides = {});
 
 // The efficiency the host's model predicts for a command gait (its believed shapes and fluid).
 double predicted_efficiency(const optimizer::GaitFile& command);

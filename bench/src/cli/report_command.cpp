@@ -1,0 +1,307 @@
+// `swimbench report DIR [--screenshot FILE]`: one self-contained HTML page for an experiment
+// (figures embedded as PNG data, also written to DIR/figures/), read from the trial store and
+// the summary alone, so it can be made again at any time, also of a stopped experiment.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../figures/experiment_figures.hpp"
+#include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/bench/trial/trial_store.hpp"
+#include "swimbench/optimizer/gait_file.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+namespace opt = swimbench::optimizer;
+using nlohmann::json;
+
+std::string base64(const std::string& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+    for (int s : {18, 12, 6, 0}) out += k[(v >> s) & 63];
+  }
+  if (i < in.size()) {
+    unsigned v = static_cast<unsigned char>(in[i]) << 16;
+    if (i + 1 < in.size()) v |= static_cast<unsigned char>(in[i + 1]) << 8;
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
+  }
+  return o;
+}
+
+std::string num(double v, const char* f = "%.4f") {
+  if (!std::isfinite(v)) return "&ndash;";
+  char b[32];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+// What the host asked the body to do: the command's curvature field at the measured grid.
+Eigen::MatrixXd commanded_field(const opt::GaitFile& command, int bins, int points) {
+  const opt::Gait g = command.make_gait();
+  Eigen::MatrixXd f(bins, points);
+  for (int k = 0; k < bins; ++k) {
+    const Eigen::VectorXd b = g.shape((k + 0.5) / bins);
+    for (int j = 0; j < points; ++j) {
+      double v = 0.0;
+      for (std::size_t i = 0; i < command.modes.size(); ++i)
+        v += command.modes[i].curvature(static_cast<double>(j) / (points - 1)) *
+             b(static_cast<Eigen::Index>(i));
+      f(k, j) = v;
+    }
+  }
+  return f;
+}
+
+struct TrialView {
+  const StoredTrial* trial = nullptr;
+  json details;
+};
+
+Eigen::MatrixXd field_of(const json& d) {
+  if (!d.contains("field") || !d["field"].is_array() || d["field"].empty()) return {};
+  const json& rows = d["field"];
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
+                    static_cast<Eigen::Index>(rows[0].size()));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < rows[i].size() && j < rows[0].size(); ++j)
+      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j].get<double>();
+  return m;
+}
+
+int make_report(const fs::path& dir, const std::string& screenshot, std::ostream& out) {
+  const fs::path store_path = dir / "trials.sqlite";
+  if (!fs::exists(store_path)) {
+    std::cerr << "swimbench report: " << dir.string() << ": no trial store (trials.sqlite)\n";
+    return 2;
+  }
+  const TrialStore store(store_path.string());
+  const std::vector<StoredTrial> trials = store.trials();
+  if (trials.empty()) {
+    std::cerr << "swimbench report: " << dir.string() << ": the experiment has no trial yet\n";
+    return 2;
+  }
+  json summary = json::object();
+  if (fs::exists(dir / "summary.json"))
+    summary = json::parse(read_all(dir / "summary.json"), nullptr, false);
+  if (summary.is_discarded()) summary = json::object();
+  std::vector<TrialView> views;
+  double sign = 0.0, plant_optimum = std::nan("");
+  const TrialView* open_loop = nullptr;
+  const TrialView* best = nullptr;
+  const TrialView* grade = nullptr;
+  views.reserve(trials.size());
+  for (const auto& t : trials) {
+    TrialView v{&t, json::parse(t.details, nullptr, false)};
+    if (v.details.is_discarded()) v.details = json::object();
+    views.push_back(std::move(v));
+  }
+  for (const auto& v : views) {
+    const StoredTrial& t = *v.trial;
+    if (!t.valid) continue;
+    if (t.kind == "plant-optimum") {
+      grade = &v;
+      plant_optimum = t.efficiency;
+      continue;
+    }
+    if (sign == 0.0) sign = t.efficiency < 0 ? -1.0 : 1.0;
+    if (t.kind == "open-loop") open_loop = &v;
+    if (!best || sign * t.efficiency > sign * best->trial->efficiency) best = &v;
+  }
+  if (sign == 0.0) sign = 1.0;
+
+  fs::create_directories(dir / "figures");
+  std::vector<std::pair<std::string, std::string>> figures;  // file, caption
+  learning_curve((dir / "figures/learning_curve.png").string(), trials, sign, plant_optimum);
+  figures.push_back({"learning_curve.png",
+                     "Learning curve: the best measured efficiency so far against the trial."});
+  measured_against_predicted((dir / "figures/measured_vs_predicted.png").string(), trials);
+  figures.push_back({"measured_vs_predicted.png",
+                     "Measured efficiency against what the host's model predicted for the same "
+                     "command (its believed actuator shapes, unit gains, no lag, its fluid)."});
+  std::vector<FieldPanel> panels;
+  auto add_fields = [&](const TrialView* v, const std::string& name) {
+    if (!v || !v->details.contains("command")) return;
+    const Eigen::MatrixXd measured = field_of(v->details);
+    const int bins = measured.size() ? static_cast<int>(measured.rows()) : 20;
+    const int points = measured.size() ? static_cast<int>(measured.cols()) : 20;
+    const opt::GaitFile command = opt::parse_gait_json(v->details["command"], "trial command");
+    panels.push_back({name + ": commanded", commanded_field(command, bins, points)});
+    panels.push_back({name + ": measured", measured});
+  };
+  add_fields(open_loop, "open loop (trial " +
+                            std::to_string(open_loop ? open_loop->trial->index + 1 : 0) + ")");
+  add_fields(best, "best (trial " + std::to_string(best ? best->trial->index + 1 : 0) + ")");
+  if (!panels.empty()) {
+    field_panels((dir / "figures/curvature_fields.png").string(), panels);
+    figures.push_back({"curvature_fields.png",
+                       "Curvature fields over one cycle (s from tail, bottom, to head, top): "
+                       "what the host commanded and the camera's phase-averaged measurement."});
+  }
+  Tank tank;
+  if (fs::exists(dir / "plant.yaml")) {
+    try {
+      tank = read_plant_config((dir / "plant.yaml").string()).plant.tank;
+    } catch (const PlantConfigError&) {
+    }
+  }
+  std::vector<TrajectoryTrace> traces;
+  auto add_trace = [&](const TrialView* v, const std::string& label) {
+    if (!v || !v->details.contains("trajectory")) return;
+    TrajectoryTrace tr{label, {}};
+    for (const auto& p : v->details["trajectory"])
+      if (p.is_array() && p.size() == 3)
+        tr.points.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
+    traces.push_back(std::move(tr));
+  };
+  add_trace(open_loop, "open loop");
+  add_trace(best, "best");
+  add_trace(grade, "plant optimum");
+  trajectories((dir / "figures/trajectory.png").string(), tank, traces);
+  figures.push_back(
+      {"trajectory.png", "The swimmer's tracked trajectory over the measured cycles."});
+
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+    << "<title>swimbench experiment " << escape(dir.filename().string()) << "</title><style>"
+    << "body{font-family:sans-serif;margin:2em;color:#222;max-width:1100px}"
+    << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
+    << "text-align:right}th{background:#eee}td.l{text-align:left}tr.invalid{color:#b00}"
+    << "figure{margin:1.5em 0}figcaption{font-size:90%;color:#555}</style></head><body>\n";
+  h << "<h1>swimbench experiment: " << escape(fs::absolute(dir).filename().string()) << "</h1>\n";
+  h << "<p>swimbench " << escape(store.meta("version").value_or("?")) << "; configuration "
+    << escape(store.meta("config").value_or("?")) << "</p>\n<h2>Summary</h2>\n<table>\n";
+  auto srow = [&](const std::string& k, const std::string& v) {
+    h << "<tr><td class=\"l\">" << k << "</td><td>" << v << "</td></tr>\n";
+  };
+  auto sval = [&](const char* key, const char* f = "%.4f") {
+    return summary.contains(key) && summary[key].is_number() ? num(summary[key].get<double>(), f)
+                                                             : std::string("&ndash;");
+  };
+  srow("trials (valid)", sval("trials", "%.0f") + " (" + sval("valid_trials", "%.0f") + ")");
+  srow("open-loop model optimum, measured", sval("open_loop_efficiency"));
+  srow("best measured", sval("best_efficiency") + " (trial " + sval("best_trial", "%.0f") + ")");
+  srow("plant's own optimum, measured", sval("plant_optimum_efficiency"));
+  srow("best / open loop", sval("improvement_over_open_loop", "%.3f"));
+  srow("best / plant optimum", sval("fraction_of_plant_optimum", "%.3f"));
+  srow("trials to 1.15 &times; open loop and 95 % of the plant optimum",
+       summary.contains("trials_to_target") && summary["trials_to_target"].is_number() &&
+               summary["trials_to_target"].get<int>() > 0
+           ? std::to_string(summary["trials_to_target"].get<int>())
+           : "not reached");
+  if (summary.value("stopped", false))
+    srow("stopped", escape(summary.value("stop_reason", "")) + " (--resume continues)");
+  h << "</table>\n";
+  for (const auto& [file, caption] : figures) {
+    h << "<figure><img alt=\"" << file << "\" src=\"data:image/png;base64,"
+      << base64(read_all(dir / "figures" / file)) << "\"><figcaption>" << escape(caption)
+      << "</figcaption></figure>\n";
+  }
+  h << "<h2>Trials</h2>\n<table><tr><th>trial</th><th>kind</th><th>valid</th><th>reason</th>"
+    << "<th>displacement (L/cycle)</th><th>truth (L/cycle)</th><th>cost</th>"
+    << "<th>efficiency</th><th>predicted</th><th>seconds</th></tr>\n";
+  for (const auto& t : trials) {
+    h << "<tr" << (t.valid ? "" : " class=\"invalid\"") << "><td>" << t.index + 1
+      << "</td><td class=\"l\">" << escape(t.kind) << "</td><td>" << (t.valid ? "yes" : "no")
+      << "</td><td class=\"l\">" << escape(t.reason) << "</td><td>" << num(t.displacement)
+      << "</td><td>" << num(t.truth_displacement) << "</td><td>" << num(t.cost) << "</td><td>"
+      << num(t.efficiency) << "</td><td>" << num(t.predicted_efficiency) << "</td><td>"
+      << num(t.finished_s - t.started_s, "%.1f") << "</td></tr>\n";
+  }
+  h << "</table>\n<p>Efficiency: displacement per cycle (tracked, body lengths, forward) over the "
+       "cost of the measured curvature field with the model's reduced metric. Truth: the "
+       "simulated plant's own displacement over the same cycles (simulation only).</p>\n"
+       "</body></html>\n";
+  const fs::path page = dir / "report.html";
+  {
+    const fs::path tmp = dir / "report.html.tmp";
+    std::ofstream f(tmp);
+    f << h.str();
+    f.close();
+    if (!f) {
+      std::cerr << "swimbench report: cannot write " << tmp.string() << "\n";
+      return 1;
+    }
+    fs::rename(tmp, page);
+  }
+  out << "report: " << fs::absolute(page).string() << " (figures in " << (dir / "figures").string()
+      << ")\n";
+  if (!screenshot.empty()) {
+    // Debian's Chromium, headless: what an operator's browser shows, without a display.
+    const std::string cmd =
+        "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
+        "--window-size=1200,3400 --screenshot='" +
+        fs::absolute(screenshot).string() + "' 'file://" + fs::absolute(page).string() +
+        "' >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0 || !fs::exists(screenshot)) {
+      std::cerr << "swimbench report: the headless browser could not take the screenshot "
+                   "(is chromium installed?)\n";
+      return 1;
+    }
+    out << "screenshot: " << fs::absolute(screenshot).string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int write_experiment_report(const std::string& dir, const std::string& screenshot,
+                            std::ostream& out) {
+  try {
+    return make_report(dir, screenshot, out);
+  } catch (const TrialStoreError& e) {
+    std::cerr << "swimbench report: " << e.what() << "\n";
+    return 2;
+  } catch (const opt::GaitFileError& e) {
+    std::cerr << "swimbench report: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+void add_report_command(CLI::App& app, int& status) {
+  auto dir = std::make_shared<std::string>();
+  auto shot = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand(
+      "report", "Write an experiment's HTML report with its figures (DIR/report.html)");
+  c->add_option("dir", *dir, "experiment directory (swimbench run --out)")->required();
+  c->add_option("--screenshot", *shot, "also take a PNG screenshot of it in headless Chromium");
+  c->callback([dir, shot, &status] { status = write_experiment_report(*dir, *shot, std::cout); });
+}
+
+}  // namespace swimbench::bench
