@@ -1,22 +1,23 @@
 #!/usr/bin/env bash
-# Sets everything up, builds, and runs the main job. Until the full closed-loop demo exists the
-# main job is the example swimmers of conventions.md evaluated against their anchor values, the
-# simulated set end to end (plant + actuate + tracker over CAN and LCM running a gait plan), and a
-# closed-loop refinement of that gait on the simulated plant (`swimbench run`, in one process).
+# Sets everything up, builds, and runs the main job: `swimbench demo`, the closed-loop experiment
+# against the simulated plant with a configured mismatch (the model's two-mode optimum, then
+# identification, re-optimisation and measured refinement; summary table and HTML report).
+# Then, shorter, the example swimmers against their anchor values and the simulated set as
+# separate processes over CAN and LCM (plant, actuate, tracker), which needs root for its own
+# network namespace. Arguments go to `swimbench demo` (--out DIR, --trials N).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh release
-./build/release/swimbench examples "$@"
+echo "== swimbench demo"
+./build/release/swimbench demo "$@"
 echo
-echo "== the simulated robot running the serpenoid gait (scripts/sim-demo.sh)"
+echo "== the example swimmers against conventions.md's anchors (swimbench examples)"
+./build/release/swimbench examples
+echo
+echo "== the simulated robot as separate processes over CAN and LCM (scripts/sim-demo.sh)"
 if [ "$(id -u)" -eq 0 ]; then
   scripts/sim-demo.sh build/release
 else
   echo "skipped: the demo makes its own network namespace, which needs root"
 fi
-echo
-echo "== closed-loop refinement on the simulated plant (swimbench run examples/refine.yaml)"
-exp=$(mktemp -d)/experiment
-./build/release/swimbench run examples/refine.yaml --out "$exp"
-cat "$exp/summary.json"; echo

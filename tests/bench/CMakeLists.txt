@@ -43,5 +43,12 @@ add_test(NAME run_kill_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(run_kill_resume PROPERTIES LABELS integration TIMEOUT 240)
+swimbench_test(actuator_identification_tests integration actuator_identification_test.cpp)
+target_link_libraries(actuator_identification_tests PRIVATE swimbench_trial)
+swimbench_test(experiment_tests integration experiment_test.cpp)
+target_link_libraries(experiment_tests PRIVATE swimbench_trial nlohmann_json::nlohmann_json)
+add_test(NAME demo_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.sh $<TARGET_FILE:swimbench>)
+set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)
 swimbench_test(gait_refiner_tests unit gait_refiner_test.cpp)
 target_link_libraries(gait_refiner_tests PRIVATE swimbench_trial)

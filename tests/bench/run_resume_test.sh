@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
 # `swimbench run` killed with SIGKILL at random moments and resumed with --resume, until it
 # finishes: its trial store must equal, trial for trial, that of a run never interrupted (the
-# trials and the search are deterministic), so no trial was repeated, lost or half-recorded.
+# trials, the identification, the re-optimisation and the search are deterministic), so no
+# trial was repeated, lost or half-recorded, whichever stage (open loop, identification,
+# re-optimised, measured steps, grading) a kill interrupted.
 # Usage: run_resume_test.sh SWIMBENCH EXAMPLES_DIR
 set -euo pipefail
 swimbench=$1 examples=$2
 dir=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$dir"' EXIT
 cat > "$dir/refine.yaml" <<YAML
-plant: $examples/plant.yaml
-gait: $examples/serpenoid_low_re_a6.5.json
+plant: $examples/mismatch-plant.yaml
+gait: $examples/two_mode_low_re.json
 period_s: 1.0
-trials: 10
+trials: 9
 measure_cycles: 2
+identify: true
+grade: true
 YAML
 "$swimbench" run "$dir/refine.yaml" --out "$dir/reference" > "$dir/reference.out" 2>&1
 RANDOM=7
@@ -45,7 +49,7 @@ for attempt in $(seq 1 40); do
   fi
 done
 [ -f "$dir/killed/summary.json" ] || { echo "the killed run never finished ($kills kills)"; exit 1; }
-query="SELECT trial, kind, parameters, valid, reason, displacement, cost, efficiency, truth_displacement FROM trials ORDER BY trial"
+query="SELECT trial, kind, parameters, valid, reason, displacement, cost, efficiency, truth_displacement, predicted, details FROM trials ORDER BY trial"
 sqlite3 "$dir/reference/trials.sqlite" "$query" > "$dir/reference.rows"
 sqlite3 "$dir/killed/trials.sqlite" "$query" > "$dir/killed.rows"
 echo "killed $kills times; $(wc -l < "$dir/killed.rows") trials stored, $(wc -l < "$dir/reference.rows") in the reference"
@@ -56,7 +60,8 @@ fi
 python3 - "$dir/reference/summary.json" "$dir/killed/summary.json" <<'PY'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
-for k in ("open_loop_efficiency", "best_efficiency", "trials", "valid_trials", "best_parameters"):
+for k in ("open_loop_efficiency", "best_efficiency", "trials", "valid_trials", "best_trial",
+          "plant_optimum_efficiency"):
     if a[k] != b[k]: sys.exit("FAIL: summary %s differs: %s vs %s" % (k, a[k], b[k]))
 print("summaries agree: open loop %.4f, best %.4f over %d trials" % (a["open_loop_efficiency"], a["best_efficiency"], a["trials"]))
 PY

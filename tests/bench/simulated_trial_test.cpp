@@ -68,5 +68,40 @@ TEST(SimulatedTrial, ALostBodyMakesTheTrialInvalidWithItsReason) {
   EXPECT_EQ(r.efficiency, 0.0);
 }
 
+TEST(SimulatedTrial, ACameraThatGoesDarkAbortsTheTrialAtOnce) {
+  SimulatedFaults f;
+  f.camera_dark_at_s = 3.0;  // in the first measured cycle
+  const TrialResult r = run_simulated_trial(ideal_plant(), serpenoid_trial(),
+                                            {optimizer::Regime::Low, 2.0, 100.0}, f);
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(r.aborted);
+  EXPECT_NE(r.reason.find("tracking lost: 30 frames in a row"), std::string::npos) << r.reason;
+  // Aborted half a second after the camera lost the body, not at the end of the trial.
+  EXPECT_LT(r.frames, 60 + 35);
+}
+
+TEST(SimulatedTrial, ALostBusVentsAndAbortsAsALostHeartbeat) {
+  SimulatedFaults f;
+  f.bus_cut_at_s = 2.5;
+  const TrialResult r = run_simulated_trial(ideal_plant(), serpenoid_trial(),
+                                            {optimizer::Regime::Low, 2.0, 100.0}, f);
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(r.aborted);
+  EXPECT_NE(r.reason.find("actuator fault or lost heartbeat"), std::string::npos) << r.reason;
+}
+
+TEST(SimulatedTrial, AnEstopAbortsTheTrialWithItsSource) {
+  TrialSpec t = serpenoid_trial();
+  int polls = 0;
+  t.abort_requested = [&polls]() -> std::string {
+    return ++polls > 2500 ? "e-stop (test)" : "";  // 2.5 s into the trial
+  };
+  const TrialResult r = run_simulated_trial(ideal_plant(), t, {optimizer::Regime::Low, 2.0, 100.0});
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(r.aborted);
+  EXPECT_EQ(r.reason, "e-stop (test)");
+  EXPECT_EQ(polls, 2501);  // polled every millisecond, and nothing ran after it answered
+}
+
 }  // namespace
 }  // namespace swimbench::bench

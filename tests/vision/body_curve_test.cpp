@@ -76,6 +76,35 @@ TEST(CycleAnalysis, DisplacementPerCycleOfAPrescribedSwimmer) {
   EXPECT_FALSE(none.reason.empty());
 }
 
+TEST(CycleAnalysis, AveragingOverStartPhasesDilutesOneMisTrackedFrame) {
+  SyntheticSwimmer s;
+  s.speed = 0.04;
+  s.turn_rate = 0.3;
+  std::vector<TrackedFrame> frames;
+  for (int f = 0; f <= 3 * 60 + 6; ++f) {
+    TrackedFrame tf;
+    tf.valid = true;
+    tf.t = f / 60.0;
+    tf.body = s.frame(tf.t);
+    frames.push_back(tf);
+  }
+  const double r = 0.04 / 0.3, a = 0.3, x = r * std::sin(a);
+  const CycleDisplacement clean = displacement_per_cycle_over_phases(frames, 1.0, 0.0, 2.5 / 60);
+  ASSERT_TRUE(clean.valid) << clean.reason;
+  EXPECT_EQ(clean.cycles, 3);
+  EXPECT_NEAR(clean.x, x, 1e-6);  // a uniform swimmer: every start phase gives the same
+  EXPECT_NEAR(clean.theta, a, 1e-9);
+  // One frame 5 mm off, at the last cycle boundary of the first start (an interior boundary's
+  // error would cancel between the two cycles it ends and starts).
+  frames[180].body.centre.x += 0.005;
+  const CycleDisplacement one = displacement_per_cycle(frames, 1.0, 0.0, 2.5 / 60);
+  const CycleDisplacement all = displacement_per_cycle_over_phases(frames, 1.0, 0.0, 2.5 / 60);
+  ASSERT_TRUE(all.valid);
+  EXPECT_GT(std::abs(one.x - x), 1e-3);  // a boundary frame's error, over three cycles
+  EXPECT_LT(std::abs(all.x - x), 0.05 * std::abs(one.x - x));
+  EXPECT_FALSE(displacement_per_cycle_over_phases({}, 1.0, 0.0, 0.1).valid);
+}
+
 TEST(CycleAnalysis, PhaseAveragedCurvatureRecoversTheTravellingWave) {
   SyntheticSwimmer s;
   s.samples = 21;

@@ -90,4 +90,34 @@ CycleDisplacement displacement_per_cycle(const std::vector<TrackedFrame>& frames
   return d;
 }
 
+CycleDisplacement displacement_per_cycle_over_phases(const std::vector<TrackedFrame>& frames,
+                                                     double period, double t0, double max_gap) {
+  CycleDisplacement sum;
+  int starts = 0, cycles = 0;
+  std::string last_reason = "no valid frame in the first cycle";
+  for (const auto& f : frames) {
+    if (!f.valid || f.t < t0 || f.t >= t0 + period) continue;
+    const CycleDisplacement d = displacement_per_cycle(frames, period, f.t, max_gap);
+    if (!d.valid) {
+      last_reason = d.reason;
+      continue;
+    }
+    sum.x += d.x;
+    sum.y += d.y;
+    sum.theta += d.theta;
+    cycles = std::max(cycles, d.cycles);
+    ++starts;
+  }
+  if (starts == 0) {
+    sum.reason = last_reason;
+    return sum;
+  }
+  sum.x /= starts;
+  sum.y /= starts;
+  sum.theta /= starts;
+  sum.cycles = cycles;
+  sum.valid = true;
+  return sum;
+}
+
 }  // namespace swimbench::vision

@@ -88,8 +88,7 @@ int run_tank(const TankOptions& o) {
 }  // namespace
 
 void add_calibrate_command(CLI::App& app, int& status) {
-  CLI::App* cal =
-      app.add_subcommand("calibrate", "Calibrate the tank camera (docs/tank-operator-guide.md)");
+  CLI::App* cal = app.add_subcommand("calibrate", "Calibrate the tank camera (docs/tank-guide.md)");
   cal->require_subcommand(1);
   auto io = std::make_shared<IntrinsicsOptions>();
   CLI::App* in =

@@ -116,7 +116,7 @@ void add_run_command(CLI::App& app, int& status) {
   auto trials = std::make_shared<int>(0);
   CLI::App* c = app.add_subcommand(
       "run", "Refine a gait in closed loop on the simulated plant (trials in an SQLite store)");
-  c->add_option("config", *config, "experiment configuration (examples/refine.yaml)")
+  c->add_option("config", *config, "experiment configuration (examples/demo.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--out", *out, "experiment directory")->required();

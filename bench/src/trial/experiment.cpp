@@ -157,6 +157,20 @@ class TrialRunner {
   }
 
   int next() const { return next_; }
+  // The command of the next trial when the store already holds it: a resumed run takes it from
+  // there instead of planning it again (planning is deterministic, but takes seconds).
+  std::optional<opt::GaitFile> stored_command(const std::string& kind) const {
+    if (next_ >= static_cast<int>(done_.size())) return std::nullopt;
+    if (done_[static_cast<std::size_t>(next_)].kind != kind) return std::nullopt;
+    const json d = json::parse(done_[static_cast<std::size_t>(next_)].details, nullptr, false);
+    if (d.is_discarded() || !d.contains("command")) return std::nullopt;
+    return opt::parse_gait_json(d["command"], "stored trial command");
+  }
+  json stored_details() const {
+    if (next_ >= static_cast<int>(done_.size())) return json::object();
+    const json d = json::parse(done_[static_cast<std::size_t>(next_)].details, nullptr, false);
+    return d.is_discarded() ? json::object() : d;
+  }
   bool stopped() const { return !estop_.empty(); }
   const std::string& stop_reason() const { return estop_; }
   int best_index() const { return best_index_; }
@@ -296,6 +310,11 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     for (int round = 0; round < 2 && !runner.stopped() && runner.next() < cfg.trials; ++round) {
       std::vector<StoredTrial> so_far = store.trials();
       so_far.resize(std::min(so_far.size(), static_cast<std::size_t>(runner.next())));
+      if (const auto stored = runner.stored_command("model-refit")) {
+        json d = runner.stored_details();
+        runner.run("model-refit", *stored, {{"identified", d.value("identified", json::object())}});
+        continue;
+      }
       const Evidence e = gather(so_far, plant, model_fluid);
       try {
         const IdentifiedActuators ia = identify_actuators(e.actuators, cfg.period_s);
@@ -344,12 +363,19 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
 
   std::optional<double> plant_best;
   if (!runner.stopped() && cfg.grade) {
-    const CommandPlan best_possible =
-        plant_optimum(plant, sent_setpoints(plant, start), runner.sign(), po);
-    opt::write_json_file(dir / "plant_optimum_gait.json", opt::to_json(best_possible.command));
-    const StoredTrial g =
-        runner.run("plant-optimum", best_possible.command,
-                   {{"predicted_on_truth", best_possible.predicted_efficiency}}, false);
+    opt::GaitFile grade_command;
+    json grade_details;
+    if (const auto stored = runner.stored_command("plant-optimum")) {
+      grade_command = *stored;
+      grade_details = {
+          {"predicted_on_truth", runner.stored_details().value("predicted_on_truth", 0.0)}};
+    } else {
+      const CommandPlan p = plant_optimum(plant, sent_setpoints(plant, start), runner.sign(), po);
+      grade_command = p.command;
+      grade_details = {{"predicted_on_truth", p.predicted_efficiency}};
+    }
+    opt::write_json_file(dir / "plant_optimum_gait.json", opt::to_json(grade_command));
+    const StoredTrial g = runner.run("plant-optimum", grade_command, grade_details, false);
     if (g.valid) plant_best = g.efficiency;
   }
 

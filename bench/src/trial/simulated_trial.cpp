@@ -75,12 +75,16 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
   std::uint64_t now = 0, next_frame = 0, plan_start = 0;
   bool started = false;
   const double before = spec.ramp_cycles + spec.settle_cycles;
-  const double total = before + spec.measure_cycles;
+  const double measured_end = before + spec.measure_cycles;
+  // Frames a little past the last measured cycle, so that its end is tracked, not extrapolated;
+  // then the amplitude ramps out, as the robot must not stop mid-stroke.
+  const double tracked_end = measured_end + 0.1;
+  const double total = measured_end + spec.ramp_out_cycles;
   plant.boot(now);
   client.enable(now);
   FrameQueue to_robot;
   std::vector<vis::TrackedFrame> tracked;
-  optimizer::SE2 pose_start, pose_end;
+  std::vector<optimizer::SE2> boundaries;
   double measure_t0 = 0.0;
   bool measuring = false;
   int lost_in_a_row = 0;
@@ -116,7 +120,9 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
     if (started) {
       cycles = static_cast<double>(now - plan_start) * 1e-6 / period;
       if (cycles >= total) break;
-      const double ramp = spec.ramp_cycles > 0 ? std::min(1.0, cycles / spec.ramp_cycles) : 1.0;
+      double ramp = spec.ramp_cycles > 0 ? std::min(1.0, cycles / spec.ramp_cycles) : 1.0;
+      if (cycles > measured_end && spec.ramp_out_cycles > 0)
+        ramp *= std::max(0.0, 1.0 - (cycles - measured_end) / spec.ramp_out_cycles);
       targets = map.setpoints(spec.modes, ramp * spec.gait.shape(std::fmod(cycles, 1.0)));
       if (client.state() != drv::ClientState::kStreaming)
         return abort(std::string("actuator fault or lost heartbeat: the client left streaming (") +
@@ -130,9 +136,13 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
     if (!bus_cut)
       for (const auto& frame : to_robot.frames) plant.on_frame(frame, now);
     plant.step(now);
+    // The plant's pose at each measured cycle's boundary: its displacement per cycle is the
+    // mean of g_k^-1 g_k+1, each cycle in its own starting frame, as the camera's is.
+    if (started && cycles >= before + static_cast<double>(boundaries.size()) &&
+        static_cast<int>(boundaries.size()) <= spec.measure_cycles)
+      boundaries.push_back(plant.body().pose());
     if (started && cycles >= before && !measuring) {
       measuring = true;
-      pose_start = plant.body().pose();
       measure_t0 = static_cast<double>(plan_start) * 1e-6 + before * period;
     }
     if (started && plant.body().wall_clearance(setup.plant.tank) < 0.5 * setup.wall_margin)
@@ -140,7 +150,7 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
                    std::to_string(plant.body().wall_clearance(setup.plant.tank)) + " m)");
     if (now >= next_frame) {
       next_frame += frame_us;
-      if (measuring) {
+      if (measuring && cycles < tracked_end) {
         const bool dark = faults.camera_dark_at_s >= 0 && since_start() >= faults.camera_dark_at_s;
         const cv::Mat img = dark ? empty_tank : plant.camera_frame(renderer);
         const double t = static_cast<double>(now) * 1e-6;
@@ -157,10 +167,12 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
       }
     }
   }
-  pose_end = plant.body().pose();
   const double length = setup.plant.body_length;
-  const optimizer::SE2 net = pose_start.inverse() * pose_end;
-  r.truth_displacement = net.x() / length / spec.measure_cycles;  // reported frame, per cycle
+  double truth = 0.0;
+  for (std::size_t k = 1; k < boundaries.size(); ++k)
+    truth += (boundaries[k - 1].inverse() * boundaries[k]).x();
+  r.truth_displacement =
+      boundaries.size() > 1 ? truth / length / static_cast<double>(boundaries.size() - 1) : 0.0;
 
   std::vector<vis::TrackedFrame> valid;
   for (const auto& t : tracked)
@@ -170,17 +182,20 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
                std::to_string(r.frames) + " frames valid";
     return r;
   }
-  // Phases count from the plan's own cycle start, so the measured field lines up with the
-  // commanded setpoints (the identification depends on it).
-  const double t0 = measure_t0;
-  const vis::CycleDisplacement d = vis::displacement_per_cycle(valid, period, t0, 3.0 / cam.fps);
+  const vis::CycleDisplacement d =
+      vis::displacement_per_cycle_over_phases(valid, period, measure_t0, 3.0 / cam.fps);
   if (!d.valid) {
     r.reason = "displacement per cycle: " + d.reason;
     return r;
   }
   r.displacement = d.x / length;
+  std::vector<vis::TrackedFrame> in_window;
+  for (const auto& t : valid)
+    if (t.t < measure_t0 + spec.measure_cycles * period) in_window.push_back(t);
   const vis::MeasuredCurvatureField field =
-      vis::phase_averaged_curvature(valid, period, t0, spec.phase_bins);
+      // Phases count from the plan's own cycle start, so that the measured field lines up with
+      // the commanded setpoints (the identification depends on it).
+      vis::phase_averaged_curvature(in_window, period, measure_t0, spec.phase_bins);
   r.measured_field = resample_field(field, spec.field_points, length);
   if (!r.measured_field.allFinite()) {
     r.reason = "a phase of the cycle has no valid frame";

@@ -32,4 +32,10 @@ struct CycleDisplacement {
 CycleDisplacement displacement_per_cycle(const std::vector<TrackedFrame>& frames, double period,
                                          double t0, double max_gap);
 
+// The same, averaged over every start phase: starting at each valid frame of the first cycle
+// [t0, t0 + period), as many whole cycles as the frames cover. Every frame then serves as a cycle
+// boundary with a small weight, so one mis-tracked frame no longer decides a cycle's displacement.
+CycleDisplacement displacement_per_cycle_over_phases(const std::vector<TrackedFrame>& frames,
+                                                     double period, double t0, double max_gap);
+
 }  // namespace swimbench::vision

@@ -23,11 +23,12 @@ struct TrialSpec {
   optimizer::Design modes;  // the design and gait to run (curvature in 1/L)
   optimizer::Gait gait{std::vector<std::vector<double>>{{0.0, 0.0, 0.0}}};
   double period_s = 1.0;
-  int ramp_cycles = 1;     // amplitude from 0 to 1 over these
-  int settle_cycles = 1;   // then at full amplitude before measuring
-  int measure_cycles = 3;  // measured
-  int phase_bins = 20;     // measured curvature field: phases
-  int field_points = 20;   // and points along the body, for the cost
+  int ramp_cycles = 1;      // amplitude from 0 to 1 over these
+  int settle_cycles = 1;    // then at full amplitude before measuring
+  int measure_cycles = 3;   // measured
+  int ramp_out_cycles = 1;  // amplitude back to 0 over these (not measured)
+  int phase_bins = 20;      // measured curvature field: phases
+  int field_points = 20;    // and points along the body, for the cost
   // The safety supervisor's outside inputs: polled every millisecond; a non-empty answer (an
   // e-stop from the keyboard or LCM, say) vents the actuators and aborts the trial with it.
   std::function<std::string()> abort_requested;

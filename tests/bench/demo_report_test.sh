@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The main job end to end, small: `swimbench demo` (model optimum, closed loop on the mismatched
+# simulated plant, report) with a budget of 5 trials must beat the open-loop model optimum by
+# 15 %, write the summary the issue names, and a report that a real browser (Debian's headless
+# Chromium) renders with every figure. Usage: demo_report_test.sh SWIMBENCH
+set -euo pipefail
+swimbench=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir" || true' EXIT
+"$swimbench" demo --out "$dir/demo" --trials 5 > "$dir/demo.out" 2> "$dir/demo.err" || {
+  echo "FAIL: demo exited with $?"; cat "$dir/demo.out" "$dir/demo.err"; exit 1; }
+cat "$dir/demo.out"
+grep -q "trial 5 of 5" "$dir/demo.err" || { echo "FAIL: no progress line for trial 5"; exit 1; }
+grep -q "^| best / open loop |" "$dir/demo.out" || { echo "FAIL: no summary table"; exit 1; }
+python3 - "$dir/demo/summary.json" <<'PY'
+import json, os, sys
+s = json.load(open(sys.argv[1]))
+for k in ("open_loop_efficiency", "best_efficiency", "trials", "valid_trials", "best_gait",
+          "plant_optimum_efficiency"):
+    if k not in s or s[k] is None: sys.exit("FAIL: summary lacks %s" % k)
+if s["trials"] != 5: sys.exit("FAIL: %d trials, asked for 5" % s["trials"])
+g = json.load(open(s["best_gait"]))
+if g.get("format") != "swimbench.gait/1": sys.exit("FAIL: best_gait is not a gait file")
+ratio = s["best_efficiency"] / s["open_loop_efficiency"]
+if ratio < 1.15: sys.exit("FAIL: best / open loop = %.3f < 1.15" % ratio)
+print("best / open loop %.3f, best / plant optimum %.3f" % (ratio, s["best_efficiency"] / s["plant_optimum_efficiency"]))
+PY
+html="$dir/demo/report.html"
+[ -f "$html" ] || { echo "FAIL: no report"; exit 1; }
+n=$(grep -o 'src="data:image/png;base64,' "$html" | wc -l)
+[ "$n" -eq 4 ] || { echo "FAIL: $n embedded figures, expected 4"; exit 1; }
+rows=$(grep -c '^<tr[^>]*><td>[0-9]' "$html")
+[ "$rows" -eq 6 ] || { echo "FAIL: $rows trial rows, expected 6 (5 and the plant optimum)"; exit 1; }
+"$swimbench" report "$dir/demo" --screenshot "$dir/page.png" > "$dir/report.out"
+info=$(file "$dir/page.png")
+echo "$info"
+case "$info" in *"PNG image data, 1200 x 3400"*) ;; *) echo "FAIL: not a 1200 x 3400 PNG"; exit 1;; esac
+# A page that failed to render is a few kilobytes of white; the figures make it hundreds.
+size=$(stat -c %s "$dir/page.png")
+[ "$size" -gt 100000 ] || { echo "FAIL: screenshot only $size bytes"; exit 1; }
+set +e
+"$swimbench" report "$dir/nothing-here" > /dev/null 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "FAIL: report of a missing experiment exited $rc, expected 2"; exit 1; }
+echo PASS

@@ -1,0 +1,121 @@
+// The closed loop end to end on the simulated plant with a known mismatch (examples/
+// mismatch-plant.yaml: segment actuators, gains off by up to 20 %, a 50 ms lag, drag ratio 1.6
+// where the model assumes 2): better than the open-loop model optimum within a few trials, the
+// bench's measured displacement against the plant's truth, what identification recovers against
+// the plant's configured parameters, invalid trials kept out, and the e-stop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "swimbench/bench/trial/experiment.hpp"
+#include "swimbench/bench/trial/trial_store.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    char tmpl[] = "/tmp/swimbench-experiment-XXXXXX";
+    path = ::mkdtemp(tmpl);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::string write_config(const fs::path& dir, int trials, bool grade) {
+  const std::string ex = SWIMBENCH_EXAMPLES_DIR;
+  const fs::path p = dir / "experiment.yaml";
+  std::ofstream(p) << "plant: " << ex << "/mismatch-plant.yaml\n"
+                   << "gait: " << ex << "/two_mode_low_re.json\n"
+                   << "period_s: 1.0\ntrials: " << trials << "\nmeasure_cycles: 3\n"
+                   << "identify: true\ngrade: " << (grade ? "true" : "false") << "\n";
+  return p.string();
+}
+
+TEST(Experiment, ClosesTheGapToTheMismatchedPlantWithinAFewTrials) {
+  TempDir tmp;
+  const std::string cfg = write_config(tmp.path, 6, false);
+  ExperimentHooks hooks;
+  // Trial 6 loses its camera: it must be recorded invalid and never be the best.
+  hooks.faults = [](int index) {
+    SimulatedFaults f;
+    if (index == 5) f.camera_dark_at_s = 2.5;
+    return f;
+  };
+  const ExperimentSummary s = run_experiment(cfg, tmp.path / "run", false, hooks);
+  ASSERT_TRUE(s.open_loop_efficiency.has_value());
+  ASSERT_TRUE(s.best_efficiency.has_value());
+  EXPECT_EQ(s.trials, 6);
+  EXPECT_EQ(s.valid_trials, 5);
+  EXPECT_NE(s.best_trial, 6);
+  EXPECT_GE(*s.best_efficiency / *s.open_loop_efficiency, 1.15)
+      << "open loop " << *s.open_loop_efficiency << ", best " << *s.best_efficiency;
+
+  const TrialStore store((tmp.path / "run/trials.sqlite").string());
+  const auto trials = store.trials();
+  ASSERT_EQ(trials.size(), 6u);
+  EXPECT_EQ(trials[0].kind, "open-loop");
+  EXPECT_EQ(trials[1].kind, "identify");
+  EXPECT_EQ(trials[2].kind, "model-refit");
+  EXPECT_FALSE(trials[5].valid);
+  EXPECT_NE(trials[5].reason.find("tracking lost"), std::string::npos) << trials[5].reason;
+  EXPECT_TRUE(std::isnan(trials[5].efficiency));
+  int compared = 0;
+  for (const auto& t : trials) {
+    if (!t.valid || std::abs(t.truth_displacement) < 0.02) continue;
+    EXPECT_NEAR(t.displacement, t.truth_displacement, 0.02 * std::abs(t.truth_displacement))
+        << "trial " << t.index + 1;
+    ++compared;
+  }
+  EXPECT_GE(compared, 3);
+  // What identification found, against what the plant was configured with.
+  const json d = json::parse(trials[2].details);
+  EXPECT_NEAR(d["identified"]["time_constant_s"].get<double>(), 0.05, 0.01);
+  EXPECT_NEAR(d["identified"]["drag_ratio"].get<double>(), 1.6, 0.08);
+
+  const json summary = json::parse(std::ifstream(tmp.path / "run/summary.json"));
+  for (const char* k :
+       {"open_loop_efficiency", "best_efficiency", "trials", "valid_trials", "best_gait"})
+    EXPECT_TRUE(summary.contains(k)) << k;
+  EXPECT_TRUE(fs::exists(summary["best_gait"].get<std::string>()));
+}
+
+TEST(Experiment, AnEstopStopsTheExperimentAndResumeFinishesIt) {
+  TempDir tmp;
+  const std::string cfg = write_config(tmp.path, 5, false);
+  ExperimentHooks hooks;
+  int polls = 0;
+  // Pressed in the third trial (6 s each and a few ms to start, polled every millisecond).
+  hooks.abort_requested = [&polls]() -> std::string {
+    ++polls;
+    return polls > 2 * 6000 + 2500 ? "e-stop (test)" : "";
+  };
+  const ExperimentSummary a = run_experiment(cfg, tmp.path / "run", false, hooks);
+  EXPECT_TRUE(a.stopped);
+  EXPECT_EQ(a.stop_reason, "e-stop (test)");
+  EXPECT_EQ(a.trials, 3);
+  {
+    const TrialStore store((tmp.path / "run/trials.sqlite").string());
+    const auto trials = store.trials();
+    ASSERT_EQ(trials.size(), 3u);
+    EXPECT_FALSE(trials[2].valid);
+    EXPECT_EQ(trials[2].reason, "e-stop (test)");
+    EXPECT_TRUE(json::parse(trials[2].details)["aborted"].get<bool>());
+  }
+  const ExperimentSummary b = run_experiment(cfg, tmp.path / "run", true);
+  EXPECT_FALSE(b.stopped);
+  EXPECT_EQ(b.trials, 5);
+  EXPECT_EQ(b.valid_trials, 4);
+  EXPECT_NE(b.best_trial, 3);
+  // A second start in the same directory is refused: nothing recorded is overwritten.
+  EXPECT_THROW(run_experiment(cfg, tmp.path / "run", false), ExperimentError);
+}
+
+}  // namespace
+}  // namespace swimbench::bench
