@@ -23,6 +23,8 @@ add_library(swimbench_cli STATIC
   src/figures/experiment_figures.cpp
   src/cli/report_command.cpp
   src/cli/demo_command.cpp
+  src/cli/estop_command.cpp
+  src/cli/lcm_estop.cpp
 )
 target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"

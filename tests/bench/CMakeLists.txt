@@ -47,6 +47,10 @@ swimbench_test(actuator_identification_tests integration actuator_identification
 target_link_libraries(actuator_identification_tests PRIVATE swimbench_trial)
 swimbench_test(experiment_tests integration experiment_test.cpp)
 target_link_libraries(experiment_tests PRIVATE swimbench_trial nlohmann_json::nlohmann_json)
+add_test(NAME estop_lcm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estop_lcm_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(estop_lcm PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME demo_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.sh $<TARGET_FILE:swimbench>)
 set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)

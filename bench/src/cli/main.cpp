@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   swimbench::bench::add_run_command(app, status);
   swimbench::bench::add_report_command(app, status);
   swimbench::bench::add_demo_command(app, status);
+  swimbench::bench::add_estop_command(app, status);
   swimbench::bench::add_actuate_command(app, status);
   swimbench::bench::add_launch_command(app, status);
   try {

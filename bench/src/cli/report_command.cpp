@@ -105,6 +105,20 @@ Eigen::MatrixXd field_of(const json& d) {
   return m;
 }
 
+// The sample standard deviation of the per-cycle efficiencies, with their count.
+std::string spread(const json& d) {
+  if (!d.contains("cycles") || !d["cycles"].contains("efficiency")) return "&ndash;";
+  std::vector<double> v;
+  for (const auto& e : d["cycles"]["efficiency"])
+    if (e.is_number()) v.push_back(e.get<double>());
+  if (v.size() < 2) return "&ndash;";
+  double mean = 0.0, ss = 0.0;
+  for (double e : v) mean += e / static_cast<double>(v.size());
+  for (double e : v) ss += (e - mean) * (e - mean);
+  return "&plusmn;" + num(std::sqrt(ss / static_cast<double>(v.size() - 1))) + " (" +
+         std::to_string(v.size()) + ")";
+}
+
 int make_report(const fs::path& dir, const std::string& screenshot, std::ostream& out) {
   const fs::path store_path = dir / "trials.sqlite";
   if (!fs::exists(store_path)) {
@@ -235,14 +249,16 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
   }
   h << "<h2>Trials</h2>\n<table><tr><th>trial</th><th>kind</th><th>valid</th><th>reason</th>"
     << "<th>displacement (L/cycle)</th><th>truth (L/cycle)</th><th>cost</th>"
-    << "<th>efficiency</th><th>predicted</th><th>seconds</th></tr>\n";
-  for (const auto& t : trials) {
+    << "<th>efficiency</th><th>spread over cycles</th><th>predicted</th><th>seconds</th></tr>\n";
+  for (const auto& v : views) {
+    const StoredTrial& t = *v.trial;
     h << "<tr" << (t.valid ? "" : " class=\"invalid\"") << "><td>" << t.index + 1
       << "</td><td class=\"l\">" << escape(t.kind) << "</td><td>" << (t.valid ? "yes" : "no")
       << "</td><td class=\"l\">" << escape(t.reason) << "</td><td>" << num(t.displacement)
       << "</td><td>" << num(t.truth_displacement) << "</td><td>" << num(t.cost) << "</td><td>"
-      << num(t.efficiency) << "</td><td>" << num(t.predicted_efficiency) << "</td><td>"
-      << num(t.finished_s - t.started_s, "%.1f") << "</td></tr>\n";
+      << num(t.efficiency) << "</td><td>" << spread(v.details) << "</td><td>"
+      << num(t.predicted_efficiency) << "</td><td>" << num(t.finished_s - t.started_s, "%.1f")
+      << "</td></tr>\n";
   }
   h << "</table>\n<p>Efficiency: displacement per cycle (tracked, body lengths, forward) over the "
        "cost of the measured curvature field with the model's reduced metric. Truth: the "

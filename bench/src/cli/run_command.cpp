@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "lcm_estop.hpp"
 #include "run_support.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/trial/experiment.hpp"
@@ -31,7 +32,8 @@ extern "C" void on_signal(int sig) {
 
 }  // namespace
 
-EstopSources::EstopSources(bool keyboard) {
+EstopSources::EstopSources(bool keyboard, const std::string& lcm_url) {
+  if (!lcm_url.empty()) lcm_ = std::make_unique<LcmEstopListener>(lcm_url);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   if (keyboard && ::isatty(STDIN_FILENO)) {
@@ -60,6 +62,10 @@ EstopSources::~EstopSources() {
 std::string EstopSources::poll() {
   const int sig = g_signal.load();
   if (sig != 0) return sig == SIGINT ? "e-stop (Ctrl-C)" : "stopped by SIGTERM";
+  if (lcm_) {
+    std::string why = lcm_->poll();
+    if (!why.empty()) return why;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   return reason_;
 }
@@ -75,9 +81,18 @@ void print_progress(const TrialProgress& p) {
 }
 
 int run_and_summarise(const std::string& config, const fs::path& out, bool resume,
-                      const ExperimentOverrides& overrides, std::ostream& os) {
+                      const ExperimentOverrides& overrides, std::ostream& os,
+                      const std::string& lcm_url) {
   os.flush();  // progress goes to stderr: keep the two in order on a terminal
-  EstopSources estop(true);
+  std::unique_ptr<EstopSources> sources;
+  try {
+    sources = std::make_unique<EstopSources>(true, lcm_url);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "swimbench run: the LCM e-stop cannot listen on " << lcm_url << ": " << e.what()
+              << "\n";
+    return 1;
+  }
+  EstopSources& estop = *sources;
   ExperimentHooks hooks;
   hooks.abort_requested = [&estop] { return estop.poll(); };
   hooks.progress = print_progress;
@@ -114,6 +129,7 @@ void add_run_command(CLI::App& app, int& status) {
   auto gait = std::make_shared<std::string>();
   auto resume = std::make_shared<bool>(false);
   auto trials = std::make_shared<int>(0);
+  auto lcm_url = std::make_shared<std::string>();
   CLI::App* c = app.add_subcommand(
       "run", "Refine a gait in closed loop on the simulated plant (trials in an SQLite store)");
   c->add_option("config", *config, "experiment configuration (examples/demo.yaml)")
@@ -125,12 +141,14 @@ void add_run_command(CLI::App& app, int& status) {
   c->add_option("--trials", *trials, "the trial budget instead of the configuration's")
       ->check(CLI::Range(1, 1000));
   c->add_flag("--resume", *resume, "continue the experiment in --out after a crash or a kill");
-  c->callback([config, out, gait, resume, trials, &status] {
+  c->add_option("--lcm-url", *lcm_url, "also stop on ESTOP from this LCM provider");
+  c->callback([config, out, gait, resume, trials, lcm_url, &status] {
     ExperimentOverrides o;
     if (!gait->empty()) o.gait = fs::path(*gait);
     if (*trials > 0) o.trials = *trials;
-    status = guarded_run("swimbench run",
-                         [&] { return run_and_summarise(*config, *out, *resume, o, std::cout); });
+    status = guarded_run("swimbench run", [&] {
+      return run_and_summarise(*config, *out, *resume, o, std::cout, *lcm_url);
+    });
   });
 }
 

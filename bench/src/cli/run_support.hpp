@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -16,10 +17,12 @@
 
 namespace swimbench::bench {
 
-// Ctrl-C, SIGTERM and, on a terminal, `e` + Enter.
+class LcmEstopListener;
+
+// Ctrl-C, SIGTERM, on a terminal `e` + Enter, and ESTOP on LCM when given a provider URL.
 class EstopSources {
  public:
-  explicit EstopSources(bool keyboard);
+  explicit EstopSources(bool keyboard, const std::string& lcm_url = "");
   ~EstopSources();
   EstopSources(const EstopSources&) = delete;
   EstopSources& operator=(const EstopSources&) = delete;
@@ -27,6 +30,7 @@ class EstopSources {
 
  private:
   std::thread keyboard_;
+  std::unique_ptr<LcmEstopListener> lcm_;
   std::atomic<bool> quit_{false};
   std::mutex mutex_;
   std::string reason_;
@@ -35,8 +39,10 @@ class EstopSources {
 void print_progress(const TrialProgress& p);
 
 // Runs the experiment, prints the summary table; 0, or 3 when stopped by an e-stop.
+// `lcm_url`: also listen for ESTOP there (empty: no LCM).
 int run_and_summarise(const std::string& config, const std::filesystem::path& out, bool resume,
-                      const ExperimentOverrides& overrides, std::ostream& os);
+                      const ExperimentOverrides& overrides, std::ostream& os,
+                      const std::string& lcm_url = "");
 
 // Bad configuration or files: 2 with the message; a store or experiment mismatch: 1.
 template <class F>

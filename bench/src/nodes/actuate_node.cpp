@@ -12,6 +12,7 @@
 #include <optional>
 #include <swimbench_lcm/actuator_command_t.hpp>
 #include <swimbench_lcm/actuator_status_t.hpp>
+#include <swimbench_lcm/estop_t.hpp>
 #include <swimbench_lcm/node_status_t.hpp>
 
 #include "../plant/yaml_reader.hpp"
@@ -175,6 +176,21 @@ int run_actuate(const ActuateOptions& o) {
   subscriptions.add<swimbench_lcm::actuator_command_t>(
       "ACTUATOR_COMMAND", [&a](const swimbench_lcm::actuator_command_t& m) { a.on_command(m); },
       [&a] { a.on_undecodable("ACTUATOR_COMMAND"); });
+  // ESTOP vents at once, before anything else this loop does; only a restart of the node (and
+  // of the robot's controller, by NMT reset) brings the actuators back.
+  bool estop_asked = false;
+  std::string estop_why;
+  subscriptions.add<swimbench_lcm::estop_t>(
+      "ESTOP",
+      [&](const swimbench_lcm::estop_t& m) {
+        estop_asked = true;
+        estop_why = "e-stop from " + m.source + (m.reason.empty() ? "" : ": " + m.reason);
+      },
+      [&] {
+        estop_asked = true;
+        estop_why = "e-stop (an undecodable message on ESTOP)";
+      });
+  bool estopped = false;
   node::prepare_process();
   const std::uint64_t start = drv::monotonic_now_us();
   std::uint64_t next_status = start, next_node_status = start;
@@ -188,6 +204,12 @@ int run_actuate(const ActuateOptions& o) {
     if (now < deadline) {
       if (node::wait_until({transport->fd(), lcm.getFileno()}, deadline)[1]) lcm.handleTimeout(0);
       now = drv::monotonic_now_us();
+    }
+    if (estop_asked && !estopped) {
+      estopped = true;
+      a.client_.estop(now, *transport);
+      a.last_rejection_ = estop_why;
+      std::cerr << "swimbench actuate: " << estop_why << "; actuators vented\n";
     }
     rx.clear();
     if (!transport->receive(rx, 0)) break;

@@ -280,7 +280,7 @@ int run_plant(const PlantNodeOptions& o) {
   }
   std::cerr << "swimbench plant: stopped after " << frames << " camera frames (" << camera.skipped()
             << " not rendered in time), controller " << drv::describe(plant.controller().state())
-            << "\n";
+            << " (" << drv::describe(plant.controller().vent_reason()) << ")\n";
   arrivals.report(std::cerr);
   return 0;
 }

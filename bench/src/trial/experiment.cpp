@@ -123,6 +123,9 @@ class TrialRunner {
       json traj = json::array();
       for (const auto& q : r.trajectory) traj.push_back({q[0], q[1], q[2]});
       d["trajectory"] = traj;
+      d["cycles"] = {{"displacement", r.cycle_displacement},
+                     {"cost", r.cycle_cost},
+                     {"efficiency", r.cycle_efficiency}};
       d["frames"] = r.frames;
       d["valid_frames"] = r.valid_frames;
       d["aborted"] = r.aborted;

@@ -204,6 +204,26 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
   r.cost = optimizer::measured_cost(r.measured_field, model_fluid);
   r.efficiency = r.displacement / r.cost;
   r.valid = true;
+  // The same measurement cycle by cycle, for its spread (a cycle without a whole measurement is
+  // left out of the spread, not of the trial).
+  for (int k = 0; k < spec.measure_cycles; ++k) {
+    const double a = measure_t0 + k * period, b = a + period;
+    std::vector<vis::TrackedFrame> cycle, cycle_and_end;
+    for (const auto& t : valid) {
+      if (t.t >= a && t.t < b) cycle.push_back(t);
+      if (t.t >= a && t.t < b + 0.1 * period) cycle_and_end.push_back(t);
+    }
+    const vis::CycleDisplacement dk =
+        vis::displacement_per_cycle_over_phases(cycle_and_end, period, a, 3.0 / cam.fps);
+    const Eigen::MatrixXd fk =
+        resample_field(vis::phase_averaged_curvature(cycle, period, measure_t0, spec.phase_bins),
+                       spec.field_points, length);
+    if (!dk.valid || !fk.allFinite()) continue;
+    const double ck = optimizer::measured_cost(fk, model_fluid);
+    r.cycle_displacement.push_back(dk.x / length);
+    r.cycle_cost.push_back(ck);
+    r.cycle_efficiency.push_back(dk.x / length / ck);
+  }
   return r;
 }
 

@@ -19,6 +19,7 @@ void add_replay_command(CLI::App& app, int& status);
 void add_run_command(CLI::App& app, int& status);
 void add_report_command(CLI::App& app, int& status);
 void add_demo_command(CLI::App& app, int& status);
+void add_estop_command(CLI::App& app, int& status);
 // DIR/report.html (and a headless-Chromium screenshot when `screenshot` is a path).
 int write_experiment_report(const std::string& dir, const std::string& screenshot,
                             std::ostream& out);

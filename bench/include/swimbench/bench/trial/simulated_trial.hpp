@@ -50,6 +50,8 @@ struct TrialResult {
   double truth_displacement = 0.0;  // the plant's own, same window (simulation only)
   int frames = 0, valid_frames = 0;
   Eigen::MatrixXd measured_field;  // phase x s, 1/L
+  // Each measured cycle on its own (its displacement, the cost of its own field): the spread.
+  std::vector<double> cycle_displacement, cycle_cost, cycle_efficiency;
   // The tracked centre over the measured cycles: (t from the start of measuring, x, y), metres.
   std::vector<std::array<double, 3>> trajectory;
   bool aborted = false;  // by the safety supervisor (the reason says why)
