@@ -4,10 +4,9 @@
 #include <cmath>
 
 #include "swimbench/bench/nodes/actuator_map.hpp"
+#include "swimbench/bench/trial/trial_measurement.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
-#include "swimbench/optimizer/measured_cost.hpp"
 #include "swimbench/vision/body_tracker.hpp"
-#include "swimbench/vision/cycle_analysis.hpp"
 #include "swimbench/vision/frame_renderer.hpp"
 
 namespace swimbench::bench {
@@ -25,19 +24,6 @@ class FrameQueue : public drv::FrameSink {
   }
   std::vector<drv::CanFrame> frames;
 };
-
-// The phase-averaged field (bins x tracker points, 1/m) at `points` evenly spaced points, in 1/L.
-Eigen::MatrixXd resample_field(const vis::MeasuredCurvatureField& f, int points, double length) {
-  Eigen::MatrixXd out(f.phase_bins, points);
-  for (int k = 0; k < f.phase_bins; ++k)
-    for (int j = 0; j < points; ++j) {
-      const double u = static_cast<double>(j) / (points - 1) * (f.s_points - 1);
-      const int i = std::min(static_cast<int>(u), f.s_points - 2);
-      const double w = u - i;
-      out(k, j) = length * ((1 - w) * f.at(k, i) + w * f.at(k, i + 1));
-    }
-  return out;
-}
 
 }  // namespace
 
@@ -174,56 +160,7 @@ TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
   r.truth_displacement =
       boundaries.size() > 1 ? truth / length / static_cast<double>(boundaries.size() - 1) : 0.0;
 
-  std::vector<vis::TrackedFrame> valid;
-  for (const auto& t : tracked)
-    if (t.valid) valid.push_back(t);
-  if (r.frames == 0 || r.valid_frames < 0.9 * r.frames) {
-    r.reason = "tracking lost: " + std::to_string(r.valid_frames) + " of " +
-               std::to_string(r.frames) + " frames valid";
-    return r;
-  }
-  const vis::CycleDisplacement d =
-      vis::displacement_per_cycle_over_phases(valid, period, measure_t0, 3.0 / cam.fps);
-  if (!d.valid) {
-    r.reason = "displacement per cycle: " + d.reason;
-    return r;
-  }
-  r.displacement = d.x / length;
-  std::vector<vis::TrackedFrame> in_window;
-  for (const auto& t : valid)
-    if (t.t < measure_t0 + spec.measure_cycles * period) in_window.push_back(t);
-  const vis::MeasuredCurvatureField field =
-      // Phases count from the plan's own cycle start, so that the measured field lines up with
-      // the commanded setpoints (the identification depends on it).
-      vis::phase_averaged_curvature(in_window, period, measure_t0, spec.phase_bins);
-  r.measured_field = resample_field(field, spec.field_points, length);
-  if (!r.measured_field.allFinite()) {
-    r.reason = "a phase of the cycle has no valid frame";
-    return r;
-  }
-  r.cost = optimizer::measured_cost(r.measured_field, model_fluid);
-  r.efficiency = r.displacement / r.cost;
-  r.valid = true;
-  // The same measurement cycle by cycle, for its spread (a cycle without a whole measurement is
-  // left out of the spread, not of the trial).
-  for (int k = 0; k < spec.measure_cycles; ++k) {
-    const double a = measure_t0 + k * period, b = a + period;
-    std::vector<vis::TrackedFrame> cycle, cycle_and_end;
-    for (const auto& t : valid) {
-      if (t.t >= a && t.t < b) cycle.push_back(t);
-      if (t.t >= a && t.t < b + 0.1 * period) cycle_and_end.push_back(t);
-    }
-    const vis::CycleDisplacement dk =
-        vis::displacement_per_cycle_over_phases(cycle_and_end, period, a, 3.0 / cam.fps);
-    const Eigen::MatrixXd fk =
-        resample_field(vis::phase_averaged_curvature(cycle, period, measure_t0, spec.phase_bins),
-                       spec.field_points, length);
-    if (!dk.valid || !fk.allFinite()) continue;
-    const double ck = optimizer::measured_cost(fk, model_fluid);
-    r.cycle_displacement.push_back(dk.x / length);
-    r.cycle_cost.push_back(ck);
-    r.cycle_efficiency.push_back(dk.x / length / ck);
-  }
+  measure_trial(tracked, measure_t0, spec, 3.0 / cam.fps, length, model_fluid, r);
   return r;
 }
 
