@@ -17,6 +17,7 @@ add_library(swimbench_cli STATIC
   src/nodes/launch_command.cpp
   src/nodes/lcm_frame_source.cpp
   src/nodes/lcm_log.cpp
+  src/nodes/lcm_trial.cpp
   src/nodes/replay_command.cpp
   src/nodes/plant_node.cpp
   src/figures/paper_figures.cpp

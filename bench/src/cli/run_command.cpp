@@ -16,6 +16,7 @@
 #include "lcm_estop.hpp"
 #include "run_support.hpp"
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/lcm_trial.hpp"
 #include "swimbench/bench/trial/experiment.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
 
@@ -32,8 +33,8 @@ extern "C" void on_signal(int sig) {
 
 }  // namespace
 
-EstopSources::EstopSources(bool keyboard, const std::string& lcm_url) {
-  if (!lcm_url.empty()) lcm_ = std::make_unique<LcmEstopListener>(lcm_url);
+EstopSources::EstopSources(bool keyboard, const std::string& lcm_url, bool listen_lcm) {
+  if (listen_lcm) lcm_ = std::make_unique<LcmEstopListener>(lcm_url);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   if (keyboard && ::isatty(STDIN_FILENO)) {
@@ -80,16 +81,33 @@ void print_progress(const TrialProgress& p) {
                  p.kind.c_str(), p.reason.c_str(), p.stored ? " (stored)" : "");
 }
 
-int run_and_summarise(const std::string& config, const fs::path& out, bool resume,
-                      const ExperimentOverrides& overrides, std::ostream& os,
-                      const std::string& lcm_url) {
+int run_and_summarise(const RunRequest& q, std::ostream& os) {
   os.flush();  // progress goes to stderr: keep the two in order on a terminal
+  const bool over_lcm = q.target != RunRequest::Target::InProcess;
   std::unique_ptr<EstopSources> sources;
+  std::unique_ptr<LcmTrialRunner> runner;
   try {
-    sources = std::make_unique<EstopSources>(true, lcm_url);
+    sources = std::make_unique<EstopSources>(true, q.listen_lcm || over_lcm ? q.lcm_url : "",
+                                             q.listen_lcm || over_lcm);
+    if (over_lcm) {
+      // The host's view of the robot (shapes, body, tank, camera rate): the experiment's own copy
+      // on --resume.
+      const fs::path plant_file =
+          q.resume ? q.out / "plant.yaml" : read_experiment_config(q.config).plant;
+      LcmTrialSetup setup;
+      setup.lcm_url = q.lcm_url;
+      setup.plant = read_plant_config(plant_file.string());
+      setup.simulation = q.target == RunRequest::Target::SimulatedNodes;
+      setup.reposition = [](const std::string& why) {
+        std::fprintf(stderr, "%s: put it back in the middle of the tank, then press Enter\n",
+                     why.c_str());
+        char line[16];
+        if (!std::fgets(line, sizeof line, stdin)) return;
+      };
+      runner = std::make_unique<LcmTrialRunner>(setup);
+    }
   } catch (const std::runtime_error& e) {
-    std::cerr << "swimbench run: the LCM e-stop cannot listen on " << lcm_url << ": " << e.what()
-              << "\n";
+    std::cerr << "swimbench run: LCM: " << e.what() << "\n";
     return 1;
   }
   EstopSources& estop = *sources;
@@ -97,7 +115,11 @@ int run_and_summarise(const std::string& config, const fs::path& out, bool resum
   hooks.abort_requested = [&estop] { return estop.poll(); };
   hooks.progress = print_progress;
   hooks.log = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
-  const ExperimentSummary s = run_experiment(config, out, resume, hooks, overrides);
+  if (runner)
+    hooks.run_trial = [&runner](const TrialSpec& spec, const opt::FluidModel& fluid,
+                                const SimulatedFaults&) { return runner->run(spec, fluid); };
+  const ExperimentSummary s = run_experiment(q.config, q.out, q.resume, hooks, q.overrides);
+  const fs::path& out = q.out;
   auto num = [](const std::optional<double>& v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.4f", v ? *v : std::nan(""));
@@ -130,6 +152,7 @@ void add_run_command(CLI::App& app, int& status) {
   auto resume = std::make_shared<bool>(false);
   auto trials = std::make_shared<int>(0);
   auto lcm_url = std::make_shared<std::string>();
+  auto nodes = std::make_shared<std::string>("none");
   CLI::App* c = app.add_subcommand(
       "run", "Refine a gait in closed loop on the simulated plant (trials in an SQLite store)");
   c->add_option("config", *config, "experiment configuration (examples/demo.yaml)")
@@ -142,13 +165,23 @@ void add_run_command(CLI::App& app, int& status) {
       ->check(CLI::Range(1, 1000));
   c->add_flag("--resume", *resume, "continue the experiment in --out after a crash or a kill");
   c->add_option("--lcm-url", *lcm_url, "also stop on ESTOP from this LCM provider");
-  c->callback([config, out, gait, resume, trials, lcm_url, &status] {
-    ExperimentOverrides o;
-    if (!gait->empty()) o.gait = fs::path(*gait);
-    if (*trials > 0) o.trials = *trials;
-    status = guarded_run("swimbench run", [&] {
-      return run_and_summarise(*config, *out, *resume, o, std::cout, *lcm_url);
-    });
+  c->add_option("--nodes", *nodes,
+                "none: trials in this process; sim: over LCM against the simulated set's running "
+                "nodes (swimbench launch); tank: over LCM against the tank's actuate and track")
+      ->check(CLI::IsMember({"none", "sim", "tank"}));
+  c->callback([config, out, gait, resume, trials, lcm_url, nodes, &status] {
+    RunRequest q;
+    q.config = *config;
+    q.out = *out;
+    q.resume = *resume;
+    if (!gait->empty()) q.overrides.gait = fs::path(*gait);
+    if (*trials > 0) q.overrides.trials = *trials;
+    q.lcm_url = *lcm_url;
+    q.listen_lcm = !lcm_url->empty();
+    q.target = *nodes == "sim"    ? RunRequest::Target::SimulatedNodes
+               : *nodes == "tank" ? RunRequest::Target::Tank
+                                  : RunRequest::Target::InProcess;
+    status = guarded_run("swimbench run", [&] { return run_and_summarise(q, std::cout); });
   });
 }
 

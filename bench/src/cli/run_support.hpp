@@ -22,7 +22,7 @@ class LcmEstopListener;
 // Ctrl-C, SIGTERM, on a terminal `e` + Enter, and ESTOP on LCM when given a provider URL.
 class EstopSources {
  public:
-  explicit EstopSources(bool keyboard, const std::string& lcm_url = "");
+  EstopSources(bool keyboard, const std::string& lcm_url, bool listen_lcm);
   ~EstopSources();
   EstopSources(const EstopSources&) = delete;
   EstopSources& operator=(const EstopSources&) = delete;
@@ -39,10 +39,20 @@ class EstopSources {
 void print_progress(const TrialProgress& p);
 
 // Runs the experiment, prints the summary table; 0, or 3 when stopped by an e-stop.
-// `lcm_url`: also listen for ESTOP there (empty: no LCM).
-int run_and_summarise(const std::string& config, const std::filesystem::path& out, bool resume,
-                      const ExperimentOverrides& overrides, std::ostream& os,
-                      const std::string& lcm_url = "");
+struct RunRequest {
+  std::string config;
+  std::filesystem::path out;
+  bool resume = false;
+  ExperimentOverrides overrides;
+  // Where trials run: in this process on the simulated plant; over LCM against the simulated
+  // set's nodes (plant, actuate, track); over LCM against the tank's (actuate, track).
+  enum class Target { InProcess, SimulatedNodes, Tank } target = Target::InProcess;
+  bool listen_lcm = false;  // also stop on ESTOP (always when the trials run over LCM)
+  std::string lcm_url;      // empty: LCM_DEFAULT_URL
+};
+
+// Runs the experiment, prints the summary table; 0, or 3 when stopped by an e-stop.
+int run_and_summarise(const RunRequest& request, std::ostream& os);
 
 // Bad configuration or files: 2 with the message; a store or experiment mismatch: 1.
 template <class F>

@@ -108,7 +108,8 @@ class TrialRunner {
       t.kind = kind;
       t.parameters = p;
       t.started_s = now_s();
-      const TrialResult r = run_simulated_trial(plant_, spec, fluid_, faults);
+      const TrialResult r = hooks_.run_trial ? hooks_.run_trial(spec, fluid_, faults)
+                                             : run_simulated_trial(plant_, spec, fluid_, faults);
       t.finished_s = now_s();
       t.valid = r.valid;
       t.reason = r.reason;

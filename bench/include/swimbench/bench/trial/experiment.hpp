@@ -40,6 +40,10 @@ struct ExperimentHooks {
   std::function<void(const TrialProgress&)> progress;
   std::function<SimulatedFaults(int index)> faults;  // tests inject faults into chosen trials
   std::function<void(const std::string&)> log;       // one line per planning step
+  // How a trial runs; empty: in this process on the simulated plant (run_simulated_trial).
+  std::function<TrialResult(const TrialSpec&, const optimizer::FluidModel& model_fluid,
+                            const SimulatedFaults&)>
+      run_trial;
 };
 
 struct ExperimentSummary {
