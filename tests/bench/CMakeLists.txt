@@ -51,6 +51,9 @@ add_test(NAME estop_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estop_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(estop_lcm PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME demo_multiprocess
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_multiprocess_test.sh $<TARGET_FILE:swimbench>)
+set_tests_properties(demo_multiprocess PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME demo_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.sh $<TARGET_FILE:swimbench>)
 set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)

@@ -38,6 +38,22 @@ opt::GaitFile setpoint_gait(const PlantSetup& plant, const Eigen::MatrixXd& u, i
   return f;
 }
 
+double predicted_efficiency(const ActuatorFluidModel& model, const Eigen::MatrixXd& u,
+                            const PlannerOptions& o) {
+  const Eigen::MatrixXd x = lagged_response(u, model.time_constant, o.period_s);
+  opt::GaitFile f;
+  f.fluid = model.fluid;
+  f.modes = model.realised;
+  const int points = 40;
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    std::vector<double> row;
+    for (int k = 0; k < points; ++k) row.push_back(x(k * x.rows() / points, i));
+    f.gait.push_back(row);
+  }
+  const opt::SwimmerModel sm(f.modes, f.fluid, o.segments);
+  return opt::evaluate(sm, f.make_gait()).efficiency;
+}
+
 ActuatorFluidModel plant_truth(const PlantSetup& plant) {
   ActuatorFluidModel m;
   m.fluid = plant.plant.fluid;

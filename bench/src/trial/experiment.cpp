@@ -140,6 +140,7 @@ class TrialRunner {
         best_ = t.efficiency;
         best_index_ = i;
         best_command_ = command;
+        best_kind_ = kind;
       }
     }
     if (hooks_.progress) {
@@ -180,6 +181,7 @@ class TrialRunner {
   int best_index() const { return best_index_; }
   double best() const { return best_; }
   double sign() const { return sign_ == 0.0 ? 1.0 : sign_; }
+  const std::string& best_command_kind() const { return best_kind_; }
   const opt::GaitFile& best_command() const { return best_command_; }
 
  private:
@@ -193,7 +195,7 @@ class TrialRunner {
   int next_ = 0, ran_ = 0, best_index_ = -1;
   double sign_ = 0.0, best_ = 0.0;
   opt::GaitFile best_command_;
-  std::string estop_;
+  std::string best_kind_, estop_;
 };
 
 // Everything the valid trials so far say about the actuators and the fluid.
@@ -328,6 +330,20 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
                                          ? sent_setpoints(plant, runner.best_command())
                                          : sent_setpoints(plant, start);
         const CommandPlan plan = plan_commands(model, plant.plant.actuator_shapes, from, po);
+        // A later round re-identifies with more data; a plan its own model expects to do no
+        // better than the best trial so far is not worth a trial: measured steps take over.
+        if (runner.best_index() >= 0 && runner.best_command_kind() == "model-refit") {
+          const double now_best = predicted_efficiency(model, from, po);
+          if (runner.sign() * plan.predicted_efficiency <= 1.01 * runner.sign() * now_best) {
+            char why[160];
+            std::snprintf(why, sizeof why,
+                          "re-identified: the new plan (predicted %.4f) is no better than the best "
+                          "trial on the same model (%.4f); measured steps next",
+                          plan.predicted_efficiency, now_best);
+            log(why);
+            break;
+          }
+        }
         char line[256];
         std::snprintf(line, sizeof line,
                       "identified: lag %.0f ms, drag ratio %.3g (%zu estimates), fit residual "

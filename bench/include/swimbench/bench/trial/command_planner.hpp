@@ -42,6 +42,11 @@ struct PlannerOptions {
 CommandPlan plan_commands(const ActuatorFluidModel& model, const optimizer::Design& command_shapes,
                           const Eigen::MatrixXd& start, const PlannerOptions& options);
 
+// What `model` predicts these setpoints (samples over one cycle x actuators) achieve: the
+// efficiency of the lagged states on the realised shapes in the model's fluid.
+double predicted_efficiency(const ActuatorFluidModel& model, const Eigen::MatrixXd& setpoints,
+                            const PlannerOptions& options);
+
 // The setpoints the actuator map makes of a gait file over one cycle (samples x actuators).
 Eigen::MatrixXd command_setpoints(const PlantSetup& plant, const optimizer::GaitFile& gait,
                                   int samples);

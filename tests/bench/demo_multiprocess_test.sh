@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# `swimbench demo --multiprocess`, small: the plant, actuate and track nodes as separate processes
+# (the demo moves itself into a private network namespace as root), every trial over LCM and the
+# UDP CAN transport in real time. The closed loop must beat the open-loop model optimum by 15 %
+# in 4 trials, and each trial's measured displacement per cycle (camera, tracker, BODY_STATE) must
+# agree with the plant's own (PLANT_TRUTH) within 2 %. Usage: demo_multiprocess_test.sh SWIMBENCH
+set -euo pipefail
+swimbench=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir" || true' EXIT
+if ! "$swimbench" demo --multiprocess --out "$dir/demo" --trials 4 > "$dir/out" 2> "$dir/err"; then
+  echo "FAIL: demo --multiprocess failed"; cat "$dir/out" "$dir/err"; tail -n 5 "$dir"/demo/nodes/*.log; exit 1
+fi
+cat "$dir/out"; grep -v "^trial" "$dir/err" || true
+for n in plant actuate track; do
+  [ -s "$dir/demo/nodes/$n.log" ] || { echo "FAIL: no log of the $n node"; exit 1; }
+done
+python3 - "$dir/demo" <<'PY'
+import json, sqlite3, sys
+d = sys.argv[1]
+s = json.load(open(d + "/summary.json"))
+ratio = s["best_efficiency"] / s["open_loop_efficiency"]
+print("best / open loop %.3f over %d trials (%d valid)" % (ratio, s["trials"], s["valid_trials"]))
+if s["trials"] != 4 or s["valid_trials"] < 3: sys.exit("FAIL: too few valid trials")
+if ratio < 1.15: sys.exit("FAIL: best / open loop %.3f < 1.15" % ratio)
+rows = sqlite3.connect(d + "/trials.sqlite").execute(
+    "SELECT trial, displacement, truth_displacement FROM trials WHERE valid = 1").fetchall()
+checked = 0
+for trial, measured, truth in rows:
+    if abs(truth) < 0.02: continue
+    err = abs(measured - truth) / abs(truth)
+    print("trial %d: measured %.4f, truth %.4f L per cycle (%.2f %%)" % (trial + 1, measured, truth, 100 * err))
+    if err > 0.02: sys.exit("FAIL: trial %d measured off the truth by %.2f %%" % (trial + 1, 100 * err))
+    checked += 1
+if checked < 3: sys.exit("FAIL: only %d trials compared with the truth" % checked)
+PY
+echo PASS
