@@ -131,7 +131,11 @@ int run_track(TrackOptions o) {
   auto emit = [&](const vis::Frame& frame, const vis::TrackedFrame& t) {
     out << vis::track_json_line(t) << '\n';
     if (!o.publish.empty()) {
-      const auto m = body_state_message(t, frame.utime);
+      // A source that does not know its capture time (a V4L2 camera, files) is stamped when the
+      // frame is tracked: a trial over LCM puts BODY_STATE on its clock by this time.
+      const auto m = body_state_message(
+          t,
+          frame.utime != 0 ? frame.utime : static_cast<std::int64_t>(drivers::realtime_now_us()));
       lcm->publish(o.publish, &m);
     }
     if (o.period > 0 && t.valid) window.push_back(t);
