@@ -145,7 +145,8 @@ void measured_against_predicted(const std::string& path, const std::vector<Store
           {"re-optimised", kRefit},
           {"measured step", kRefine},
           {"plant optimum", kGrade}});
-  text(img, "dashed: measured = predicted", {420, 170}, 0.4);
+  text(img, "dashed line:", {420, 170}, 0.4);
+  text(img, "measured = predicted", {420, 186}, 0.4);
   save(path, img);
 }
 
