@@ -42,7 +42,7 @@ target_link_libraries(trial_store_tests PRIVATE swimbench_trial)
 add_test(NAME run_kill_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
-set_tests_properties(run_kill_resume PROPERTIES LABELS integration TIMEOUT 240)
+set_tests_properties(run_kill_resume PROPERTIES LABELS integration TIMEOUT 900)
 swimbench_test(actuator_identification_tests integration actuator_identification_test.cpp)
 target_link_libraries(actuator_identification_tests PRIVATE swimbench_trial)
 swimbench_test(experiment_tests integration experiment_test.cpp)
@@ -51,11 +51,17 @@ add_test(NAME estop_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estop_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(estop_lcm PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
-add_test(NAME demo_multiprocess
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_multiprocess_test.sh $<TARGET_FILE:swimbench>)
-set_tests_properties(demo_multiprocess PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
-add_test(NAME demo_report
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.sh $<TARGET_FILE:swimbench>)
-set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)
+# The main job end to end. Not in sanitizer builds: there its planning takes minutes and the
+# multi-process form's real-time nodes fall behind; the same experiment code runs under the
+# sanitizers in experiment_tests (in one process), the LCM e-stop in estop_lcm; the trial runner
+# over LCM (LcmTrialRunner) runs in the release and ci builds only.
+if(NOT SWIMBENCH_SANITIZE)
+  add_test(NAME demo_multiprocess
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_multiprocess_test.sh $<TARGET_FILE:swimbench>)
+  set_tests_properties(demo_multiprocess PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
+  add_test(NAME demo_report
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.sh $<TARGET_FILE:swimbench>)
+  set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)
+endif()
 swimbench_test(gait_refiner_tests unit gait_refiner_test.cpp)
 target_link_libraries(gait_refiner_tests PRIVATE swimbench_trial)

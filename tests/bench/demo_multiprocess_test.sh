@@ -15,6 +15,8 @@ cat "$dir/out"; grep -v "^trial" "$dir/err" || true
 for n in plant actuate track; do
   [ -s "$dir/demo/nodes/$n.log" ] || { echo "FAIL: no log of the $n node"; exit 1; }
 done
+[ -s "$dir/demo/session.lcm" ] || { echo "FAIL: no LCM log of the session"; exit 1; }
+[ -s "$dir/demo/calibration.yaml" ] || { echo "FAIL: no calibration in the experiment"; exit 1; }
 python3 - "$dir/demo" <<'PY'
 import json, sqlite3, sys
 d = sys.argv[1]

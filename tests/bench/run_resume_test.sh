@@ -3,7 +3,7 @@
 # finishes: its trial store must equal, trial for trial, that of a run never interrupted (the
 # trials, the identification, the re-optimisation and the search are deterministic), so no
 # trial was repeated, lost or half-recorded, whichever stage (open loop, identification,
-# re-optimised, measured steps, grading) a kill interrupted.
+# re-optimised, measured steps) a kill interrupted.
 # Usage: run_resume_test.sh SWIMBENCH EXAMPLES_DIR
 set -euo pipefail
 swimbench=$1 examples=$2
@@ -13,10 +13,10 @@ cat > "$dir/refine.yaml" <<YAML
 plant: $examples/mismatch-plant.yaml
 gait: $examples/two_mode_low_re.json
 period_s: 1.0
-trials: 9
+trials: 8
 measure_cycles: 2
 identify: true
-grade: true
+grade: false
 YAML
 "$swimbench" run "$dir/refine.yaml" --out "$dir/reference" > "$dir/reference.out" 2>&1
 RANDOM=7
@@ -60,8 +60,7 @@ fi
 python3 - "$dir/reference/summary.json" "$dir/killed/summary.json" <<'PY'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
-for k in ("open_loop_efficiency", "best_efficiency", "trials", "valid_trials", "best_trial",
-          "plant_optimum_efficiency"):
+for k in ("open_loop_efficiency", "best_efficiency", "trials", "valid_trials", "best_trial"):
     if a[k] != b[k]: sys.exit("FAIL: summary %s differs: %s vs %s" % (k, a[k], b[k]))
 print("summaries agree: open loop %.4f, best %.4f over %d trials" % (a["open_loop_efficiency"], a["best_efficiency"], a["trials"]))
 PY

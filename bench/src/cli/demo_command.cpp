@@ -174,6 +174,10 @@ int run_demo(DemoOptions o) {
     nodes.start({exe, "track", "lcm:CAMERA", "--calib", calib, "--publish", "BODY_STATE", "--out",
                  "/dev/null"},
                 dir / "nodes/track.log");
+    // The session's log, without the camera's frames (5 MB a second): everything else on LCM.
+    nodes.start({"/usr/bin/lcm-logger", "-q", "--invert-channels", "--channel=CAMERA",
+                 fs::absolute(dir / "session.lcm").string()},
+                dir / "nodes/logger.log");
     q.target = RunRequest::Target::SimulatedNodes;
   }
   std::cout << "\n2. the closed loop: swimbench run " << o.config << " --out " << o.out

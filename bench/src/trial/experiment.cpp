@@ -12,6 +12,7 @@
 #include "swimbench/bench/trial/command_planner.hpp"
 #include "swimbench/bench/trial/gait_refiner.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
+#include "swimbench/vision/camera_calibration.hpp"
 
 namespace swimbench::bench {
 namespace {
@@ -296,6 +297,11 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     fs::copy_file(config_path, dir / "config.yaml", fs::copy_options::overwrite_existing);
     fs::copy_file(cfg.plant, dir / "plant.yaml", fs::copy_options::overwrite_existing);
     opt::write_json_file(dir / "open_loop_gait.json", opt::to_json(start));
+    // The camera calibration the simulated trials track with (the plant's lens, exactly).
+    const CameraConfig& cam = plant.camera;
+    vision::write_calibration(
+        (dir / "calibration.yaml").string(),
+        vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens));
     store.set_meta("version", SWIMBENCH_VERSION);
     store.set_meta("config", fs::absolute(config_path).string());
   }
