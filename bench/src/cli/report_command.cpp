@@ -12,6 +12,7 @@
 #include "../figures/experiment_figures.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/bench/trial/trial_details.hpp"
 #include "swimbench/bench/trial/trial_store.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
 
@@ -95,14 +96,7 @@ struct TrialView {
 };
 
 Eigen::MatrixXd field_of(const json& d) {
-  if (!d.contains("field") || !d["field"].is_array() || d["field"].empty()) return {};
-  const json& rows = d["field"];
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
-                    static_cast<Eigen::Index>(rows[0].size()));
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < rows[i].size() && j < rows[0].size(); ++j)
-      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j].get<double>();
-  return m;
+  return d.contains("field") ? matrix_from_json(d["field"]) : Eigen::MatrixXd();
 }
 
 // The sample standard deviation of the per-cycle efficiencies, with their count.

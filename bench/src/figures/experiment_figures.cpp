@@ -54,6 +54,12 @@ void legend(cv::Mat& img, cv::Point at,
   }
 }
 
+const std::vector<std::pair<std::string, cv::Scalar>> kKinds = {{"open loop", kOpenLoop},
+                                                                {"identification", kIdentify},
+                                                                {"re-optimised", kRefit},
+                                                                {"measured step", kRefine},
+                                                                {"plant optimum", kGrade}};
+
 void dashed(cv::Mat& img, cv::Point a, cv::Point b, cv::Scalar c) {
   const double len = cv::norm(b - a);
   for (double s = 0; s < len; s += 12) {
@@ -107,13 +113,9 @@ void learning_curve(const std::string& path, const std::vector<StoredTrial>& tri
            ax.at(ax.x1, 0.95 * sign * plant_optimum), kGrid);
   }
   text(img, "Learning curve: best so far (black) and every trial", {80, 24}, 0.55);
-  legend(img, {600, 60},
-         {{"open loop", kOpenLoop},
-          {"identification", kIdentify},
-          {"re-optimised", kRefit},
-          {"measured step", kRefine},
-          {"plant optimum", kGrade},
-          {"invalid (x)", kInvalid}});
+  auto keys = kKinds;
+  keys.push_back({"invalid (x)", kInvalid});
+  legend(img, {600, 60}, keys);
   text(img, "dashed lines: open loop,", {600, 190}, 0.4);
   text(img, "plant optimum and", {600, 206}, 0.4);
   text(img, "95 % of it (grey)", {600, 222}, 0.4);
@@ -139,12 +141,7 @@ void measured_against_predicted(const std::string& path, const std::vector<Store
       cv::circle(img, ax.at(t.predicted_efficiency, t.efficiency), 5, colour_of(t.kind), cv::FILLED,
                  cv::LINE_AA);
   text(img, "Measured against predicted efficiency", {80, 24}, 0.55);
-  legend(img, {420, 60},
-         {{"open loop", kOpenLoop},
-          {"identification", kIdentify},
-          {"re-optimised", kRefit},
-          {"measured step", kRefine},
-          {"plant optimum", kGrade}});
+  legend(img, {420, 60}, kKinds);
   text(img, "dashed line:", {420, 170}, 0.4);
   text(img, "measured = predicted", {420, 186}, 0.4);
   save(path, img);

@@ -11,6 +11,7 @@
 #include "swimbench/bench/trial/actuator_identification.hpp"
 #include "swimbench/bench/trial/command_planner.hpp"
 #include "swimbench/bench/trial/gait_refiner.hpp"
+#include "swimbench/bench/trial/trial_details.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
 #include "swimbench/vision/camera_calibration.hpp"
 
@@ -31,30 +32,6 @@ std::vector<double> flatten(const opt::GaitFile& g) {
   std::vector<double> v;
   for (const auto& row : g.gait) v.insert(v.end(), row.begin(), row.end());
   return v;
-}
-
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-Eigen::MatrixXd matrix_from_json(const json& rows) {
-  if (!rows.is_array() || rows.empty() || !rows[0].is_array()) return {};
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
-                    static_cast<Eigen::Index>(rows[0].size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (!rows[i].is_array() || rows[i].size() != rows[0].size()) return {};
-    for (std::size_t j = 0; j < rows[i].size(); ++j) {
-      if (!rows[i][j].is_number()) return {};
-      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j].get<double>();
-    }
-  }
-  return m;
 }
 
 // Clamped as the client's envelope clamps them, which is what the robot really got.
