@@ -1,9 +1,13 @@
 // One full evaluation (exact displacement, Lie-bracket estimate, cost) of a two-mode swimmer,
-// and its parts, over the segment count N and the number of time samples.
+// and its parts, over the segment count N and the number of time samples; and the exact
+// gradient's cost in evaluations for every swimmer at both Re.
 //   build/release/benchmarks/bench_evaluate --benchmark_repetitions=5
 //     --benchmark_report_aggregates_only=true
+//   build/release/benchmarks/bench_evaluate --benchmark_filter=GradientInEvaluations
+//     --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -90,21 +94,52 @@ void BM_Connection(benchmark::State& state) {
 BENCHMARK(BM_Connection)->ArgName("N")->Arg(100)->Unit(benchmark::kMicrosecond);
 
 // The exact gradient of the efficiency with respect to every decision variable, against one
-// evaluation of the same swimmer (BM_FullEvaluation) for the cost ratio.
-void BM_ExactGradient(benchmark::State& state) {
-  const auto kind = parse_swimmer(state.range(0) == 0 ? "serpenoid" : "modes:2");
-  const FluidModel f = fluid(static_cast<int>(state.range(1)));
-  const DesignVariables vars(starting_design(kind, f, 10), free_modes(kind));
-  const Eigen::VectorXd x = vars.initial();
-  for (auto _ : state) benchmark::DoNotOptimize(parts_gradient(vars, x).cost);
-  state.counters["variables"] = vars.size();
+// evaluation (exact displacement, bracket estimate, cost) of the same swimmer at the same point:
+// gradient_in_evaluations is the gradient's cost in evaluations. Swimmers: 0 three-link,
+// 1 serpenoid, 2 modes:2, 3 modes:3, 4 flexible, at their starting designs.
+const char* const kSwimmers[] = {"three-link", "serpenoid", "modes:2", "modes:3", "flexible"};
+
+DesignVariables swimmer_variables(const benchmark::State& state) {
+  const auto kind = parse_swimmer(kSwimmers[state.range(0)]);
+  return DesignVariables(starting_design(kind, fluid(static_cast<int>(state.range(1))), 10),
+                         free_modes(kind));
 }
-BENCHMARK(BM_ExactGradient)
-    ->ArgNames({"modes2", "highRe"})
-    ->Args({0, 0})
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Unit(benchmark::kMillisecond);
+
+// Both in one loop, alternating, each timed on its own clock: this VM's speed drifts by up to a
+// third between runs, so the ratio is only meaningful from the same iterations.
+void BM_GradientInEvaluations(benchmark::State& state) {
+  const DesignVariables vars = swimmer_variables(state);
+  const Eigen::VectorXd x = vars.initial();
+  const GaitFile f = vars.to_file(x);
+  const SwimmerModel model(f.modes, f.fluid, 100);
+  const Gait gait = f.make_gait();
+  using Clock = std::chrono::steady_clock;
+  Clock::duration evaluation{}, gradient{};
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(evaluate(model, gait).efficiency);
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(parts_gradient(vars, x).cost);
+    const auto t2 = Clock::now();
+    evaluation += t1 - t0;
+    gradient += t2 - t1;
+  }
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["variables"] = vars.size();
+  state.counters["evaluation_ms"] =
+      std::chrono::duration<double, std::milli>(evaluation).count() / iterations;
+  state.counters["gradient_ms"] =
+      std::chrono::duration<double, std::milli>(gradient).count() / iterations;
+  state.counters["gradient_in_evaluations"] = std::chrono::duration<double>(gradient).count() /
+                                              std::chrono::duration<double>(evaluation).count();
+}
+
+void swimmers_at_both_re(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"swimmer", "highRe"})->Unit(benchmark::kMillisecond);
+  for (int re : {0, 1})
+    for (int k = 0; k < 5; ++k) b->Args({k, re});
+}
+BENCHMARK(BM_GradientInEvaluations)->Apply(swimmers_at_both_re);
 
 }  // namespace
 

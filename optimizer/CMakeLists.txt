@@ -4,6 +4,7 @@ add_library(swimbench_optimizer
   src/shape_mode.cpp
   src/gait.cpp
   src/swimmer_model.cpp
+  src/swimmer_adjoint.cpp
   src/displacement.cpp
   src/cost.cpp
   src/evaluation.cpp

@@ -23,6 +23,11 @@ constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -218
                  b6 = 11.0 / 84;
 constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                  e6 = 22.0 / 525, e7 = -1.0 / 40;
+// Shampine's continuous extension of the pair (fourth order inside a step, the solution itself
+// at both ends), so that poses inside a step cost no extra evaluations.
+constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
+                 d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
+                 d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
 
 using State = Eigen::Vector3d;
 
@@ -53,7 +58,14 @@ State rate(const State& y, const Twist& xi) {
 
 struct Step {
   State y5, k7, err;
+  State dense;  // h * (d1 k1 + d3 k3 + ... + d7 k7)
 };
+
+// The pose at t + theta h inside an accepted step from y (first stage k1).
+State dense_output(const State& y, const State& k1, double h, const Step& s, double theta) {
+  const State r2 = s.y5 - y, r3 = h * k1 - r2, r4 = r2 - h * s.k7 - r3;
+  return y + theta * (r2 + (1 - theta) * (r3 + theta * (r4 + (1 - theta) * s.dense)));
+}
 
 // One Dormand-Prince step from (t, y) with first stage k1.
 Step dopri_step(BodyVelocity& xi, double t, const State& y, const State& k1, double h) {
@@ -66,6 +78,7 @@ Step dopri_step(BodyVelocity& xi, double t, const State& y, const State& k1, dou
   s.y5 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
   s.k7 = rate(s.y5, xi(t + h));
   s.err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * s.k7);
+  s.dense = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * s.k7);
   return s;
 }
 }  // namespace
@@ -89,11 +102,11 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
   State k1 = rate(y, xi(0.0));
   // Step between the gait's knots: inside each piece the body velocity is smooth, so the
   // fifth-order pair keeps its order and its error estimate stays honest. xi is continuous at
-  // a knot, so the last stage still serves as the next first one.
-  std::vector<double> knots = gait.breakpoints();
-  knots.insert(knots.end(), stops.begin(), stops.end());
-  std::sort(knots.begin(), knots.end());
-  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  // a knot, so the last stage still serves as the next first one. Stops do not shorten steps:
+  // their poses come from the step's continuous extension.
+  const std::vector<double> knots = gait.breakpoints();
+  if (!std::is_sorted(stops.begin(), stops.end()))
+    throw std::invalid_argument("integration stops must be sorted");
   poses.clear();
   std::size_t next_stop = 0;
   std::size_t next = 1;
@@ -116,15 +129,17 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
     }
     norm = std::sqrt(norm / 3.0);
     if (norm <= 1.0) {
-      t = last_in_piece ? stop : t + h;
+      const double end = last_in_piece ? stop : t + h;
+      for (; next_stop < stops.size() && stops[next_stop] <= end + 1e-15; ++next_stop) {
+        const double theta = std::clamp((stops[next_stop] - t) / h, 0.0, 1.0);
+        const State p = dense_output(y, k1, h, step, theta);
+        poses.emplace_back(p.x(), p.y(), p.z());
+      }
+      t = end;
       y = y5;
       k1 = step.k7;  // first same as last
       ++out.steps;
       out.step_times.push_back(t);
-      while (next_stop < stops.size() && stops[next_stop] <= t + 1e-15) {
-        poses.emplace_back(y.x(), y.y(), y.z());
-        ++next_stop;
-      }
     } else {
       ++out.rejected_steps;
     }

@@ -1,6 +1,7 @@
 #include "swimbench/optimizer/efficiency_gradient.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -13,41 +14,86 @@ namespace {
 
 using detail::GaitBasis;
 using detail::mode_points;
+using detail::ModePoint;
+
+// Every free mode control point's profile at the nodes, and what a scalar's sensitivities weigh
+// on each mode summed over all samples: a mode point's derivative is then one dot product at the
+// end, however many samples and points there are.
+class ModePointSums {
+ public:
+  ModePointSums(const SwimmerModel& model, const std::vector<ModePoint>& points)
+      : points_(points), before_(model.mode_count()), after_(model.mode_count()) {
+    for (const auto& p : points_) {
+      std::vector<double> pb, pa;
+      for (double s : model.nodes()) {
+        pb.push_back(p.basis.tangent_angle(s, false));
+        pa.push_back(p.basis.tangent_angle(s, true));
+      }
+      phi_before_.push_back(std::move(pb));
+      phi_after_.push_back(std::move(pa));
+      free_.push_back(p.mode);
+    }
+    std::sort(free_.begin(), free_.end());
+    free_.erase(std::unique(free_.begin(), free_.end()), free_.end());
+  }
+  void add(const ShapeSensitivity& s, const double* b, double scale) {
+    for (int i : free_) s.mode_weights(i, b[i], scale, before_[i], after_[i]);
+  }
+  double value(std::size_t k) const {
+    const int i = points_[k].mode;
+    double sum = 0.0;
+    for (std::size_t n = 0; n < before_[i].size(); ++n)
+      sum += before_[i][n] * phi_before_[k][n] + after_[i][n] * phi_after_[k][n];
+    return sum;
+  }
+
+ private:
+  const std::vector<ModePoint>& points_;
+  std::vector<std::vector<double>> before_, after_, phi_before_, phi_after_;
+  std::vector<int> free_;
+};
+
+std::vector<ShapeDirection> shape_directions(const SwimmerModel& model) {
+  std::vector<ShapeDirection> out;
+  for (int i = 0; i < model.mode_count(); ++i) out.push_back(model.shape_direction(i));
+  return out;
+}
 
 // High Re: cost = (mean_t r)^(1/4), r = F' M^-1 F with F = M bdd + C the generalised force and
-// C = (sum_k dM/db_k bd_k) bd - 1/2 (bd' dM/db_l bd)_l. A gait control point moves b, bd and
-// bdd by (beta, beta', beta'') along one shape variable i, so with a = M^-1 F,
-//   dr = beta X_i + beta' Y_i + beta'' Z_i,
-//   X_i = 2 a' dM_i bdd + 2 a' (D_bd dM_i) bd - bd' (D_a dM_i) bd - a' dM_i a,
-//   Y_i = 2 a'(dM_i bd + Mdot e_i - ((dM_l bd)_i)_l),   Z_i = 2 F_i,
-// where D_v dM_i is the derivative of dM/db_i along v: the second derivatives of M enter only
-// along bd and along a, taken per sample by central differences of the exact dM/db (the model
-// has no third-order kinematics), four evaluations whatever the number of modes. Mode control
-// points: forward differences of the whole cost, whose sample grid is fixed so it is a smooth
-// function of them.
-void high_re_cost_gradient(const DesignVariables& vars, const Eigen::VectorXd& x,
-                           const SwimmerModel& model, const Gait& gait, const GradientOptions& o,
-                           GaitBasis& basis, PartsGradient& out) {
-  const GaitFile f = vars.to_file(x);
+// C = (sum_k dM/db_k bd_k) bd - 1/2 (bd' dM/db_l bd)_l. With a = M^-1 F, a change delta of M's
+// dependence on the shape (a shape variable b_i, or a mode's profile) changes r by
+//   <delta M, 2 a bdd' - a a'> + D_bd <delta M, 2 a bd'> - D_a <delta M, bd bd'>
+// (D_v the derivative along v of the shape), and a gait control point also moves bd and bdd:
+//   Y_i = 2 a'(dM_i bd + Mdot e_i - ((dM_l bd)_i)_l) per unit bd_i,   Z_i = 2 F_i per unit bdd_i.
+// The three bracketed scalars are metric sensitivities (one reverse pass each); the two
+// derivatives along bd and a by central differences of exact sensitivities (the model has no
+// third-order kinematics): five passes per sample whatever the number of variables.
+void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& model, const Gait& gait,
+                           const GradientOptions& o, GaitBasis& basis,
+                           const std::vector<ModePoint>& points, PartsGradient& out) {
   const int m = model.mode_count(), samples = o.time_samples;
+  const auto dirs = shape_directions(model);
+  ModePointSums mode_sums(model, points);
   auto ws = model.make_workspace();
-  LocalQuantities lq, plus, minus;
-  Eigen::VectorXd b(m), bd(m), bdd(m), bp(m);
-  std::vector<Eigen::MatrixXd> d_bd(m), d_a(m);
-  // D_v dM_i for every i, by central differences along v.
-  auto along = [&](const Eigen::VectorXd& v, std::vector<Eigen::MatrixXd>& out_d) {
+  LocalQuantities lq;
+  Eigen::VectorXd b(m), bd(m), bdd(m);
+  struct Term {
+    ShapeSensitivity s;
+    Eigen::VectorXd b;
+    double weight;
+  };
+  std::vector<Term> terms;
+  // D_v of the sensitivity of l' (delta M) r, by central differences along v.
+  auto along = [&](const Eigen::VectorXd& v, const Eigen::VectorXd& l, const Eigen::VectorXd& r,
+                   double sign) {
     const double norm = v.norm();
-    if (!(norm > 0.0)) {
-      for (auto& d : out_d) d = Eigen::MatrixXd::Zero(m, m);
-      return;
-    }
+    if (!(norm > 0.0)) return;
     const double step = 1e-4 * std::max(1.0, b.norm()) / norm;
-    bp = b + step * v;
-    model.evaluate(bp.data(), Need::MetricDerivative, plus, ws);
-    bp = b - step * v;
-    model.evaluate(bp.data(), Need::MetricDerivative, minus, ws);
-    for (int i = 0; i < m; ++i)
-      out_d[i] = (plus.metric_derivative[i] - minus.metric_derivative[i]) / (2 * step);
+    for (double side : {1.0, -1.0}) {
+      Eigen::VectorXd bp = b + side * step * v;
+      ShapeSensitivity s = model.metric_sensitivity(bp.data(), l, r, ws);
+      terms.push_back({std::move(s), std::move(bp), sign * side / (2 * step)});
+    }
   };
   Eigen::RowVectorXd grad = Eigen::RowVectorXd::Zero(vars.size());
   double mean_r = 0.0;
@@ -63,38 +109,30 @@ void high_re_cost_gradient(const DesignVariables& vars, const Eigen::VectorXd& x
     for (int l = 0; l < m; ++l) force(l) -= 0.5 * bd.dot(dm[l] * bd);
     const Eigen::VectorXd a = mm.ldlt().solve(force);
     mean_r += a.dot(force) / samples;
-    along(bd, d_bd);
-    along(a, d_a);
+    terms.clear();
+    // <delta M, 2 a bdd' - a a'> = a' (delta M) (2 bdd - a).
+    terms.push_back({model.metric_sensitivity(b.data(), a, 2 * bdd - a, ws), b, 1.0});
+    along(bd, 2 * a, bd, 1.0);
+    along(a, bd, bd, -1.0);
     for (int i = 0; i < m; ++i) {
+      double xi = 0.0;
+      for (const auto& term : terms) xi += term.weight * term.s.dot(dirs[i]);
       Eigen::VectorXd dy = dm[i] * bd + mdot.col(i);
       for (int l = 0; l < m; ++l) dy(l) -= (dm[l] * bd)(i);
-      const double xi =
-          2 * a.dot(dm[i] * bdd) + 2 * a.dot(d_bd[i] * bd) - bd.dot(d_a[i] * bd) - a.dot(dm[i] * a);
       const double yi = 2 * a.dot(dy), zi = 2 * force(i);
-      const int rows = static_cast<int>(f.gait[i].size());
+      const int rows = static_cast<int>(vars.start().gait[i].size());
       for (int j = 0; j < rows; ++j) {
         const auto bj = basis.at(rows, j, t);
         grad(vars.gait_offset(i) + j) +=
             (bj.value * xi + bj.rate * yi + bj.acceleration * zi) / samples;
       }
     }
+    for (const auto& term : terms) mode_sums.add(term.s, term.b.data(), term.weight / samples);
   }
   out.cost = std::pow(std::max(0.0, mean_r), 0.25);
   const double outer = mean_r > 0 ? 0.25 * std::pow(mean_r, -0.75) : 0.0;
+  for (std::size_t k = 0; k < points.size(); ++k) grad(points[k].index) = mode_sums.value(k);
   out.cost_gradient = outer * grad;
-  // Forward differences from the cost at x (computed above): one sweep per mode control point,
-  // with an error of order step * (second derivative) / 2, about 1e-8 relative here.
-  for (int i = 0; i < static_cast<int>(f.modes.size()); ++i)
-    for (int j = 0; j < vars.mode_length(i); ++j) {
-      const int k = vars.mode_offset(i) + j;
-      const double step = 1e-7 * std::max(1.0, std::abs(x(k)));
-      Eigen::VectorXd xp = x;
-      xp(k) += step;
-      const GaitFile fp = vars.to_file(xp);
-      const double cp =
-          gait_cost(SwimmerModel(fp.modes, fp.fluid, o.segments), fp.make_gait(), o.time_samples);
-      out.cost_gradient(k) = (cp - out.cost) / step;
-    }
 }
 
 }  // namespace
@@ -106,20 +144,12 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
   const Gait gait = f.make_gait();
   const int m = model.mode_count(), n = vars.size();
   const auto points = mode_points(vars);
+  const auto dirs = shape_directions(model);
+  auto ws = model.make_workspace();
   GaitBasis basis;
   PartsGradient out;
   out.displacement_gradient = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n);
   out.cost_gradient = Eigen::RowVectorXd::Zero(n);
-
-  // Every direction at a shape b: along each b_i, then along each free mode control point.
-  auto directions = [&](const Eigen::VectorXd& b) {
-    std::vector<ShapeDirection> dirs;
-    for (int i = 0; i < m; ++i) dirs.push_back(model.shape_direction(i));
-    for (const auto& p : points)
-      dirs.push_back(model.mode_direction(
-          b, p.mode, [&](double s, bool after) { return p.basis.tangent_angle(s, after); }));
-    return dirs;
-  };
 
   // Displacement: poses at Gauss points of every knot interval.
   std::vector<double> gx, gw, times, weights;
@@ -140,34 +170,43 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
   to_coordinates.topLeftCorner<2, 2>() << std::cos(g1.theta()), -std::sin(g1.theta()),
       std::sin(g1.theta()), std::cos(g1.theta());
   Eigen::VectorXd b(m), bd(m);
+  std::vector<ModePointSums> displacement_sums(3, ModePointSums(model, points));
+  std::vector<Eigen::Vector3d> lambda(3);
   for (std::size_t q = 0; o.displacement_gradient && q < times.size(); ++q) {
     const double t = times[q];
     gait.sample(t, b.data(), bd.data());
+    // Row r of the end pose's change is lambda_r . (dA bd) with lambda_r row r of w.
     const Eigen::Matrix3d w = weights[q] * to_coordinates * (g1_inv * poses[q]).adjoint();
+    for (int r = 0; r < 3; ++r) lambda[r] = w.row(r).transpose();
     LocalQuantities at;
-    const auto d = model.derivatives(b, directions(b), Need::Connection, &at);
-    const Matrix3X& a = at.connection;
-    for (int i = 0; i < m; ++i) {
-      const Eigen::Vector3d u = d[i].connection * bd;
-      const int rows = static_cast<int>(f.gait[i].size());
-      for (int j = 0; j < rows; ++j) {
-        const auto bj = basis.at(rows, j, t);
-        out.displacement_gradient.col(vars.gait_offset(i) + j) +=
-            w * (u * bj.value + a.col(i) * bj.rate);
+    const auto sens = model.connection_sensitivities(b.data(), bd.data(), lambda, ws, &at);
+    for (int r = 0; r < 3; ++r) {
+      for (int i = 0; i < m; ++i) {
+        const double u = sens[r].dot(dirs[i]), rate = lambda[r].dot(at.connection.col(i));
+        const int rows = static_cast<int>(f.gait[i].size());
+        for (int j = 0; j < rows; ++j) {
+          const auto bj = basis.at(rows, j, t);
+          out.displacement_gradient(r, vars.gait_offset(i) + j) += u * bj.value + rate * bj.rate;
+        }
       }
+      displacement_sums[r].add(sens[r], b.data(), 1.0);
     }
-    for (std::size_t k = 0; k < points.size(); ++k)
-      out.displacement_gradient.col(points[k].index) += w * (d[m + k].connection * bd);
   }
+  if (o.displacement_gradient)
+    for (int r = 0; r < 3; ++r)
+      for (std::size_t k = 0; k < points.size(); ++k)
+        out.displacement_gradient(r, points[k].index) += displacement_sums[r].value(k);
 
   // Cost.
   if (f.fluid.re == Regime::Low) {
+    ModePointSums cost_sums(model, points);
     double mean = 0.0;
     for (int q = 0; q < o.time_samples; ++q) {
       const double t = static_cast<double>(q) / o.time_samples;
       gait.sample(t, b.data(), bd.data());
       LocalQuantities at;
-      const auto d = model.derivatives(b, directions(b), Need::Metric, &at);
+      // Sensitivity of bd' dM bd.
+      const ShapeSensitivity sens = model.metric_sensitivity(b.data(), bd, bd, ws, &at);
       const Eigen::MatrixXd& mm = at.metric;
       const double power = std::max(0.0, bd.dot(mm * bd));  // as gait_cost
       mean += std::sqrt(power) / o.time_samples;
@@ -175,8 +214,7 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
       const double scale = 1.0 / (2.0 * std::sqrt(power) * o.time_samples);
       const Eigen::VectorXd mb = mm * bd;
       for (int i = 0; i < m; ++i) {
-        const Eigen::MatrixXd& dm = d[i].metric;
-        const double dp = bd.dot(dm * bd);
+        const double dp = sens.dot(dirs[i]);
         const int rows = static_cast<int>(f.gait[i].size());
         for (int j = 0; j < rows; ++j) {
           const auto bj = basis.at(rows, j, t);
@@ -184,13 +222,14 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
               scale * (dp * bj.value + 2.0 * mb(i) * bj.rate);
         }
       }
-      for (std::size_t k = 0; k < points.size(); ++k)
-        out.cost_gradient(points[k].index) += scale * bd.dot(d[m + k].metric * bd);
+      cost_sums.add(sens, b.data(), scale);
     }
+    for (std::size_t k = 0; k < points.size(); ++k)
+      out.cost_gradient(points[k].index) += cost_sums.value(k);
     out.cost = mean;
   } else {
     out.cost_exact = false;
-    high_re_cost_gradient(vars, x, model, gait, o, basis, out);
+    high_re_cost_gradient(vars, model, gait, o, basis, points, out);
   }
   return out;
 }

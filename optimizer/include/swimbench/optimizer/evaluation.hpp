@@ -34,7 +34,9 @@ struct DisplacementIntegration {
 // Dormand-Prince 5(4) pair in the global chart (x, y, theta) of SE(2).
 DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
                                            double tolerance = 1e-8);
-// The same, also stopping at `stops` (sorted, inside (0, 1)) and recording the pose there.
+// The same, also recording the pose at `stops` (sorted, inside [0, 1]) from the continuous
+// extension of the step that covers each (fourth order: errors of the steps' own size, and no
+// step is shortened for a stop).
 DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait& gait,
                                            double tolerance, const std::vector<double>& stops,
                                            std::vector<SE2>& poses);

@@ -38,6 +38,20 @@ struct ShapeDirection {
   std::vector<double> profile_before, profile_after;
 };
 
+// The gradient of a scalar that changes linearly with a ShapeDirection, entry by entry in the
+// direction's own layout: the scalar's change along d is dot(d). One reverse (adjoint) pass over
+// the body gives it at the cost of about one evaluation, whatever the number of directions it is
+// then applied to, which is what makes the co-optimisation's gradient cheap.
+struct ShapeSensitivity {
+  std::vector<double> theta_before, theta_after;      // per node
+  std::vector<double> profile_before, profile_after;  // node-major, n * m + i
+  double dot(const ShapeDirection& d) const;
+  // Along changing mode i's profile by phi while the body sits at b: sum over nodes of
+  // (s_theta b_i + s_profile_i) phi, i.e. these weights against phi at the nodes.
+  void mode_weights(int mode, double b_mode, double scale, std::vector<double>& before,
+                    std::vector<double>& after) const;
+};
+
 // First-order change of the local quantities along a ShapeDirection.
 struct LocalDerivative {
   Matrix3X connection;     // reported frame
@@ -74,6 +88,8 @@ class SwimmerModel {
     std::vector<double> g_prev, g_cur, g_mid, dg_prev, dg_cur, dg_mid;
     Eigen::MatrixXd full;
     std::vector<Eigen::MatrixXd> dfull;
+    std::vector<double> blocks, weighted;  // the reverse pass's row blocks, two per node
+    std::vector<double> adj_p, adj_dp;     // its position and shape-derivative adjoints
   };
   Workspace make_workspace() const;
 
@@ -110,6 +126,18 @@ class SwimmerModel {
     return d;
   }
   ShapeDirection shape_direction(int k) const;  // along b_k
+
+  // Reverse counterparts of derivatives(), one pass for all directions: the sensitivity of
+  // lambda_r . (dA bdot) for each lambda_r (A the reported-frame connection at b), and of
+  // v' dM w (M the reduced metric). `base` receives the connection (and, for the metric, the
+  // metric) at b.
+  std::vector<ShapeSensitivity> connection_sensitivities(const double* b, const double* bdot,
+                                                         const std::vector<Eigen::Vector3d>& lambda,
+                                                         Workspace& ws,
+                                                         LocalQuantities* base = nullptr) const;
+  ShapeSensitivity metric_sensitivity(const double* b, const Eigen::VectorXd& v,
+                                      const Eigen::VectorXd& w, Workspace& ws,
+                                      LocalQuantities* base = nullptr) const;
   // Local body velocity [v_t, v_n, omega] of every node's frame (head side at a joint) while the
   // shape moves at bdot and the body swims as the connection says: what the drag acts on.
   Matrix3X local_velocities(const Eigen::VectorXd& b, const Eigen::VectorXd& bdot) const;
@@ -139,6 +167,20 @@ class SwimmerModel {
   void fused_quadrature(const double* b, Workspace& ws, CentreSums& centre) const;
   void finish(Need need, const CentreSums& centre, LocalQuantities& out, Workspace& ws) const;
   void node_row_block(int node, bool after, const Workspace& ws, double* g) const;
+  // The reverse pass (swimmer_adjoint.cpp). prepare_reverse() computes the kinematics, the row
+  // blocks and the local quantities at b; reverse_pass() then runs any number of seeds.
+  struct AdjointSeed {
+    // The pulled-back metric's part: S = p q' (d x d, symmetric as a whole), and the scalar is
+    // sum_q w_q <mu G_q S, dG_q>, i.e. <S / 2, dF>.
+    Eigen::MatrixXd p, q;
+    double cx = 0.0, cy = 0.0, mean_theta = 0.0;    // weights on the reported frame's change
+    Eigen::Matrix<double, 2, Eigen::Dynamic> rate;  // on d(centroid rate), 2 x m (or empty)
+    Eigen::RowVectorXd theta_rate;                  // on d(mean theta rate), m (or empty)
+  };
+  void prepare_reverse(const double* b, Need need, LocalQuantities& out, CentreSums& centre,
+                       Workspace& ws) const;
+  void reverse_pass(const std::vector<AdjointSeed>& seeds, Workspace& ws,
+                    std::vector<ShapeSensitivity>& out) const;
 
   Design design_;
   FluidModel fluid_;
