@@ -415,9 +415,11 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
                    ? "lie-bracket (displacement from the Lie-bracket estimate; cost as exact)"
                : options.gradient == "exact"
                    ? (r.file.fluid.re == Regime::Low
-                          ? "exact (SE(2) variation of the displacement, derivative of the cost)"
-                          : "exact displacement; cost: gait from exact dM/db with d2M by "
-                            "differences per sample, modes by forward differences")
+                          ? "exact (SE(2) variation of the displacement, derivative of the cost; "
+                            "adjoint of the body quadrature)"
+                          : "exact displacement; cost exact in dM, its second derivatives "
+                            "along bdot and M^-1 F by central differences per sample (adjoint "
+                            "of the body quadrature)")
                    : "central differences on a frozen integration schedule";
   return r;
 }

@@ -1,6 +1,8 @@
 // Convergence in the segment count N: second order for smooth modes, exact for joints.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "test_swimmers.hpp"
 
 namespace swimbench::optimizer {
@@ -61,6 +63,36 @@ TEST(Convergence, IntegrationToleranceControlsTheError) {
   }
   EXPECT_GT(exact_displacement(model, gait, 1e-11).steps,
             exact_displacement(model, gait, 1e-5).steps);
+}
+
+// Poses inside steps come from the pair's continuous extension: against a fixed-step
+// integration to each stop (4000 steps plus the gait's knots, whose own error is far below the
+// tolerance), and recording them changes no step.
+TEST(Convergence, PosesAtStopsMatchAFineIntegrationToThem) {
+  const SwimmerModel model(two_spline_modes(), low_re(), 60);
+  const Gait gait(circle_gait(3.0));
+  const std::vector<double> stops = {0.013, 0.25, 0.31, 0.5, 0.777, 0.9501, 1.0};
+  std::vector<SE2> poses;
+  const auto with = exact_displacement(model, gait, 1e-10, stops, poses);
+  const auto without = exact_displacement(model, gait, 1e-10);
+  EXPECT_EQ(with.steps, without.steps);
+  EXPECT_EQ(with.displacement.x(), without.displacement.x());
+  ASSERT_EQ(poses.size(), stops.size());
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    std::vector<double> schedule;
+    for (int j = 1; j <= 4000; ++j) schedule.push_back(stops[k] * j / 4000.0);
+    for (double knot : gait.breakpoints())
+      if (knot > 0.0 && knot < stops[k]) schedule.push_back(knot);
+    std::sort(schedule.begin(), schedule.end());
+    schedule.erase(std::unique(schedule.begin(), schedule.end(),
+                               [](double l, double r) { return r - l < 1e-12; }),
+                   schedule.end());
+    const SE2 fine = displacement_on_schedule(model, gait, schedule);
+    EXPECT_NEAR(poses[k].x(), fine.x(), 1e-8) << "stop " << stops[k];
+    EXPECT_NEAR(poses[k].y(), fine.y(), 1e-8) << "stop " << stops[k];
+    EXPECT_NEAR(poses[k].theta(), fine.theta(), 1e-8) << "stop " << stops[k];
+  }
+  EXPECT_THROW(exact_displacement(model, gait, 1e-10, {0.5, 0.2}, poses), std::invalid_argument);
 }
 
 }  // namespace

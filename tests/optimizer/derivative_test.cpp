@@ -1,5 +1,8 @@
-// Directional derivatives of the connection and the reduced metric, against central differences.
+// Directional derivatives of the connection and the reduced metric, against central differences;
+// the reverse pass (sensitivities) against those forward derivatives.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "test_swimmers.hpp"
 
@@ -60,6 +63,69 @@ TEST(Derivative, AlongAModeControlPointMatchesDifferences) {
           << fluid.name() << " j=" << j;
       EXPECT_LT(rel(d.metric, (p.metric - m.metric) / (2 * h)), 1e-6) << fluid.name() << " j=" << j;
     }
+  }
+}
+
+// The reverse pass gives, for one scalar, what the forward pass gives direction by direction:
+// checked on joint, fourier and spline modes together, along the shape variables, mode control
+// points and one direction that changes every angle and every profile (tail and head side apart).
+TEST(Adjoint, ReversePassMatchesTheForwardDerivativeAlongEveryDirection) {
+  for (const auto fluid : {low_re(), high_re()}) {
+    const SwimmerModel model(mixed(kControl), fluid, 60);
+    const Eigen::Vector3d b(1.2, -2.0, 0.7), bd(0.4, 1.1, -0.8);
+    const int nodes = model.node_count(), m = 3;
+    std::vector<ShapeDirection> dirs;
+    for (int k = 0; k < m; ++k) dirs.push_back(model.shape_direction(k));
+    for (int j : {0, 2, 4}) {
+      std::vector<double> unit(kControl.size(), 0.0);
+      unit[j] = 1.0;
+      const ShapeMode basis = ShapeMode::spline(unit);
+      dirs.push_back(model.mode_direction(
+          b, 0, [&](double s, bool after) { return basis.tangent_angle(s, after); }));
+    }
+    ShapeDirection any;
+    for (int n = 0; n < nodes; ++n) {
+      any.theta_before.push_back(std::sin(1.3 * n));
+      any.theta_after.push_back(std::sin(1.3 * n + 0.2));
+      for (int i = 0; i < m; ++i) {
+        any.profile_before.push_back(std::cos(0.7 * n + i));
+        any.profile_after.push_back(std::cos(0.7 * n + i + 0.1));
+      }
+    }
+    dirs.push_back(any);
+    LocalQuantities forward_base;
+    const auto forward = model.derivatives(b, dirs, Need::Metric, &forward_base);
+
+    const std::vector<Eigen::Vector3d> lambda = {
+        {1.0, 0.0, 0.0}, {0.3, -1.2, 0.5}, {-0.4, 0.8, 2.0}};
+    const Eigen::Vector3d v(0.9, -0.3, 0.6), w(-0.2, 1.4, 0.5);
+    auto ws = model.make_workspace();
+    LocalQuantities cbase, mbase;
+    const auto cs = model.connection_sensitivities(b.data(), bd.data(), lambda, ws, &cbase);
+    const auto ms = model.metric_sensitivity(b.data(), v, w, ws, &mbase);
+    EXPECT_LT(rel(cbase.connection, forward_base.connection), 1e-12) << fluid.name();
+    EXPECT_LT(rel(mbase.metric, forward_base.metric), 1e-12) << fluid.name();
+    for (std::size_t k = 0; k < dirs.size(); ++k) {
+      for (std::size_t r = 0; r < lambda.size(); ++r) {
+        const double want = lambda[r].dot(forward[k].connection * bd);
+        EXPECT_NEAR(cs[r].dot(dirs[k]), want, 1e-10 * (1.0 + std::abs(want)))
+            << fluid.name() << " direction " << k << " lambda " << r;
+      }
+      const double want = v.dot(forward[k].metric * w);
+      EXPECT_NEAR(ms.dot(dirs[k]), want, 1e-10 * (1.0 + std::abs(want)))
+          << fluid.name() << " direction " << k;
+    }
+    // mode_weights against dot(): a mode direction's value from the accumulated weights.
+    std::vector<double> before, after;
+    ms.mode_weights(0, b(0), 1.0, before, after);
+    std::vector<double> unit(kControl.size(), 0.0);
+    unit[2] = 1.0;
+    const ShapeMode basis = ShapeMode::spline(unit);
+    double value = 0.0;
+    for (int n = 0; n < nodes; ++n)
+      value += before[n] * basis.tangent_angle(model.nodes()[n], false) +
+               after[n] * basis.tangent_angle(model.nodes()[n], true);
+    EXPECT_NEAR(value, ms.dot(dirs[m + 1]), 1e-12 * (1.0 + std::abs(value))) << fluid.name();
   }
 }
 

@@ -62,8 +62,8 @@ TEST(Gradient, FlexibleUnitModes) {
   check("flexible", high_re(), 30, {0, 33, 57, 99});
 }
 
-// The high-Re cost alone: gait variables from the exact dM/db, with only the second derivatives
-// of M differenced per sample; mode variables by forward differences; against central
+// The high-Re cost alone: exact in dM, with only the second derivatives of M (along bdot and
+// M^-1 F) differenced per sample, for gait and mode variables alike; against central
 // differences of the cost.
 TEST(Gradient, HighReCostOfTheGait) {
   for (const char* swimmer : {"serpenoid", "modes:3"}) {

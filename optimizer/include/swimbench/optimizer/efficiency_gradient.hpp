@@ -5,11 +5,14 @@
 // Displacement: for d/dt g = g xi^, a change of xi moves the end pose by
 //   eta(1) = integral_0^1 Ad_{g(1)^-1 g(t)} dxi(t) dt      (body frame at the end),
 // integrated with Gauss-Legendre points inside every knot interval of the gait, at poses from
-// the adaptive integration; dxi comes from the directional derivatives of the connection.
-// Cost: low Re exactly from the directional derivatives of the reduced metric. High Re: the gait
-// variables from the exact dM/db with the second derivatives of M by central differences of dM/db
-// at each sample (the model has no third-order kinematics); the mode variables by forward
-// differences of the cost.
+// the adaptive integration (its continuous extension); dxi comes from the connection's change.
+// Every change of the body is a change of its tangent-angle field, so at each time sample one
+// reverse pass (SwimmerModel::connection_sensitivities, metric_sensitivity) gives a scalar's
+// gradient over that field, and every variable's derivative is a dot product with it: the cost
+// of a gradient does not grow with the number of mode control points.
+// Cost: low Re exactly. High Re: exact in the first derivatives of the metric; its second
+// derivatives enter only along bd and along M^-1 F, taken per sample by central differences of
+// exact sensitivities (the model has no third-order kinematics), so cost_exact is false there.
 #include <Eigen/Core>
 
 #include "swimbench/optimizer/design_variables.hpp"
