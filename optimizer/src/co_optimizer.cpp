@@ -417,9 +417,9 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
                    ? (r.file.fluid.re == Regime::Low
                           ? "exact (SE(2) variation of the displacement, derivative of the cost; "
                             "adjoint of the body quadrature)"
-                          : "exact displacement; cost exact in dM, its second derivatives "
-                            "along bdot and M^-1 F by central differences per sample (adjoint "
-                            "of the body quadrature)")
+                          : "exact (SE(2) variation of the displacement, derivative of the cost "
+                            "with the metric's second derivatives along bdot and M^-1 F by dual "
+                            "numbers; adjoint of the body quadrature)")
                    : "central differences on a frozen integration schedule";
   return r;
 }

@@ -39,6 +39,10 @@ class ModePointSums {
   void add(const ShapeSensitivity& s, const double* b, double scale) {
     for (int i : free_) s.mode_weights(i, b[i], scale, before_[i], after_[i]);
   }
+  // The sensitivity against the change of each mode direction's angles as b moves by v.
+  void add_angles(const ShapeSensitivity& s, const double* v, double scale) {
+    for (int i : free_) s.angle_weights(scale * v[i], before_[i], after_[i]);
+  }
   double value(std::size_t k) const {
     const int i = points_[k].mode;
     double sum = 0.0;
@@ -65,9 +69,9 @@ std::vector<ShapeDirection> shape_directions(const SwimmerModel& model) {
 //   <delta M, 2 a bdd' - a a'> + D_bd <delta M, 2 a bd'> - D_a <delta M, bd bd'>
 // (D_v the derivative along v of the shape), and a gait control point also moves bd and bdd:
 //   Y_i = 2 a'(dM_i bd + Mdot e_i - ((dM_l bd)_i)_l) per unit bd_i,   Z_i = 2 F_i per unit bdd_i.
-// The three bracketed scalars are metric sensitivities (one reverse pass each); the two
-// derivatives along bd and a by central differences of exact sensitivities (the model has no
-// third-order kinematics): five passes per sample whatever the number of variables.
+// The three bracketed scalars are metric sensitivities; the last two with their exact rate of
+// change along bd and along a (the reverse pass on dual numbers). A mode direction's angles are
+// b_i phi, so its value's rate along v also has v_i phi against the sensitivity itself.
 void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& model, const Gait& gait,
                            const GradientOptions& o, GaitBasis& basis,
                            const std::vector<ModePoint>& points, PartsGradient& out) {
@@ -77,24 +81,7 @@ void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& mode
   auto ws = model.make_workspace();
   LocalQuantities lq;
   Eigen::VectorXd b(m), bd(m), bdd(m);
-  struct Term {
-    ShapeSensitivity s;
-    Eigen::VectorXd b;
-    double weight;
-  };
-  std::vector<Term> terms;
-  // D_v of the sensitivity of l' (delta M) r, by central differences along v.
-  auto along = [&](const Eigen::VectorXd& v, const Eigen::VectorXd& l, const Eigen::VectorXd& r,
-                   double sign) {
-    const double norm = v.norm();
-    if (!(norm > 0.0)) return;
-    const double step = 1e-4 * std::max(1.0, b.norm()) / norm;
-    for (double side : {1.0, -1.0}) {
-      Eigen::VectorXd bp = b + side * step * v;
-      ShapeSensitivity s = model.metric_sensitivity(bp.data(), l, r, ws);
-      terms.push_back({std::move(s), std::move(bp), sign * side / (2 * step)});
-    }
-  };
+  ShapeSensitivity value, rate;
   Eigen::RowVectorXd grad = Eigen::RowVectorXd::Zero(vars.size());
   double mean_r = 0.0;
   for (int q = 0; q < samples; ++q) {
@@ -109,14 +96,21 @@ void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& mode
     for (int l = 0; l < m; ++l) force(l) -= 0.5 * bd.dot(dm[l] * bd);
     const Eigen::VectorXd a = mm.ldlt().solve(force);
     mean_r += a.dot(force) / samples;
-    terms.clear();
     // <delta M, 2 a bdd' - a a'> = a' (delta M) (2 bdd - a).
-    terms.push_back({model.metric_sensitivity(b.data(), a, 2 * bdd - a, ws), b, 1.0});
+    const ShapeSensitivity s0 = model.metric_sensitivity(b.data(), a, 2 * bdd - a, ws);
+    Eigen::VectorXd xi(m);
+    for (int i = 0; i < m; ++i) xi(i) = s0.dot(dirs[i]);
+    mode_sums.add(s0, b.data(), 1.0 / samples);
+    auto along = [&](const Eigen::VectorXd& v, const Eigen::VectorXd& l, const Eigen::VectorXd& r,
+                     double sign) {
+      model.metric_sensitivity_rate(b.data(), v, l, r, value, rate);
+      for (int i = 0; i < m; ++i) xi(i) += sign * rate.dot(dirs[i]);
+      mode_sums.add(rate, b.data(), sign / samples);
+      mode_sums.add_angles(value, v.data(), sign / samples);
+    };
     along(bd, 2 * a, bd, 1.0);
     along(a, bd, bd, -1.0);
     for (int i = 0; i < m; ++i) {
-      double xi = 0.0;
-      for (const auto& term : terms) xi += term.weight * term.s.dot(dirs[i]);
       Eigen::VectorXd dy = dm[i] * bd + mdot.col(i);
       for (int l = 0; l < m; ++l) dy(l) -= (dm[l] * bd)(i);
       const double yi = 2 * a.dot(dy), zi = 2 * force(i);
@@ -124,10 +118,9 @@ void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& mode
       for (int j = 0; j < rows; ++j) {
         const auto bj = basis.at(rows, j, t);
         grad(vars.gait_offset(i) + j) +=
-            (bj.value * xi + bj.rate * yi + bj.acceleration * zi) / samples;
+            (bj.value * xi(i) + bj.rate * yi + bj.acceleration * zi) / samples;
       }
     }
-    for (const auto& term : terms) mode_sums.add(term.s, term.b.data(), term.weight / samples);
   }
   out.cost = std::pow(std::max(0.0, mean_r), 0.25);
   const double outer = mean_r > 0 ? 0.25 * std::pow(mean_r, -0.75) : 0.0;
@@ -228,7 +221,6 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
       out.cost_gradient(points[k].index) += cost_sums.value(k);
     out.cost = mean;
   } else {
-    out.cost_exact = false;
     high_re_cost_gradient(vars, model, gait, o, basis, points, out);
   }
   return out;

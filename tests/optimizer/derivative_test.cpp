@@ -2,6 +2,7 @@
 // the reverse pass (sensitivities) against those forward derivatives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_swimmers.hpp"
@@ -126,6 +127,48 @@ TEST(Adjoint, ReversePassMatchesTheForwardDerivativeAlongEveryDirection) {
       value += before[n] * basis.tangent_angle(model.nodes()[n], false) +
                after[n] * basis.tangent_angle(model.nodes()[n], true);
     EXPECT_NEAR(value, ms.dot(dirs[m + 1]), 1e-12 * (1.0 + std::abs(value))) << fluid.name();
+  }
+}
+
+// The pass on dual numbers: its value is the double pass's, its rate the derivative of the
+// sensitivity as the body moves along a shape direction (against central differences of the
+// double pass, which carry only their own truncation error, about 1e-8 here).
+TEST(Adjoint, SensitivityRateIsTheDerivativeAlongTheShape) {
+  for (const auto fluid : {low_re(), high_re()}) {
+    const SwimmerModel model(mixed(kControl), fluid, 60);
+    const Eigen::Vector3d b(1.2, -2.0, 0.7), along(0.5, -0.9, 1.3);
+    const Eigen::Vector3d v(0.9, -0.3, 0.6), w(-0.2, 1.4, 0.5);
+    auto ws = model.make_workspace();
+    ShapeSensitivity value, rate;
+    model.metric_sensitivity_rate(b.data(), along, v, w, value, rate);
+    const ShapeSensitivity at = model.metric_sensitivity(b.data(), v, w, ws);
+    const double h = 1e-5;
+    const Eigen::Vector3d bp = b + h * along, bm = b - h * along;
+    const ShapeSensitivity plus = model.metric_sensitivity(bp.data(), v, w, ws);
+    const ShapeSensitivity minus = model.metric_sensitivity(bm.data(), v, w, ws);
+    auto check = [&](const std::vector<double>& got_value, const std::vector<double>& want_value,
+                     const std::vector<double>& got_rate, const std::vector<double>& p,
+                     const std::vector<double>& q, const char* what) {
+      ASSERT_EQ(got_rate.size(), p.size()) << what;
+      double scale = 0.0;
+      for (std::size_t k = 0; k < p.size(); ++k)
+        scale = std::max(scale, std::abs((p[k] - q[k]) / (2 * h)));
+      ASSERT_GT(scale, 0.0) << what;
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        EXPECT_NEAR(got_value[k], want_value[k], 1e-12 * (1.0 + std::abs(want_value[k])))
+            << fluid.name() << " " << what << " " << k;
+        EXPECT_NEAR(got_rate[k], (p[k] - q[k]) / (2 * h), 1e-6 * scale)
+            << fluid.name() << " " << what << " " << k;
+      }
+    };
+    check(value.theta_before, at.theta_before, rate.theta_before, plus.theta_before,
+          minus.theta_before, "theta before");
+    check(value.theta_after, at.theta_after, rate.theta_after, plus.theta_after, minus.theta_after,
+          "theta after");
+    check(value.profile_before, at.profile_before, rate.profile_before, plus.profile_before,
+          minus.profile_before, "profile before");
+    check(value.profile_after, at.profile_after, rate.profile_after, plus.profile_after,
+          minus.profile_after, "profile after");
   }
 }
 

@@ -62,9 +62,10 @@ TEST(Gradient, FlexibleUnitModes) {
   check("flexible", high_re(), 30, {0, 33, 57, 99});
 }
 
-// The high-Re cost alone: exact in dM, with only the second derivatives of M (along bdot and
-// M^-1 F) differenced per sample, for gait and mode variables alike; against central
-// differences of the cost.
+// The high-Re cost alone, exact for gait and mode variables alike (the metric's second
+// derivatives from the reverse pass on dual numbers), against central differences of the cost
+// with the step where their own error is smallest (2e-5: about 1e-9 of the largest entry; at
+// 1e-5 roundoff and at 1e-4 truncation each make it 5 to 10 times larger).
 TEST(Gradient, HighReCostOfTheGait) {
   for (const char* swimmer : {"serpenoid", "modes:3"}) {
     const auto kind = parse_swimmer(swimmer);
@@ -81,11 +82,11 @@ TEST(Gradient, HighReCostOfTheGait) {
     EXPECT_NEAR(g.cost, cost(x), 1e-12 * cost(x));
     const double scale = g.cost_gradient.cwiseAbs().maxCoeff();
     for (int k = 0; k < x.size(); k += 3) {
-      const double h = 1e-5;
+      const double h = 2e-5;
       Eigen::VectorXd xp = x, xm = x;
       xp(k) += h;
       xm(k) -= h;
-      EXPECT_NEAR(g.cost_gradient(k), (cost(xp) - cost(xm)) / (2 * h), 1e-7 * scale)
+      EXPECT_NEAR(g.cost_gradient(k), (cost(xp) - cost(xm)) / (2 * h), 5e-9 * scale)
           << swimmer << " variable " << k;
     }
   }

@@ -10,9 +10,9 @@
 // reverse pass (SwimmerModel::connection_sensitivities, metric_sensitivity) gives a scalar's
 // gradient over that field, and every variable's derivative is a dot product with it: the cost
 // of a gradient does not grow with the number of mode control points.
-// Cost: low Re exactly. High Re: exact in the first derivatives of the metric; its second
-// derivatives enter only along bd and along M^-1 F, taken per sample by central differences of
-// exact sensitivities (the model has no third-order kinematics), so cost_exact is false there.
+// Cost: exact at both Re. At high Re the metric's second derivatives enter only along bd and
+// along M^-1 F: the rate of change of a metric sensitivity along them, exact from the reverse
+// pass run on dual numbers.
 #include <Eigen/Core>
 
 #include "swimbench/optimizer/design_variables.hpp"
@@ -25,7 +25,6 @@ struct PartsGradient {
   double cost = 0.0;
   Eigen::Matrix<double, 3, Eigen::Dynamic> displacement_gradient;  // d(x, y, theta) / dx_k
   Eigen::RowVectorXd cost_gradient;
-  bool cost_exact = true;
   std::vector<double> step_times;  // of the displacement integration at x
 };
 

@@ -16,6 +16,10 @@
 
 namespace swimbench::optimizer {
 
+namespace detail {
+struct BodyGeometry;
+}
+
 using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
 // The body at one shape, in the tail frame.
@@ -50,6 +54,9 @@ struct ShapeSensitivity {
   // (s_theta b_i + s_profile_i) phi, i.e. these weights against phi at the nodes.
   void mode_weights(int mode, double b_mode, double scale, std::vector<double>& before,
                     std::vector<double>& after) const;
+  // The angle part alone, scale * s_theta: what a mode direction's own change with b adds
+  // (its angles are b_i phi, so moving b_i by db_i moves them by db_i phi).
+  void angle_weights(double scale, std::vector<double>& before, std::vector<double>& after) const;
 };
 
 // First-order change of the local quantities along a ShapeDirection.
@@ -88,8 +95,6 @@ class SwimmerModel {
     std::vector<double> g_prev, g_cur, g_mid, dg_prev, dg_cur, dg_mid;
     Eigen::MatrixXd full;
     std::vector<Eigen::MatrixXd> dfull;
-    std::vector<double> blocks, weighted;  // the reverse pass's row blocks, two per node
-    std::vector<double> adj_p, adj_dp;     // its position and shape-derivative adjoints
   };
   Workspace make_workspace() const;
 
@@ -138,6 +143,11 @@ class SwimmerModel {
   ShapeSensitivity metric_sensitivity(const double* b, const Eigen::VectorXd& v,
                                       const Eigen::VectorXd& w, Workspace& ws,
                                       LocalQuantities* base = nullptr) const;
+  // The metric sensitivity at b and its exact rate of change as b moves along `along` (the pass
+  // run on dual numbers): the second derivatives of M the high-Re cost gradient needs.
+  void metric_sensitivity_rate(const double* b, const Eigen::VectorXd& along,
+                               const Eigen::VectorXd& v, const Eigen::VectorXd& w,
+                               ShapeSensitivity& value, ShapeSensitivity& rate) const;
   // Local body velocity [v_t, v_n, omega] of every node's frame (head side at a joint) while the
   // shape moves at bdot and the body swims as the connection says: what the drag acts on.
   Matrix3X local_velocities(const Eigen::VectorXd& b, const Eigen::VectorXd& bdot) const;
@@ -167,20 +177,11 @@ class SwimmerModel {
   void fused_quadrature(const double* b, Workspace& ws, CentreSums& centre) const;
   void finish(Need need, const CentreSums& centre, LocalQuantities& out, Workspace& ws) const;
   void node_row_block(int node, bool after, const Workspace& ws, double* g) const;
-  // The reverse pass (swimmer_adjoint.cpp). prepare_reverse() computes the kinematics, the row
-  // blocks and the local quantities at b; reverse_pass() then runs any number of seeds.
-  struct AdjointSeed {
-    // The pulled-back metric's part: S = p q' (d x d, symmetric as a whole), and the scalar is
-    // sum_q w_q <mu G_q S, dG_q>, i.e. <S / 2, dF>.
-    Eigen::MatrixXd p, q;
-    double cx = 0.0, cy = 0.0, mean_theta = 0.0;    // weights on the reported frame's change
-    Eigen::Matrix<double, 2, Eigen::Dynamic> rate;  // on d(centroid rate), 2 x m (or empty)
-    Eigen::RowVectorXd theta_rate;                  // on d(mean theta rate), m (or empty)
-  };
-  void prepare_reverse(const double* b, Need need, LocalQuantities& out, CentreSums& centre,
-                       Workspace& ws) const;
-  void reverse_pass(const std::vector<AdjointSeed>& seeds, Workspace& ws,
-                    std::vector<ShapeSensitivity>& out) const;
+  // The reverse pass (swimmer_adjoint.cpp): what it needs of the model, and the local
+  // quantities at b from the same pass (left in a per-thread body state for the seeds).
+  void body_geometry(detail::BodyGeometry& g) const;
+  void reverse_base(const double* b, Need need, LocalQuantities& out, CentreSums& centre,
+                    Workspace& ws) const;
 
   Design design_;
   FluidModel fluid_;
