@@ -16,45 +16,53 @@ using detail::GaitBasis;
 using detail::mode_points;
 using detail::ModePoint;
 
-// Every free mode control point's profile at the nodes, and what a scalar's sensitivities weigh
-// on each mode summed over all samples: a mode point's derivative is then one dot product at the
-// end, however many samples and points there are.
-class ModePointSums {
- public:
-  ModePointSums(const SwimmerModel& model, const std::vector<ModePoint>& points)
-      : points_(points), before_(model.mode_count()), after_(model.mode_count()) {
-    for (const auto& p : points_) {
+// Every free mode control point's tangent-angle profile at the nodes (tail and head side).
+struct ModeProfiles {
+  ModeProfiles(const SwimmerModel& model, const std::vector<ModePoint>& free_points)
+      : points(free_points) {
+    for (const auto& p : points) {
       std::vector<double> pb, pa;
       for (double s : model.nodes()) {
         pb.push_back(p.basis.tangent_angle(s, false));
         pa.push_back(p.basis.tangent_angle(s, true));
       }
-      phi_before_.push_back(std::move(pb));
-      phi_after_.push_back(std::move(pa));
-      free_.push_back(p.mode);
+      before.push_back(std::move(pb));
+      after.push_back(std::move(pa));
+      free.push_back(p.mode);
     }
-    std::sort(free_.begin(), free_.end());
-    free_.erase(std::unique(free_.begin(), free_.end()), free_.end());
+    std::sort(free.begin(), free.end());
+    free.erase(std::unique(free.begin(), free.end()), free.end());
   }
+  const std::vector<ModePoint>& points;
+  std::vector<std::vector<double>> before, after;
+  std::vector<int> free;  // the modes that have free points
+};
+
+// What a scalar's sensitivities weigh on each mode, summed over all samples: a mode point's
+// derivative is then one dot product with its profile at the end, however many samples and
+// points there are.
+class ModePointSums {
+ public:
+  ModePointSums(const ModeProfiles& profiles, int modes)
+      : profiles_(profiles), before_(modes), after_(modes) {}
   void add(const ShapeSensitivity& s, const double* b, double scale) {
-    for (int i : free_) s.mode_weights(i, b[i], scale, before_[i], after_[i]);
+    for (int i : profiles_.free) s.mode_weights(i, b[i], scale, before_[i], after_[i]);
   }
   // The sensitivity against the change of each mode direction's angles as b moves by v.
   void add_angles(const ShapeSensitivity& s, const double* v, double scale) {
-    for (int i : free_) s.angle_weights(scale * v[i], before_[i], after_[i]);
+    for (int i : profiles_.free) s.angle_weights(scale * v[i], before_[i], after_[i]);
   }
   double value(std::size_t k) const {
-    const int i = points_[k].mode;
+    const int i = profiles_.points[k].mode;
     double sum = 0.0;
     for (std::size_t n = 0; n < before_[i].size(); ++n)
-      sum += before_[i][n] * phi_before_[k][n] + after_[i][n] * phi_after_[k][n];
+      sum += before_[i][n] * profiles_.before[k][n] + after_[i][n] * profiles_.after[k][n];
     return sum;
   }
 
  private:
-  const std::vector<ModePoint>& points_;
-  std::vector<std::vector<double>> before_, after_, phi_before_, phi_after_;
-  std::vector<int> free_;
+  const ModeProfiles& profiles_;
+  std::vector<std::vector<double>> before_, after_;
 };
 
 std::vector<ShapeDirection> shape_directions(const SwimmerModel& model) {
@@ -73,11 +81,12 @@ std::vector<ShapeDirection> shape_directions(const SwimmerModel& model) {
 // change along bd and along a (the reverse pass on dual numbers). A mode direction's angles are
 // b_i phi, so its value's rate along v also has v_i phi against the sensitivity itself.
 void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& model, const Gait& gait,
-                           const GradientOptions& o, GaitBasis& basis,
-                           const std::vector<ModePoint>& points, PartsGradient& out) {
+                           const GradientOptions& o, GaitBasis& basis, const ModeProfiles& profiles,
+                           PartsGradient& out) {
   const int m = model.mode_count(), samples = o.time_samples;
   const auto dirs = shape_directions(model);
-  ModePointSums mode_sums(model, points);
+  const auto& points = profiles.points;
+  ModePointSums mode_sums(profiles, m);
   auto ws = model.make_workspace();
   LocalQuantities lq;
   Eigen::VectorXd b(m), bd(m), bdd(m);
@@ -163,7 +172,8 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
   to_coordinates.topLeftCorner<2, 2>() << std::cos(g1.theta()), -std::sin(g1.theta()),
       std::sin(g1.theta()), std::cos(g1.theta());
   Eigen::VectorXd b(m), bd(m);
-  std::vector<ModePointSums> displacement_sums(3, ModePointSums(model, points));
+  const ModeProfiles profiles(model, points);
+  std::vector<ModePointSums> displacement_sums(3, ModePointSums(profiles, m));
   std::vector<Eigen::Vector3d> lambda(3);
   for (std::size_t q = 0; o.displacement_gradient && q < times.size(); ++q) {
     const double t = times[q];
@@ -192,7 +202,7 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
 
   // Cost.
   if (f.fluid.re == Regime::Low) {
-    ModePointSums cost_sums(model, points);
+    ModePointSums cost_sums(profiles, m);
     double mean = 0.0;
     for (int q = 0; q < o.time_samples; ++q) {
       const double t = static_cast<double>(q) / o.time_samples;
@@ -221,7 +231,7 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
       out.cost_gradient(points[k].index) += cost_sums.value(k);
     out.cost = mean;
   } else {
-    high_re_cost_gradient(vars, model, gait, o, basis, points, out);
+    high_re_cost_gradient(vars, model, gait, o, basis, profiles, out);
   }
   return out;
 }
