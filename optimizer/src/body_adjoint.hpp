@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "row_block.hpp"
+
 namespace swimbench::optimizer::detail {
 
 // What the pass needs of the model: the modes' tangent-angle profiles at the nodes (node-major,
@@ -131,19 +133,7 @@ void prepare_body(const BodyGeometry& geo, const T* b, int rows, BodyState<T>& s
   auto block = [&](int n, bool after, T* g) {
     const double* tr = after ? geo.theta_p + n * m : geo.theta_m + n * m;
     const T c = after ? st.cos_p[n] : st.cos_m[n], s = after ? st.sin_p[n] : st.sin_m[n];
-    const T px = st.px[n], py = st.py[n];
-    T* r0 = g;
-    T* r1 = g + d;
-    T* r2 = g + 2 * d;
-    r0[0] = c, r1[0] = -s, r2[0] = 0.0;
-    r0[1] = s, r1[1] = c, r2[1] = 0.0;
-    r0[2] = s * px - c * py, r1[2] = c * px + s * py, r2[2] = 1.0;
-    for (int i = 0; i < m; ++i) {
-      const T vx = st.dpx[n * m + i], vy = st.dpy[n * m + i];
-      r0[3 + i] = c * vx + s * vy;
-      r1[3 + i] = -(s * vx) + c * vy;
-      r2[3 + i] = tr[i];
-    }
+    row_block(m, tr, c, s, st.px[n], st.py[n], &st.dpx[n * m], &st.dpy[n * m], g);
   };
   T* G = st.g.data();
   T* H = st.h.data();

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "row_block.hpp"
+
 namespace swimbench::optimizer {
 
 namespace {
@@ -188,22 +190,9 @@ void SwimmerModel::kinematics(const double* b, bool second_order, Workspace& ws)
 // The 3 x (3+m) map from [xi_tail; bdot] to the local body velocity [v_t, v_n, omega] of the
 // frame at a node: [Ad_{g^-1}, shape part]. `after` picks the head side of a joint.
 void SwimmerModel::node_row_block(int n, bool after, const Workspace& ws, double* g) const {
-  const int d = 3 + m_;
   const double* tr = after ? &Th_p[n * m_] : &Th_m[n * m_];
   const double c = after ? ws.cos_p[n] : ws.cos_m[n], s = after ? ws.sin_p[n] : ws.sin_m[n];
-  const double px = ws.px[n], py = ws.py[n];
-  double* r0 = g;
-  double* r1 = g + d;
-  double* r2 = g + 2 * d;
-  r0[0] = c, r1[0] = -s, r2[0] = 0.0;
-  r0[1] = s, r1[1] = c, r2[1] = 0.0;
-  r0[2] = s * px - c * py, r1[2] = c * px + s * py, r2[2] = 1.0;
-  for (int i = 0; i < m_; ++i) {
-    const double vx = ws.dpx[n * m_ + i], vy = ws.dpy[n * m_ + i];
-    r0[3 + i] = c * vx + s * vy;
-    r1[3 + i] = -s * vx + c * vy;
-    r2[3 + i] = tr[i];
-  }
+  detail::row_block(m_, tr, c, s, ws.px[n], ws.py[n], &ws.dpx[n * m_], &ws.dpy[n * m_], g);
 }
 
 void SwimmerModel::tangent_row_block(int n, bool after, const NodeTangent& t, const Workspace& ws,
