@@ -3,7 +3,6 @@
 // change): the kinematics, row blocks, their weighted sums and the pulled-back metric at one
 // shape, then the pass for one seed. SwimmerModel wraps it (swimmer_adjoint.cpp), which says what
 // the pass computes and why.
-#include <algorithm>
 #include <cmath>
 #include <type_traits>
 #include <vector>

@@ -65,11 +65,4 @@ inline Dual cos(Dual a) {
   return {std::cos(a.v), -std::sin(a.v) * a.d};
 }
 
-inline double value_of(double x) {
-  return x;
-}
-inline double value_of(Dual x) {
-  return x.v;
-}
-
 }  // namespace swimbench::optimizer::detail

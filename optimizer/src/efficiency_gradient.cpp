@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "gait_basis.hpp"
 #include "gauss_legendre.hpp"

@@ -17,6 +17,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "body_adjoint.hpp"
 #include "dual_number.hpp"
