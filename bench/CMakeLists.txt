@@ -67,6 +67,11 @@ add_library(swimbench_plant STATIC
   src/plant/simulated_plant.cpp
   src/nodes/actuator_map.cpp
   src/plant/swimming_body.cpp
+  src/plant/plant_body.cpp
+  src/plant/rod_kinematics.cpp
+  src/plant/elastic_body.cpp
+  src/plant/elastic_body_step.cpp
+  src/plant/elastic_body_shape.cpp
 )
 target_include_directories(swimbench_plant PUBLIC include)
 target_link_libraries(swimbench_plant PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision

@@ -12,3 +12,7 @@ set_target_properties(bench_track PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_B
 add_executable(bench_lcm_latency bench_lcm_latency.cpp)
 target_link_libraries(bench_lcm_latency PRIVATE PkgConfig::LCM swimbench_flags)
 set_target_properties(bench_lcm_latency PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/benchmarks")
+add_executable(bench_plant_body bench_plant_body.cpp)
+target_link_libraries(bench_plant_body PRIVATE swimbench_plant benchmark::benchmark swimbench_flags)
+target_compile_definitions(bench_plant_body PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}")
+set_target_properties(bench_plant_body PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/benchmarks")

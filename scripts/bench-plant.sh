@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The simulated set's performance, in a private network namespace (run as root):
-#   scripts/bench-plant.sh [BUILD_DIR=build/release] [SECONDS=10]
+#   scripts/bench-plant.sh [BUILD_DIR=build/release] [SECONDS=10] [PLANT=examples/plant.yaml]
 # plant + actuate over the UDP CAN transport and LCM running a serpenoid gait plan; prints the
 # plant's CPU use (fraction of one core), the CAMERA and PLANT_TRUTH latency from publish to
 # receipt (p50, p99, max), and how evenly actuate's 200 Hz command stream reaches the robot's
@@ -12,9 +12,10 @@ if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
 fi
 build=${1:-build/release}
 seconds=${2:-10}
+plant_config=${3:-examples/plant.yaml}
 cd "$(dirname "$0")/.."
 source scripts/lcm-netns.sh
-"$build/swimbench" plant --can udp:127.0.0.1:29101@29100 --config examples/plant.yaml --seconds $((seconds + 3)) 2> "$dir/plant.err" &
+"$build/swimbench" plant --can udp:127.0.0.1:29101@29100 --config "$plant_config" --seconds $((seconds + 3)) 2> "$dir/plant.err" &
 plant=$!
 "$build/swimbench" actuate --can udp:127.0.0.1:29100@29101 --config examples/actuate.yaml --seconds $((seconds + 3)) 2> "$dir/actuate.err" &
 sleep 0.5
@@ -31,3 +32,4 @@ awk -v t="$((t1 - t0))" -v hz="$hz" -v a="$s0" -v b="$s1" 'BEGIN { printf "| pla
 wait
 sed -n 's/^tick lateness: \(.*\)$/| actuate tick lateness, 200 Hz | \1 |/p' "$dir/actuate.err"
 sed -n 's/^command stream: \(.*\)$/| command stream at the robot, 200 Hz | \1 |/p' "$dir/plant.err"
+sed -n 's/^physics tick lateness: \(.*\)$/| plant physics tick lateness, 1 kHz | \1 |/p' "$dir/plant.err"

@@ -152,6 +152,14 @@ void ActuatorClient::on_frame(const CanFrame& frame, std::uint64_t now_us) {
         measured_[d.block.first_channel + k] = from_raw(d.block.raw[k]);
       }
       return;
+    case FrameKind::kPower:
+      if (d.error != DecodeError::kNone) {
+        ++counters_.status_rejected;
+        return;
+      }
+      for (unsigned k = 0; k < d.block.count; ++k)
+        power_[d.block.first_channel + k] = d.block.raw[k] * kPowerScale;
+      return;
     case FrameKind::kEmcy:
       if (d.error != DecodeError::kNone) return;
       ++counters_.emcy_received;

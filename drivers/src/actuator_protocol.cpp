@@ -75,6 +75,8 @@ const char* describe(VentReason reason) {
       return "host NMT stop";
     case VentReason::kDisabled:
       return "disabled by host";
+    case VentReason::kSensorFault:
+      return "sensor fault";
   }
   return "unknown";
 }
@@ -145,6 +147,17 @@ std::uint32_t ActuatorProtocol::command_id() const {
 }
 std::uint32_t ActuatorProtocol::status_id() const {
   return (config_.fd ? kStatusFdBase : kStatusBase) + config_.node_id;
+}
+std::uint32_t ActuatorProtocol::power_id() const {
+  return (config_.fd ? kPowerFdBase : kPowerBase) + config_.node_id;
+}
+
+// The status frame's layout with every state bit clear: an older host ignores the identifier.
+CanFrame ActuatorProtocol::encode_power(unsigned index, std::uint8_t counter,
+                                        const std::array<std::int16_t, kMaxChannels>& mw) const {
+  CanFrame f = encode_status(index, counter, mw, {});
+  f.id = power_id();
+  return f;
 }
 
 CanFrame ActuatorProtocol::encode_command(unsigned index, std::uint8_t counter,
@@ -282,7 +295,7 @@ DecodedFrame ActuatorProtocol::decode(const CanFrame& f) const {
     d.emcy.code = get_u16(&f.data[0]);
     d.emcy.error_register = f.data[2];
     d.emcy.channel = f.data[3];
-    d.emcy.reason = f.data[4] <= 6 ? static_cast<VentReason>(f.data[4]) : VentReason::kNone;
+    d.emcy.reason = f.data[4] <= 7 ? static_cast<VentReason>(f.data[4]) : VentReason::kNone;
     d.emcy.detail = get_u16(&f.data[5]);
     return d;
   }
@@ -297,16 +310,18 @@ DecodedFrame ActuatorProtocol::decode(const CanFrame& f) const {
     d.kind = kind;
     d.state = static_cast<NodeState>(f.data[0]);
     if (node && f.len == 2) {
-      if (f.data[1] > 6) return with_error(kind, DecodeError::kRange);
+      if (f.data[1] > 7) return with_error(kind, DecodeError::kRange);
       d.reason = static_cast<VentReason>(f.data[1]);
     }
     return d;
   }
   const bool is_command = id == kCommandBase + n || id == kCommandFdBase + n;
+  const bool is_power = id == kPowerBase + n || id == kPowerFdBase + n;
   const bool is_status = id == kStatusBase + n || id == kStatusFdBase + n;
-  if (!is_command && !is_status) return {};
-  const FrameKind kind = is_command ? FrameKind::kCommand : FrameKind::kStatus;
-  const bool fd_id = id == kCommandFdBase + n || id == kStatusFdBase + n;
+  if (!is_command && !is_status && !is_power) return {};
+  const FrameKind kind =
+      is_command ? FrameKind::kCommand : (is_power ? FrameKind::kPower : FrameKind::kStatus);
+  const bool fd_id = id == kCommandFdBase + n || id == kStatusFdBase + n || id == kPowerFdBase + n;
   if (f.remote() || fd_id != f.fd || fd_id != config_.fd) {
     return with_error(kind, DecodeError::kFormat);
   }

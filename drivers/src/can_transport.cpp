@@ -31,7 +31,8 @@ SendStatus CanTransport::send_frame(const CanFrame& frame) {
 std::vector<CanFilter> node_filters(std::uint8_t node_id) {
   constexpr std::uint32_t kExact = kCanEffFlag | kCanRtrFlag | kCanSffMask;
   std::vector<CanFilter> f;
-  for (std::uint32_t base : {kEmcyBase, kStatusBase, kStatusFdBase, kHeartbeatBase}) {
+  for (std::uint32_t base :
+       {kEmcyBase, kStatusBase, kStatusFdBase, kPowerBase, kPowerFdBase, kHeartbeatBase}) {
     f.push_back({base + node_id, kExact});
   }
   return f;

@@ -72,6 +72,9 @@ std::string describe_frame(const ActuatorProtocol& protocol, const CanFrame& fra
     case FrameKind::kStatus:
       what = "status " + node;
       break;
+    case FrameKind::kPower:
+      what = "power (mW) " + node;
+      break;
     case FrameKind::kCommand:
       what = "command " + node;
       break;
@@ -100,6 +103,8 @@ std::string describe_frame(const ActuatorProtocol& protocol, const CanFrame& fra
       return what + buf + " reason " + describe(d.emcy.reason);
     case FrameKind::kStatus:
       return what + " counter " + std::to_string(d.block.counter) + channels(d.block, true);
+    case FrameKind::kPower:
+      return what + " counter " + std::to_string(d.block.counter) + channels(d.block, false);
     case FrameKind::kCommand:
       return what + " counter " + std::to_string(d.block.counter) + channels(d.block, false) +
              " crc ok";

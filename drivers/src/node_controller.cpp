@@ -15,6 +15,8 @@ std::uint16_t emcy_code(VentReason reason) {
       return kEmcyCommandIntegrity;
     case VentReason::kHostStop:
       return kEmcyHostStop;
+    case VentReason::kSensorFault:
+      return kEmcySensor;
     default:
       return kEmcyErrorReset;
   }
@@ -211,6 +213,8 @@ void NodeController::send_status() {
     st = channel_state_;
     emit(protocol_.encode_status(i, status_counter_, raw, st));
   }
+  for (unsigned i = 0; config_.report_power && i < n; ++i)
+    emit(protocol_.encode_power(i, status_counter_, power_));
   status_counter_ = static_cast<std::uint8_t>(status_counter_ + 1);
   if (!config_.protocol.fd) status_counter_ &= 0xF;
 }
@@ -234,8 +238,17 @@ void NodeController::tick(std::uint64_t now_us) {
   }
 }
 
+void NodeController::report_sensor_fault(std::uint64_t now_us) {
+  if (state_ != NodeState::kStopped || reason_ != VentReason::kSensorFault)
+    vent(VentReason::kSensorFault, now_us, true);
+}
+
 void NodeController::set_measured(unsigned channel, std::int16_t raw) {
   if (channel < kMaxChannels) measured_[channel] = raw;
+}
+
+void NodeController::set_power(unsigned channel, std::int16_t milliwatts) {
+  if (channel < kMaxChannels) power_[channel] = milliwatts;
 }
 
 }  // namespace swimbench::drivers

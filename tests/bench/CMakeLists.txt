@@ -16,6 +16,11 @@ add_test(NAME plant_node_lcm
                  $<TARGET_FILE:can_probe> ${PROJECT_SOURCE_DIR}/examples/plant.yaml
                  ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(plant_node_lcm PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE)
+add_test(NAME plant_node_elastic_lcm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plant_node_test.sh $<TARGET_FILE:swimbench>
+                 $<TARGET_FILE:can_probe> ${PROJECT_SOURCE_DIR}/examples/elastic-plant.yaml
+                 ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py elastic)
+set_tests_properties(plant_node_elastic_lcm PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE)
 add_test(NAME actuate_plant_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/actuate_plant_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples/plant.yaml ${PROJECT_SOURCE_DIR}/examples/actuate.yaml
@@ -65,3 +70,11 @@ if(NOT SWIMBENCH_SANITIZE)
 endif()
 swimbench_test(gait_refiner_tests unit gait_refiner_test.cpp)
 target_link_libraries(gait_refiner_tests PRIVATE swimbench_trial)
+swimbench_test(elastic_body_tests unit elastic_body_test.cpp)
+target_link_libraries(elastic_body_tests PRIVATE swimbench_plant)
+swimbench_test(elastic_plant_tests integration elastic_plant_test.cpp)
+target_link_libraries(elastic_plant_tests PRIVATE swimbench_plant)
+add_test(NAME elastic_run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/elastic_run_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(elastic_run PROPERTIES LABELS integration TIMEOUT 600)

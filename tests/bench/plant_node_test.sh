@@ -3,12 +3,13 @@
 # the UDP CAN transport for 2 s, lcm-logger records the session, and a Python script decodes the
 # log with the generated modules. Checks: frames at the camera rate, truth that moved, the
 # controller operational while the host streamed and vented (stopped) after it went, status 1 Hz.
-# Usage: plant_node_test.sh SWIMBENCH CAN_PROBE CONFIG PYTHON_TYPES DECODER
+# With a fifth argument `elastic`: the elastic body, whose truth carries each actuator's power.
+# Usage: plant_node_test.sh SWIMBENCH CAN_PROBE CONFIG PYTHON_TYPES DECODER [elastic]
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
   exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
 fi
-swimbench=$1 probe=$2 config=$3 types=$4 decoder=$5
+swimbench=$1 probe=$2 config=$3 types=$4 decoder=$5 body=${6:-kinematic}
 source "$(dirname "$0")/../../scripts/lcm-netns.sh"
 lcm-logger -q "$dir/session.lcm" &
 logger=$!
@@ -23,7 +24,7 @@ sleep 0.2
 kill -INT "$logger"; wait "$logger" || true
 cat "$dir/host.out" "$dir/plant.err"
 python3 "$decoder" --types "$types" "$dir/session.lcm" > "$dir/events.jsonl"
-python3 - "$dir/events.jsonl" <<'PY'
+python3 - "$dir/events.jsonl" "$body" <<'PY'
 import json, sys
 ev = [json.loads(l) for l in open(sys.argv[1])]
 by = {}
@@ -44,6 +45,11 @@ if not states or states[-1] != "stopped" or truth[-1]["vent_reason"] != "host he
     fail.append("did not vent after the host went: %s / %s" % (states[-1:], truth[-1]["vent_reason"] if truth else None))
 if not 3 <= len(status) <= 5: fail.append("node status %d times in 4 s" % len(status))
 if truth and abs(truth[-1]["actuator_state"][0]) > 0.05: fail.append("actuators not vented: %r" % truth[-1]["actuator_state"])
+if sys.argv[2] == "elastic":
+    powers = [abs(p) for t in truth for p in t["actuator_power"]]
+    if not powers or max(powers) < 1e-4: fail.append("elastic body: no actuator power in the truth")
+    if not all(t["body_finite"] for t in truth): fail.append("elastic body: not finite")
+    print("largest actuator power %.4f W" % max(powers or [0]))
 print("\n".join(fail) if fail else "PASS")
 sys.exit(1 if fail else 0)
 PY

@@ -157,7 +157,7 @@ TEST(Plant, ItsCameraFramesTrackToItsTruth) {
   Eigen::VectorXd bent(2);
   bent << 0.7, -0.4;
   plant.place(bent, SE2(0.1, -0.05, 0.6));
-  const SwimmingBody& body = plant.body();
+  const PlantBody& body = plant.body();
   const vision::TrackedFrame seen = tracker.track(plant.camera_frame(renderer), 0, 0);
   ASSERT_TRUE(seen.valid) << vision::describe(seen.failure) << " " << seen.detail;
   EXPECT_NEAR(seen.body.centre.x, 0.1, 0.002);

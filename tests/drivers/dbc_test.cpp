@@ -39,6 +39,8 @@ TEST(Dbc, EveryProtocolFrameIsDescribedWithItsLength) {
                              p.encode_command(0, 0, zeros),
                              q.encode_status(0, 0, zeros, states),
                              q.encode_command(0, 0, zeros),
+                             p.encode_power(0, 0, zeros),
+                             q.encode_power(0, 0, zeros),
                              p.encode_node_heartbeat(NodeState::kOperational, VentReason::kNone),
                              p.encode_host_heartbeat()};
   EXPECT_EQ(dbc().size(), std::size(frames));
@@ -69,6 +71,28 @@ TEST(Dbc, ClassicCommandSignalsMatchTheEncoder) {
       }
       const auto& crc = m.signal("CRC_g" + std::to_string(g));
       EXPECT_EQ(raw_signal(crc, f.data.data()), frame_crc(f.id, f.data.data(), 7));
+    }
+  }
+}
+
+TEST(Dbc, PowerSignalsMatchTheEncoderAndTheDecoder) {
+  std::mt19937 rng(9);
+  for (bool is_fd : {false, true}) {
+    const ActuatorProtocol p({1, 127, 16, is_fd});
+    const DbcMessage& m = dbc().at(is_fd ? 0x481 : 0x381);
+    const auto raw = random_raw(rng);
+    for (unsigned g = 0; g < frames_per_tick(p.config()); ++g) {
+      const CanFrame f = p.encode_power(g, 5, raw);
+      const DecodedFrame d = p.decode(f);
+      ASSERT_EQ(d.kind, FrameKind::kPower);
+      ASSERT_EQ(d.error, DecodeError::kNone);
+      for (unsigned k = 0; k < d.block.count; ++k) {
+        const unsigned c = d.block.first_channel + k;
+        const auto& s = m.signal("Power_" + std::to_string(c));
+        EXPECT_EQ(s.unit, "W");
+        EXPECT_DOUBLE_EQ(physical(s, f.data.data()), raw[c] * kPowerScale);
+        EXPECT_EQ(d.block.raw[k], raw[c]);
+      }
     }
   }
 }

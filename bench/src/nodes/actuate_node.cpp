@@ -238,6 +238,7 @@ int run_actuate(const ActuateOptions& o) {
       for (int c = 0; c < s.count; ++c) {
         s.sent.push_back(a.client_.last_sent(static_cast<unsigned>(c)));
         s.measured.push_back(a.client_.measured(static_cast<unsigned>(c)));
+        s.power.push_back(a.client_.power(static_cast<unsigned>(c)));
       }
       s.magnitude_clamps =
           static_cast<std::int64_t>(a.client_.envelope_counters().magnitude_clamps);

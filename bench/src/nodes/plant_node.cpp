@@ -25,6 +25,7 @@
 #include "node_support.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/drivers/control_loops.hpp"
 #include "swimbench/drivers/actuator_protocol.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 #include "swimbench/drivers/frame_description.hpp"
@@ -208,6 +209,7 @@ int run_plant(const PlantNodeOptions& o) {
   std::int64_t rx = 0;
   plant.boot(start);
   std::vector<drv::ReceivedFrame> in;
+  drv::LatenessStats physics_lateness;  // each 1 kHz physics tick's start minus its schedule
   while (!node::stop_flag()) {
     std::uint64_t now = drv::monotonic_now_us();
     if (o.seconds > 0 && now - start >= static_cast<std::uint64_t>(o.seconds * 1e6)) break;
@@ -226,6 +228,8 @@ int run_plant(const PlantNodeOptions& o) {
     }
     rx += static_cast<std::int64_t>(in.size());
     if (now >= next_physics) {
+      if (physics_lateness.lateness_us.size() < 2000000)
+        physics_lateness.lateness_us.push_back(static_cast<std::uint32_t>(now - next_physics));
       plant.step(now);
       next_physics += 1000;
       if (now > next_physics + 20000) next_physics = now + 1000;  // after a stall, do not race
@@ -251,6 +255,9 @@ int run_plant(const PlantNodeOptions& o) {
       tm.count = static_cast<std::int16_t>(t.actuator_states.size());
       tm.actuator_state = t.actuator_states;
       tm.setpoint = t.setpoints;
+      tm.actuator_moment = t.actuator_moment;
+      tm.actuator_power = t.actuator_power;
+      tm.body_finite = t.body_finite;
       tm.controller_state = drv::describe(plant.controller().state());
       tm.vent_reason = drv::describe(plant.controller().vent_reason());
       const auto backbone = plant.body().backbone(50);
@@ -282,6 +289,12 @@ int run_plant(const PlantNodeOptions& o) {
             << " not rendered in time), controller " << drv::describe(plant.controller().state())
             << " (" << drv::describe(plant.controller().vent_reason()) << ")\n";
   arrivals.report(std::cerr);
+  if (!physics_lateness.lateness_us.empty()) {
+    std::cerr << "physics tick lateness: " << physics_lateness.lateness_us.size()
+              << " ticks, p50 " << physics_lateness.percentile(50) << " us, p99 "
+              << physics_lateness.percentile(99) << " us, max " << physics_lateness.max()
+              << " us\n";
+  }
   return 0;
 }
 

@@ -1,13 +1,33 @@
 #include "swimbench/bench/plant/simulated_plant.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace swimbench::bench {
 
+namespace {
+
+std::unique_ptr<PlantBody> make_body(const PlantConfig& c) {
+  if (c.body_model == BodyModel::Kinematic)
+    return std::make_unique<SwimmingBody>(c.actuator_shapes, c.fluid, c.body_length, c.segments);
+  ElasticBodyParams p = c.elastic;
+  p.length = c.body_length;
+  p.segments = c.segments;
+  return std::make_unique<ElasticBody>(c.actuator_shapes, p);
+}
+
+// The simulated board measures its actuators' power when the body can tell it (elastic).
+drivers::NodeControllerConfig board(const PlantConfig& c) {
+  drivers::NodeControllerConfig b = c.controller;
+  b.report_power = b.report_power || c.body_model == BodyModel::Elastic;
+  return b;
+}
+
+}  // namespace
+
 SimulatedPlant::SimulatedPlant(const PlantConfig& config)
-    : config_(config),
-      controller_(config.controller),
-      body_(config.actuator_shapes, config.fluid, config.body_length, config.segments) {
+    : config_(config), controller_(board(config)), body_(make_body(config)) {
   const std::size_t n = config.actuator_shapes.size();
   if (n != config.actuators.size() || n != config.controller.protocol.channels) {
     throw std::invalid_argument(
@@ -39,28 +59,41 @@ void SimulatedPlant::step(std::uint64_t now_us) {
     controller_.set_measured(static_cast<unsigned>(c),
                              drivers::to_raw(states[static_cast<Eigen::Index>(c)]));
   }
-  body_.advance(states, dt);
+  body_->advance(states, dt);
+  const BodyLoads loads = body_->loads();
+  for (std::size_t c = 0; c < loads.power.size() && c < actuators_.size(); ++c) {
+    const double mw = std::clamp(loads.power[c] / drivers::kPowerScale, -32768.0, 32767.0);
+    controller_.set_power(static_cast<unsigned>(c), static_cast<std::int16_t>(std::lround(mw)));
+  }
+  // A body that stopped being finite is a broken sensor to the board: vent and stop.
+  if (!body_->finite()) controller_.report_sensor_fault(now_us);
 }
 
 void SimulatedPlant::place(const Eigen::VectorXd& states, const optimizer::SE2& pose) {
   for (std::size_t c = 0; c < actuators_.size(); ++c)
     actuators_[c].reset(states[static_cast<Eigen::Index>(c)]);
-  body_.place(states, pose);
+  body_->place(states, pose);
 }
 
 cv::Mat SimulatedPlant::camera_frame(vision::FrameRenderer& renderer) const {
-  return renderer.render(body_.backbone(201));
+  return renderer.render(body_->backbone(201));
 }
 
 PlantTruth SimulatedPlant::truth() const {
   PlantTruth t;
   t.t = static_cast<double>(last_us_ - start_us_) * 1e-6;
-  t.pose = body_.pose();
+  t.pose = body_->pose();
   for (std::size_t c = 0; c < actuators_.size(); ++c) {
     t.actuator_states.push_back(actuators_[c].state());
     t.setpoints.push_back(controller_.setpoint(static_cast<unsigned>(c)));
   }
-  t.wall_clearance = body_.wall_clearance(config_.tank);
+  t.wall_clearance = body_->wall_clearance(config_.tank);
+  const BodyLoads loads = body_->loads();
+  t.actuator_moment = loads.moment;
+  t.actuator_power = loads.power;
+  t.actuator_moment.resize(actuators_.size(), 0.0);
+  t.actuator_power.resize(actuators_.size(), 0.0);
+  t.body_finite = body_->finite();
   return t;
 }
 

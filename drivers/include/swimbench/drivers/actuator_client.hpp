@@ -13,6 +13,7 @@
 // SocketCAN, UDP, or in a test.
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "swimbench/drivers/actuator_envelope.hpp"
 #include "swimbench/drivers/actuator_protocol.hpp"
@@ -107,6 +108,8 @@ class ActuatorClient {
   const EnvelopeCounters& envelope_counters() const { return envelope_.counters(); }
   double last_sent(unsigned channel) const { return last_sent_[channel]; }
   double measured(unsigned channel) const { return measured_[channel]; }
+  // Watts, from the board's power frames (NaN until one arrives: not every board sends them).
+  double power(unsigned channel) const { return power_[channel]; }
   std::uint8_t tick_counter() const { return counter_; }
   const ActuatorProtocol& protocol() const { return protocol_; }
 
@@ -143,6 +146,12 @@ class ActuatorClient {
   std::array<double, kMaxChannels> targets_{};
   std::array<double, kMaxChannels> last_sent_{};
   std::array<double, kMaxChannels> measured_{};
+  std::array<double, kMaxChannels> power_ = nan_channels();
+  static std::array<double, kMaxChannels> nan_channels() {
+    std::array<double, kMaxChannels> a{};
+    a.fill(std::numeric_limits<double>::quiet_NaN());
+    return a;
+  }
   EmcyMessage last_emcy_;
   BusErrorEvent last_bus_error_;
   ClientCounters counters_;

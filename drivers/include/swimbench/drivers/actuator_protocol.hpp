@@ -8,6 +8,9 @@
 //   0x200 + N    command (CAN 2.0)     [group<<4 | counter, 3 x int16 setpoint, CRC-8]
 //   0x280 + N    status (CAN FD, 48 B) [counter, channels, 16 x int16 measured, 16 x 2-bit state]
 //   0x300 + N    command (CAN FD, 48 B)[counter, channels, 16 x int16 setpoint, ..., CRC-8]
+//   0x380 + N    power (CAN 2.0)       [group<<4 | counter, 3 x int16 power in mW, 0]
+//   0x480 + N    power (CAN FD, 48 B)  [counter, channels, 16 x int16 power in mW, ...]
+//                (optional: boards that measure their actuators' power send it after status)
 //   0x700 + N    node heartbeat        [NMT state, vent reason]
 //   0x700 + H    host heartbeat        [NMT state]
 // Multi-byte signals are little-endian. Setpoints and measured values are normalised bending
@@ -34,6 +37,9 @@ inline constexpr std::uint32_t kStatusBase = 0x180;
 inline constexpr std::uint32_t kCommandBase = 0x200;
 inline constexpr std::uint32_t kStatusFdBase = 0x280;
 inline constexpr std::uint32_t kCommandFdBase = 0x300;
+inline constexpr std::uint32_t kPowerBase = 0x380;
+inline constexpr std::uint32_t kPowerFdBase = 0x480;
+inline constexpr double kPowerScale = 1e-3;  // one count: 1 mW
 inline constexpr std::uint32_t kHeartbeatBase = 0x700;
 
 // CANopen NMT states as they appear in a heartbeat.
@@ -62,6 +68,7 @@ enum class VentReason : std::uint8_t {
   kCommandIntegrity = 4,  // a run of frames with bad CRC
   kHostStop = 5,          // NMT stop
   kDisabled = 6,          // NMT enter pre-operational
+  kSensorFault = 7,       // the actuators' own sensing failed (a reading not finite)
 };
 const char* describe(VentReason reason);
 
@@ -72,6 +79,7 @@ inline constexpr std::uint16_t kEmcyCommandTimeout = 0x8250;
 inline constexpr std::uint16_t kEmcyCommandIntegrity = 0x8210;
 inline constexpr std::uint16_t kEmcyEstop = 0xFF01;
 inline constexpr std::uint16_t kEmcyHostStop = 0xFF02;
+inline constexpr std::uint16_t kEmcySensor = 0x5000;  // CANopen: device hardware
 
 // Per-channel state in status frames (2 bits).
 enum class ChannelState : std::uint8_t { kVented = 0, kActive = 1, kSaturated = 2, kFault = 3 };
@@ -118,6 +126,7 @@ enum class FrameKind : std::uint8_t {
   kEmcy,
   kStatus,
   kCommand,
+  kPower,  // each channel's measured power (raw: mW), status layout without the state bits
   kNodeHeartbeat,
   kHostHeartbeat,
 };
@@ -151,6 +160,7 @@ class ActuatorProtocol {
 
   std::uint32_t command_id() const;
   std::uint32_t status_id() const;
+  std::uint32_t power_id() const;
   std::uint32_t emcy_id() const { return kEmcyBase + config_.node_id; }
   std::uint32_t node_heartbeat_id() const { return kHeartbeatBase + config_.node_id; }
   std::uint32_t host_heartbeat_id() const { return kHeartbeatBase + config_.host_id; }
@@ -161,6 +171,8 @@ class ActuatorProtocol {
   CanFrame encode_status(unsigned index, std::uint8_t counter,
                          const std::array<std::int16_t, kMaxChannels>& raw,
                          const std::array<ChannelState, kMaxChannels>& state) const;
+  CanFrame encode_power(unsigned index, std::uint8_t counter,
+                        const std::array<std::int16_t, kMaxChannels>& milliwatts) const;
   CanFrame encode_node_heartbeat(NodeState state, VentReason reason) const;
   CanFrame encode_host_heartbeat() const;
   CanFrame encode_emcy(const EmcyMessage& message) const;

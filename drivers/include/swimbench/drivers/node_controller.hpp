@@ -26,6 +26,7 @@ struct NodeControllerConfig {
   std::array<std::int16_t, kMaxChannels> safe_raw{};  // vent values
   std::uint8_t crc_error_limit = 5;    // consecutive bad frames that count as a fault
   std::uint8_t max_counter_delta = 3;  // counter jumps above this are out of sequence
+  bool report_power = false;           // the board measures its actuators' power: power frames too
 };
 
 struct NodeCounters {
@@ -54,6 +55,10 @@ class NodeController {
   void tick(std::uint64_t now_us);
   // The measured value of a channel (the actuator's sensor), reported in status frames.
   void set_measured(unsigned channel, std::int16_t raw);
+  // A channel's measured power (mW), sent in power frames when report_power is set.
+  void set_power(unsigned channel, std::int16_t milliwatts);
+  // The board's sensing failed: vent everything and stop, as any fault does (once).
+  void report_sensor_fault(std::uint64_t now_us);
 
   NodeState state() const { return state_; }
   VentReason vent_reason() const { return reason_; }
@@ -81,6 +86,7 @@ class NodeController {
   VentReason reason_ = VentReason::kNone;
   std::array<std::int16_t, kMaxChannels> setpoint_{};
   std::array<std::int16_t, kMaxChannels> measured_{};
+  std::array<std::int16_t, kMaxChannels> power_{};
   std::array<ChannelState, kMaxChannels> channel_state_{};
   std::array<std::uint8_t, kMaxChannels> last_counter_{};  // per classic group (or index 0 for FD)
   std::array<bool, kMaxChannels> counter_seen_{};
