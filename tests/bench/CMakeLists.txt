@@ -78,3 +78,11 @@ add_test(NAME elastic_run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/elastic_run_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(elastic_run PROPERTIES LABELS integration TIMEOUT 600)
+# The shared trial sequence through its in-process and LCM adapters (needs root for the demo's
+# private network namespace; real time, so not in sanitizer builds).
+if(NOT SWIMBENCH_SANITIZE)
+  add_test(NAME trial_paths
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trial_paths_test.sh $<TARGET_FILE:swimbench>
+                   ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(trial_paths PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

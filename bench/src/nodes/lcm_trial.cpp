@@ -14,7 +14,7 @@
 
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/actuator_map.hpp"
-#include "swimbench/bench/trial/trial_measurement.hpp"
+#include "swimbench/bench/trial/trial_sequencer.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 
 namespace swimbench::bench {
@@ -82,140 +82,119 @@ vis::TrackedFrame tracked_from(const swimbench_lcm::body_state_t& m, double t) {
   return f;
 }
 
-}  // namespace
+// The adapter of the trial sequence over LCM, in real time: setpoints go out as
+// ACTUATOR_COMMANDs, the body comes back as BODY_STATE, the supervisor reads ACTUATOR_STATUS and
+// (simulation only) PLANT_TRUTH. Its clock is the monotonic one from the moment it was ready;
+// messages carry real time, converted with the real time at that moment.
+class LcmRig : public TrialRig {
+ public:
+  LcmRig(LcmTrialSetup& setup, LcmTrialRunner::State& s) : setup_(setup), s_(s) {}
 
-TrialResult LcmTrialRunner::run(const TrialSpec& spec, const optimizer::FluidModel& model_fluid) {
-  State& s = *state_;
-  TrialResult r;
-  const int channels = static_cast<int>(setup_.plant.plant.actuator_shapes.size());
-  const ActuatorMap map(setup_.plant.plant.actuator_shapes, std::vector<double>(channels, 1.0));
-  const double period = spec.period_s, length = setup_.plant.plant.body_length;
-  auto send = [&](const std::vector<double>& u, std::uint64_t now_rt) {
+  std::string prepare() override {
+    if (setup_.simulation) {
+      swimbench_lcm::plant_reset_t m;
+      m.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+      m.to_centre = true;
+      m.pose[0] = m.pose[1] = m.pose[2] = 0.0;
+      s_.lcm.publish("PLANT_RESET", &m);
+      const std::uint64_t until = drv::monotonic_now_us() + 300000;
+      while (drv::monotonic_now_us() < until) s_.pump(10);
+    } else if (setup_.reposition && !s_.bodies.empty()) {
+      reposition_if_near_a_wall(s_.bodies.back());
+    }
+    const std::uint64_t wait_until = drv::monotonic_now_us() + 5000000;
+    while (!(s_.status && s_.status->client_state == "streaming" &&
+             drv::monotonic_now_us() - s_.status_at < 200000)) {
+      if (drv::monotonic_now_us() > wait_until)
+        return "the actuate node is not streaming to the robot (" +
+               (s_.status ? s_.status->client_state : std::string("no ACTUATOR_STATUS")) + ")";
+      s_.pump(20);
+    }
+    start_rt_ = drv::realtime_now_us();
+    start_mono_ = drv::monotonic_now_us();
+    s_.bodies.clear();
+    s_.truth.reset();
+    return "";
+  }
+  double clock() const override {
+    return static_cast<double>(drv::monotonic_now_us() - start_mono_) * 1e-6;
+  }
+  void run_until(double t) override {
+    do s_.pump(1);
+    while (clock() < t);
+  }
+  double command_period() const override { return 1.0 / setup_.command_rate_hz; }
+  void send(const std::vector<double>& u) override {
+    const std::uint64_t now_rt = start_rt_ + static_cast<std::uint64_t>(clock() * 1e6);
     swimbench_lcm::actuator_command_t c;
     c.utime = static_cast<std::int64_t>(now_rt);
     // Held for three command periods at most: a host that stops leaves the robot safe.
     c.expires_utime = static_cast<std::int64_t>(
         now_rt + static_cast<std::uint64_t>(3e6 / setup_.command_rate_hz));
-    c.count = static_cast<std::int16_t>(channels);
+    c.count = static_cast<std::int16_t>(u.size());
     c.setpoint = u;
-    s.lcm.publish("ACTUATOR_COMMAND", &c);
-  };
-  const std::vector<double> zero(static_cast<std::size_t>(channels), 0.0);
+    s_.lcm.publish("ACTUATOR_COMMAND", &c);
+  }
+  std::string actuator_problem() override {
+    if (!s_.status || drv::monotonic_now_us() - s_.status_at > 500000)
+      return "lost heartbeat: no ACTUATOR_STATUS from the actuate node for 0.5 s";
+    if (s_.status->client_state != "streaming")
+      return "actuator fault or lost heartbeat: the client left streaming (" +
+             s_.status->client_state + ", " + s_.status->fault + ")";
+    return "";
+  }
+  void want_frames(bool) override {}
+  std::vector<vis::TrackedFrame> take_frames() override {
+    std::vector<vis::TrackedFrame> out;
+    for (const auto& b : s_.bodies) out.push_back(tracked_from(b, since_start(b.utime)));
+    s_.bodies.clear();
+    return out;
+  }
+  std::optional<RigTruth> truth() override {
+    if (!setup_.simulation || !s_.truth) return std::nullopt;
+    const auto& m = *s_.truth;
+    return RigTruth{since_start(m.utime), optimizer::SE2(m.pose[0], m.pose[1], m.pose[2]),
+                    m.wall_clearance};
+  }
+  void vent(bool estop, const std::string& why) override {
+    if (!estop) {
+      send(std::vector<double>(static_cast<std::size_t>(setup_.plant.plant.actuator_shapes.size()),
+                               0.0));
+      return;
+    }
+    swimbench_lcm::estop_t e;
+    e.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+    e.source = "swimbench run";
+    e.reason = why;
+    s_.lcm.publish("ESTOP", &e);
+  }
 
-  // Put the robot back where it can swim.
-  if (setup_.simulation) {
-    swimbench_lcm::plant_reset_t m;
-    m.utime = static_cast<std::int64_t>(drv::realtime_now_us());
-    m.to_centre = true;
-    m.pose[0] = m.pose[1] = m.pose[2] = 0.0;
-    s.lcm.publish("PLANT_RESET", &m);
-    const std::uint64_t until = drv::monotonic_now_us() + 300000;
-    while (drv::monotonic_now_us() < until) s.pump(10);
-  } else if (setup_.reposition && !s.bodies.empty()) {
-    const auto& b = s.bodies.back();
+ private:
+  double since_start(std::int64_t utime) const {
+    return static_cast<double>(utime - static_cast<std::int64_t>(start_rt_)) * 1e-6;
+  }
+  void reposition_if_near_a_wall(const swimbench_lcm::body_state_t& b) {
     const Tank& k = setup_.plant.plant.tank;
-    const double margin = setup_.plant.wall_margin + 0.5 * length;
+    const double margin = setup_.plant.wall_margin + 0.5 * setup_.plant.plant.body_length;
     if (b.valid && (b.centroid[0] < k.x_min + margin || b.centroid[0] > k.x_max - margin ||
                     b.centroid[1] < k.y_min + margin || b.centroid[1] > k.y_max - margin))
       setup_.reposition("the robot is near a wall");
   }
-  // The actuate node must be streaming to the robot.
-  const std::uint64_t wait_until = drv::monotonic_now_us() + 5000000;
-  while (!(s.status && s.status->client_state == "streaming" &&
-           drv::monotonic_now_us() - s.status_at < 200000)) {
-    if (drv::monotonic_now_us() > wait_until) {
-      r.reason = "the actuate node is not streaming to the robot (" +
-                 (s.status ? s.status->client_state : std::string("no ACTUATOR_STATUS")) + ")";
-      return r;
-    }
-    s.pump(20);
-  }
 
-  const double before = spec.ramp_cycles + spec.settle_cycles;
-  const double measured_end = before + spec.measure_cycles, tracked_end = measured_end + 0.1;
-  const double total = measured_end + spec.ramp_out_cycles;
-  const std::uint64_t start_rt = drv::realtime_now_us();
-  const std::uint64_t start_mono = drv::monotonic_now_us();
-  const double measure_t0 = before * period;  // on the plan's clock: seconds since start_rt
-  s.bodies.clear();
-  std::vector<vis::TrackedFrame> tracked;
-  std::vector<optimizer::SE2> boundaries;
-  int lost_in_a_row = 0;
-  std::uint64_t next_command = start_mono;
-  const std::uint64_t step_us = static_cast<std::uint64_t>(1e6 / setup_.command_rate_hz);
-  auto abort = [&](const std::string& why, bool estop) {
-    if (estop) {
-      swimbench_lcm::estop_t e;
-      e.utime = static_cast<std::int64_t>(drv::realtime_now_us());
-      e.source = "swimbench run";
-      e.reason = why;
-      s.lcm.publish("ESTOP", &e);
-    } else {
-      send(zero, drv::realtime_now_us());
-    }
-    r.aborted = true;
-    r.reason = why;
-    return r;
-  };
-  for (;;) {
-    const std::uint64_t now_mono = drv::monotonic_now_us();
-    const double t = static_cast<double>(now_mono - start_mono) * 1e-6;
-    const double cycles = t / period;
-    if (cycles >= total) break;
-    if (spec.abort_requested) {
-      const std::string why = spec.abort_requested();
-      if (!why.empty()) return abort(why, true);
-    }
-    if (now_mono >= next_command) {
-      next_command += step_us;
-      double ramp = spec.ramp_cycles > 0 ? std::min(1.0, cycles / spec.ramp_cycles) : 1.0;
-      if (cycles > measured_end && spec.ramp_out_cycles > 0)
-        ramp *= std::max(0.0, 1.0 - (cycles - measured_end) / spec.ramp_out_cycles);
-      send(map.setpoints(spec.modes, ramp * spec.gait.shape(std::fmod(cycles, 1.0))),
-           start_rt + static_cast<std::uint64_t>(t * 1e6));
-    }
-    s.pump(1);
-    if (!s.status || drv::monotonic_now_us() - s.status_at > 500000)
-      return abort("lost heartbeat: no ACTUATOR_STATUS from the actuate node for 0.5 s", true);
-    if (s.status->client_state != "streaming")
-      return abort("actuator fault or lost heartbeat: the client left streaming (" +
-                       s.status->client_state + ", " + s.status->fault + ")",
-                   true);
-    if (setup_.simulation && s.truth) {
-      const double tt =
-          static_cast<double>(s.truth->utime - static_cast<std::int64_t>(start_rt)) * 1e-6;
-      if (tt >= measure_t0 + static_cast<double>(boundaries.size()) * period &&
-          static_cast<int>(boundaries.size()) <= spec.measure_cycles)
-        boundaries.push_back({s.truth->pose[0], s.truth->pose[1], s.truth->pose[2]});
-      if (s.truth->wall_clearance < 0.5 * setup_.plant.wall_margin)
-        return abort("the body reached the wall", false);
-    }
-    for (const auto& b : s.bodies) {
-      const double tf = static_cast<double>(b.utime - static_cast<std::int64_t>(start_rt)) * 1e-6;
-      if (tf < measure_t0 || tf >= tracked_end * period) continue;
-      tracked.push_back(tracked_from(b, tf));
-      if (tracked.back().valid) {
-        lost_in_a_row = 0;
-        r.trajectory.push_back({tf - measure_t0, b.centroid[0], b.centroid[1]});
-      } else if (++lost_in_a_row >= spec.max_lost_frames) {
-        return abort("tracking lost: " + std::to_string(lost_in_a_row) +
-                         " frames in a row without the body (" + tracked.back().detail + ")",
-                     false);
-      }
-    }
-    s.bodies.clear();
-  }
-  send(zero, drv::realtime_now_us());
-  double truth = 0.0;
-  for (std::size_t k = 1; k < boundaries.size(); ++k)
-    truth += (boundaries[k - 1].inverse() * boundaries[k]).x();
-  r.truth_displacement = boundaries.size() > 1
-                             ? truth / length / static_cast<double>(boundaries.size() - 1)
-                             : std::nan("");
-  std::sort(tracked.begin(), tracked.end(),
-            [](const vis::TrackedFrame& a, const vis::TrackedFrame& b) { return a.t < b.t; });
-  measure_trial(tracked, measure_t0, spec, 3.0 / setup_.plant.camera.fps, length, model_fluid, r);
-  return r;
+  LcmTrialSetup& setup_;
+  LcmTrialRunner::State& s_;
+  std::uint64_t start_rt_ = 0, start_mono_ = 0;
+};
+
+}  // namespace
+
+TrialResult LcmTrialRunner::run(const TrialSpec& spec, const optimizer::FluidModel& model_fluid) {
+  const int channels = static_cast<int>(setup_.plant.plant.actuator_shapes.size());
+  const ActuatorMap map(setup_.plant.plant.actuator_shapes, std::vector<double>(channels, 1.0));
+  const TrialHost host{map, setup_.plant.plant.body_length, setup_.plant.wall_margin,
+                       1.0 / setup_.plant.camera.fps};
+  LcmRig rig(setup_, *state_);
+  return run_trial(rig, spec, host, model_fluid);
 }
 
 }  // namespace swimbench::bench

@@ -33,10 +33,11 @@ class LcmTrialRunner {
   LcmTrialRunner(const LcmTrialRunner&) = delete;
   LcmTrialRunner& operator=(const LcmTrialRunner&) = delete;
 
+  // The shared trial sequence (trial_sequencer.hpp) through the LCM adapter.
   TrialResult run(const TrialSpec& spec, const optimizer::FluidModel& model_fluid);
+  struct State;  // the LCM session and what the nodes said last (lcm_trial.cpp)
 
  private:
-  struct State;
   LcmTrialSetup setup_;
   std::unique_ptr<State> state_;
 };

@@ -1,0 +1,132 @@
+#include "swimbench/bench/trial/trial_sequencer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swimbench/bench/trial/trial_measurement.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+// The plan's phases, in cycles from the start.
+struct Schedule {
+  double before, measured_end, tracked_end, total;
+  explicit Schedule(const TrialSpec& s)
+      : before(s.ramp_cycles + s.settle_cycles),
+        measured_end(before + s.measure_cycles),
+        // Frames a little past the last measured cycle, so that its end is tracked, not
+        // extrapolated; then the amplitude ramps out, as the robot must not stop mid-stroke.
+        tracked_end(measured_end + 0.1),
+        total(measured_end + s.ramp_out_cycles) {}
+  double amplitude(const TrialSpec& s, double cycles) const {
+    double a = s.ramp_cycles > 0 ? std::min(1.0, cycles / s.ramp_cycles) : 1.0;
+    if (cycles > measured_end && s.ramp_out_cycles > 0)
+      a *= std::max(0.0, 1.0 - (cycles - measured_end) / s.ramp_out_cycles);
+    return a;
+  }
+};
+
+// The sequence's running state and its supervisor's rules.
+class Sequence {
+ public:
+  Sequence(TrialRig& rig, const TrialSpec& spec, const TrialHost& host)
+      : rig_(rig), spec_(spec), host_(host), plan_(spec), t0_(plan_.before * spec.period_s) {}
+
+  // One pass of the loop; false once the plan has ended or the trial was aborted.
+  bool step(TrialResult& r) {
+    const double t = rig_.clock(), cycles = t / spec_.period_s;
+    if (cycles >= plan_.total) return false;
+    if (spec_.abort_requested) {
+      const std::string why = spec_.abort_requested();
+      if (!why.empty()) return abort(r, why, true);
+    }
+    if (t >= next_command_) {
+      next_command_ += rig_.command_period();
+      const double a = plan_.amplitude(spec_, cycles);
+      rig_.send(host_.map.setpoints(spec_.modes, a * spec_.gait.shape(std::fmod(cycles, 1.0))));
+    }
+    rig_.want_frames(cycles >= plan_.before && cycles < plan_.tracked_end);
+    rig_.run_until(std::min(next_command_, t + 1e-3));
+    const std::string problem = rig_.actuator_problem();
+    if (!problem.empty()) return abort(r, problem, true);
+    if (const auto truth = rig_.truth()) {
+      if (truth->t >= t0_ + static_cast<double>(boundaries_.size()) * spec_.period_s &&
+          static_cast<int>(boundaries_.size()) <= spec_.measure_cycles)
+        boundaries_.push_back(truth->pose);
+      if (truth->wall_clearance < 0.5 * host_.wall_margin)
+        return abort(r,
+                     "the body reached the wall (" + std::to_string(truth->wall_clearance) + " m)",
+                     false);
+    }
+    return take_frames(r);
+  }
+
+  void finish(TrialResult& r, const optimizer::FluidModel& model_fluid) {
+    rig_.send(std::vector<double>(static_cast<std::size_t>(host_.map.actuators()), 0.0));
+    double truth = 0.0;
+    for (std::size_t k = 1; k < boundaries_.size(); ++k)
+      truth += (boundaries_[k - 1].inverse() * boundaries_[k]).x();
+    // No truth (the tank), or too little of it: not a number rather than a wrong one.
+    r.truth_displacement = boundaries_.size() > 1 ? truth / host_.body_length /
+                                                        static_cast<double>(boundaries_.size() - 1)
+                                                  : std::nan("");
+    std::stable_sort(
+        tracked_.begin(), tracked_.end(),
+        [](const vision::TrackedFrame& a, const vision::TrackedFrame& b) { return a.t < b.t; });
+    measure_trial(tracked_, t0_, spec_, 3.0 * host_.frame_interval, host_.body_length, model_fluid,
+                  r);
+  }
+
+ private:
+  bool abort(TrialResult& r, const std::string& why, bool estop) {
+    rig_.vent(estop, why);
+    r.aborted = true;
+    r.reason = why;
+    return false;
+  }
+
+  bool take_frames(TrialResult& r) {
+    for (auto& f : rig_.take_frames()) {
+      if (f.t < t0_ || f.t >= plan_.tracked_end * spec_.period_s) continue;
+      tracked_.push_back(std::move(f));
+      const vision::TrackedFrame& tf = tracked_.back();
+      if (tf.valid) {
+        lost_in_a_row_ = 0;
+        r.trajectory.push_back({tf.t - t0_, tf.body.centre.x, tf.body.centre.y});
+      } else if (++lost_in_a_row_ >= spec_.max_lost_frames) {
+        return abort(r,
+                     "tracking lost: " + std::to_string(lost_in_a_row_) +
+                         " frames in a row without the body (" + tf.detail + ")",
+                     false);
+      }
+    }
+    return true;
+  }
+
+  TrialRig& rig_;
+  const TrialSpec& spec_;
+  const TrialHost& host_;
+  const Schedule plan_;
+  const double t0_;  // the first measured cycle's start on the rig's clock
+  double next_command_ = 0.0;
+  std::vector<vision::TrackedFrame> tracked_;
+  std::vector<optimizer::SE2> boundaries_;
+  int lost_in_a_row_ = 0;
+};
+
+}  // namespace
+
+TrialResult run_trial(TrialRig& rig, const TrialSpec& spec, const TrialHost& host,
+                      const optimizer::FluidModel& model_fluid) {
+  TrialResult r;
+  r.reason = rig.prepare();
+  if (!r.reason.empty()) return r;
+  Sequence seq(rig, spec, host);
+  while (seq.step(r)) {
+  }
+  if (r.aborted) return r;
+  seq.finish(r, model_fluid);
+  return r;
+}
+
+}  // namespace swimbench::bench
