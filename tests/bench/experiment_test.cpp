@@ -4,6 +4,7 @@
 // bench's measured displacement against the plant's truth, what identification recovers against
 // the plant's configured parameters, invalid trials kept out, and the e-stop.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "swimbench/bench/trial/experiment.hpp"
+#include "swimbench/bench/trial/experiment_lock.hpp"
 #include "swimbench/bench/trial/trial_store.hpp"
 
 namespace swimbench::bench {
@@ -115,6 +117,29 @@ TEST(Experiment, AnEstopStopsTheExperimentAndResumeFinishesIt) {
   EXPECT_NE(b.best_trial, 3);
   // A second start in the same directory is refused: nothing recorded is overwritten.
   EXPECT_THROW(run_experiment(cfg, tmp.path / "run", false), ExperimentError);
+}
+
+// One commander at a time: while the directory is locked (here by this process, as a second
+// `run` would find it), run and resume are refused, naming the holder, and nothing is written.
+TEST(Experiment, ALockedExperimentIsRefusedWithItsHoldersPid) {
+  TempDir tmp;
+  const std::string cfg = write_config(tmp.path, 3, false);
+  {
+    const ExperimentLock held(tmp.path / "run");
+    for (bool resume : {false, true}) {
+      try {
+        run_experiment(cfg, tmp.path / "run", resume);
+        ADD_FAILURE() << "ran beside the lock's holder";
+      } catch (const ExperimentError& e) {
+        EXPECT_NE(std::string(e.what()).find("process " + std::to_string(::getpid())),
+                  std::string::npos)
+            << e.what();
+      }
+    }
+    EXPECT_FALSE(fs::exists(tmp.path / "run/trials.sqlite"));
+  }
+  // Released: the experiment runs.
+  EXPECT_EQ(run_experiment(cfg, tmp.path / "run", false).trials, 3);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "../plant/yaml_reader.hpp"
 #include "swimbench/bench/trial/actuator_identification.hpp"
 #include "swimbench/bench/trial/command_planner.hpp"
+#include "swimbench/bench/trial/experiment_lock.hpp"
 #include "swimbench/bench/trial/gait_refiner.hpp"
 #include "swimbench/bench/trial/trial_details.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
@@ -251,6 +252,8 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
                                  const ExperimentOverrides& overrides) {
   ExperimentConfig cfg = read_experiment_config(config_path);
   const fs::path store_path = dir / "trials.sqlite";
+  if (resume && !fs::exists(dir)) throw ExperimentError("nothing to resume in " + dir.string());
+  const ExperimentLock lock(dir);  // before anything else of it is read: one commander at a time
   if (!resume && fs::exists(store_path))
     throw ExperimentError(dir.string() + " already holds an experiment; --resume continues it");
   if (resume && !fs::exists(store_path))
@@ -265,7 +268,6 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
   }
   const PlantSetup plant = read_plant_config(cfg.plant.string());
   const opt::GaitFile start = opt::read_gait_file(cfg.gait);
-  fs::create_directories(dir);
   TrialStore store(store_path.string());
   if (resume) {
     if (const auto t = store.meta("trials")) cfg.trials = std::stoi(*t);
