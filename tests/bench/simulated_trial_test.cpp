@@ -103,5 +103,26 @@ TEST(SimulatedTrial, AnEstopAbortsTheTrialWithItsSource) {
   EXPECT_EQ(polls, 2501);  // polled every millisecond, and nothing ran after it answered
 }
 
+// The energy objective's measurement: the actuators' positive work per cycle from the power the
+// robot's board reports on CAN (mW counts, every 10 ms) agrees with what the elastic body's
+// actuators delivered (the plant's truth, every millisecond); a board that reports no power (the
+// kinematic plant's) leaves it unknown, not zero.
+TEST(SimulatedTrial, EnergyPerCycleFromThePowerFramesMatchesTheBodys) {
+  const PlantSetup elastic =
+      read_plant_config(std::string(SWIMBENCH_EXAMPLES_DIR) + "/elastic-plant.yaml");
+  const TrialResult r =
+      run_simulated_trial(elastic, serpenoid_trial(), {optimizer::Regime::Low, 2.0, 100.0});
+  ASSERT_TRUE(r.valid) << r.reason;
+  ASSERT_TRUE(std::isfinite(r.truth_energy_per_cycle));
+  EXPECT_GT(r.truth_energy_per_cycle, 0.01);
+  EXPECT_NEAR(r.energy_per_cycle, r.truth_energy_per_cycle, 0.02 * r.truth_energy_per_cycle);
+  EXPECT_NEAR(r.energy_efficiency, r.displacement / r.energy_per_cycle, 1e-12);
+  const TrialResult k = run_simulated_trial(ideal_plant(), serpenoid_trial(),
+                                            {optimizer::Regime::Low, 2.0, 100.0});
+  ASSERT_TRUE(k.valid) << k.reason;
+  EXPECT_TRUE(std::isnan(k.energy_per_cycle));
+  EXPECT_TRUE(std::isnan(k.energy_efficiency));
+}
+
 }  // namespace
 }  // namespace swimbench::bench

@@ -154,7 +154,12 @@ class LcmRig : public TrialRig {
     if (!setup_.simulation || !s_.truth) return std::nullopt;
     const auto& m = *s_.truth;
     return RigTruth{since_start(m.utime), optimizer::SE2(m.pose[0], m.pose[1], m.pose[2]),
-                    m.wall_clearance};
+                    m.wall_clearance, m.actuator_power};
+  }
+  std::vector<double> actuator_power() override {
+    const std::size_t n = setup_.plant.plant.actuator_shapes.size();
+    if (!s_.status || s_.status->power.size() != n) return std::vector<double>(n, std::nan(""));
+    return s_.status->power;
   }
   void vent(bool estop, const std::string& why) override {
     if (!estop) {

@@ -90,11 +90,13 @@ class TrialRunner {
       const TrialResult r = hooks_.run_trial ? hooks_.run_trial(spec, fluid_, faults)
                                              : run_simulated_trial(plant_, spec, fluid_, faults);
       t.finished_s = now_s();
-      t.valid = r.valid;
-      t.reason = r.reason;
+      const bool energy = cfg_.objective == Objective::Energy;
+      t.valid = r.valid && (!energy || std::isfinite(r.energy_efficiency));
+      t.reason = r.valid && !t.valid ? "no actuator power reported: the energy objective needs it"
+                                     : r.reason;
       t.displacement = r.valid ? r.displacement : std::nan("");
-      t.cost = r.valid ? r.cost : std::nan("");
-      t.efficiency = r.valid ? r.efficiency : std::nan("");
+      t.cost = t.valid ? (energy ? r.energy_per_cycle : r.cost) : std::nan("");
+      t.efficiency = t.valid ? (energy ? r.energy_efficiency : r.efficiency) : std::nan("");
       t.truth_displacement = r.truth_displacement;
       t.predicted_efficiency = predicted_efficiency(command);
       json d = std::move(extra);
@@ -106,6 +108,15 @@ class TrialRunner {
       d["cycles"] = {{"displacement", r.cycle_displacement},
                      {"cost", r.cycle_cost},
                      {"efficiency", r.cycle_efficiency}};
+      // Both objectives for every trial; the configured one is the trial's efficiency.
+      auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+      d["objectives"] = {
+          {"geometric",
+           {{"cost", finite(r.cost)}, {"efficiency", finite(r.valid ? r.efficiency : NAN)}}},
+          {"energy",
+           {{"energy_per_cycle_j", finite(r.energy_per_cycle)},
+            {"efficiency", finite(r.energy_efficiency)},
+            {"truth_energy_per_cycle_j", finite(r.truth_energy_per_cycle)}}}};
       d["frames"] = r.frames;
       d["valid_frames"] = r.valid_frames;
       d["aborted"] = r.aborted;
@@ -218,11 +229,21 @@ double predicted_efficiency(const opt::GaitFile& command) {
   return opt::evaluate(model, command.make_gait()).efficiency;
 }
 
+const char* describe(Objective o) {
+  return o == Objective::Energy ? "energy" : "geometric";
+}
+
 ExperimentConfig read_experiment_config(const std::string& path) {
   const YamlReader r{path};
   const YAML::Node root = r.load();
-  r.only(root, "", {"plant", "gait", "period_s", "trials", "measure_cycles", "identify", "grade"});
+  r.only(
+      root, "",
+      {"plant", "gait", "period_s", "trials", "measure_cycles", "identify", "grade", "objective"});
   ExperimentConfig c;
+  c.objective =
+      r.text(root["objective"], "objective", "geometric", {"geometric", "energy"}) == "energy"
+          ? Objective::Energy
+          : Objective::Geometric;
   const fs::path here = fs::path(path).parent_path();
   for (const char* key : {"plant", "gait"}) {
     if (!root[key] || !root[key].IsScalar())
@@ -268,6 +289,11 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
   }
   const PlantSetup plant = read_plant_config(cfg.plant.string());
   const opt::GaitFile start = opt::read_gait_file(cfg.gait);
+  if (cfg.objective == Objective::Energy && !hooks.run_trial &&
+      plant.plant.body_model != BodyModel::Elastic)
+    throw PlantConfigError(config_path, "objective",
+                           "geometric: this plant's board reports no actuator power (body.model "
+                           "kinematic); the energy objective needs body.model elastic");
   TrialStore store(store_path.string());
   if (resume) {
     if (const auto t = store.meta("trials")) cfg.trials = std::stoi(*t);
@@ -412,7 +438,8 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     opt::write_json_file(dir / "best_gait.json", opt::to_json(runner.best_command()));
 
   auto opt_num = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
-  json summary = {{"open_loop_efficiency", opt_num(s.open_loop_efficiency)},
+  json summary = {{"objective", describe(cfg.objective)},
+                  {"open_loop_efficiency", opt_num(s.open_loop_efficiency)},
                   {"best_efficiency", opt_num(s.best_efficiency)},
                   {"best_trial", s.best_trial},
                   {"trials", s.trials},

@@ -93,7 +93,12 @@ class SimulatedRig : public TrialRig {
   std::vector<vis::TrackedFrame> take_frames() override { return std::move(frames_); }
   std::optional<RigTruth> truth() override {
     return RigTruth{since_start(now_), plant_.body().pose(),
-                    plant_.body().wall_clearance(setup_.plant.tank)};
+                    plant_.body().wall_clearance(setup_.plant.tank), plant_.truth().actuator_power};
+  }
+  std::vector<double> actuator_power() override {
+    std::vector<double> p(targets_.size());
+    for (std::size_t c = 0; c < p.size(); ++c) p[c] = client_.power(static_cast<unsigned>(c));
+    return p;
   }
   void vent(bool, const std::string&) override {
     // Either way the simulated host e-stops: the plant is thrown away after the trial.

@@ -49,7 +49,9 @@ class Sequence {
     rig_.run_until(std::min(next_command_, t + 1e-3));
     const std::string problem = rig_.actuator_problem();
     if (!problem.empty()) return abort(r, problem, true);
+    std::vector<double> truth_power;
     if (const auto truth = rig_.truth()) {
+      truth_power = truth->actuator_power;
       if (truth->t >= t0_ + static_cast<double>(boundaries_.size()) * spec_.period_s &&
           static_cast<int>(boundaries_.size()) <= spec_.measure_cycles)
         boundaries_.push_back(truth->pose);
@@ -58,6 +60,7 @@ class Sequence {
                      "the body reached the wall (" + std::to_string(truth->wall_clearance) + " m)",
                      false);
     }
+    meter_power(t, rig_.clock(), truth_power);
     return take_frames(r);
   }
 
@@ -75,9 +78,34 @@ class Sequence {
         [](const vision::TrackedFrame& a, const vision::TrackedFrame& b) { return a.t < b.t; });
     measure_trial(tracked_, t0_, spec_, 3.0 * host_.frame_interval, host_.body_length, model_fluid,
                   r);
+    // Energy only where at least 90 % of the measured time had a power report.
+    if (metered_ > 0 && unmetered_ <= 0.1 * (metered_ + unmetered_)) {
+      r.energy_per_cycle = work_ / metered_ * spec_.period_s;
+      if (r.valid) r.energy_efficiency = r.displacement / r.energy_per_cycle;
+    }
+    if (truth_metered_ > 0)
+      r.truth_energy_per_cycle = truth_work_ / truth_metered_ * spec_.period_s;
   }
 
  private:
+  // The actuators' positive work over the measured cycles, the reported power held between
+  // reports: a board that reports none leaves it unknown, never zero.
+  void meter_power(double from, double to, const std::vector<double>& truth) {
+    const double a = std::max(from, t0_),
+                 b = std::min(to, t0_ + spec_.measure_cycles * spec_.period_s);
+    if (b <= a) return;
+    double positive = 0.0;
+    bool known = true;
+    for (double p : rig_.actuator_power()) {
+      known = known && std::isfinite(p);
+      positive += std::max(0.0, p);
+    }
+    (known ? metered_ : unmetered_) += b - a;
+    if (known) work_ += positive * (b - a);
+    for (double p : truth) truth_work_ += std::max(0.0, p) * (b - a);
+    truth_metered_ += truth.empty() ? 0.0 : b - a;
+  }
+
   bool abort(TrialResult& r, const std::string& why, bool estop) {
     rig_.vent(estop, why);
     r.aborted = true;
@@ -112,6 +140,7 @@ class Sequence {
   std::vector<vision::TrackedFrame> tracked_;
   std::vector<optimizer::SE2> boundaries_;
   int lost_in_a_row_ = 0;
+  double work_ = 0.0, metered_ = 0.0, unmetered_ = 0.0, truth_work_ = 0.0, truth_metered_ = 0.0;
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 // kept beside it, to grade the measurement (never used by it).
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -55,6 +56,11 @@ struct TrialResult {
   // The tracked centre over the measured cycles: (t from the start of measuring, x, y), metres.
   std::vector<std::array<double, 3>> trajectory;
   bool aborted = false;  // by the safety supervisor (the reason says why)
+  // The actuators' positive work per measured cycle (J), from the power the robot reports (NaN
+  // where it reports none), and the energy objective: displacement per joule (L / J).
+  double energy_per_cycle = std::nan("");
+  double energy_efficiency = std::nan("");
+  double truth_energy_per_cycle = std::nan("");  // the plant's own, same window (simulation)
 };
 
 // `model_fluid`: the fluid the cost is computed with (the model's, not the plant's).

@@ -18,6 +18,7 @@ struct RigTruth {
   double t = 0;         // on the rig's clock
   optimizer::SE2 pose;  // reported frame in the tank, metres
   double wall_clearance = 0;
+  std::vector<double> actuator_power;  // W, as the body delivered it (elastic body)
 };
 
 class TrialRig {
@@ -40,6 +41,8 @@ class TrialRig {
   // The tracked frames since the last call, oldest first, times on the rig's clock.
   virtual std::vector<vision::TrackedFrame> take_frames() = 0;
   virtual std::optional<RigTruth> truth() = 0;
+  // Each actuator's power as the robot's board last reported it (W; NaN where it reports none).
+  virtual std::vector<double> actuator_power() = 0;
   // Vents: with an e-stop (the supervisor's outside inputs, actuator faults) or by safe
   // setpoints (the wall, lost tracking: nothing is wrong with the robot).
   virtual void vent(bool estop, const std::string& why) = 0;
