@@ -7,6 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 jobs="$(nproc)"
+# The plant grader's searches (hundreds of simulated trials each) are cached by content: inside
+# the build tree, so the tests never write to $HOME and both passes share one search per plant.
+export SWIMBENCH_CACHE_DIR="${SWIMBENCH_CACHE_DIR:-$PWD/build/cache}"
 
 scripts/build.sh ci
 ctest --preset ci --parallel "$jobs" ${CTEST_ARGS:-}

@@ -74,10 +74,14 @@ swimbench_test(elastic_body_tests unit elastic_body_test.cpp)
 target_link_libraries(elastic_body_tests PRIVATE swimbench_plant)
 swimbench_test(elastic_plant_tests integration elastic_plant_test.cpp)
 target_link_libraries(elastic_plant_tests PRIVATE swimbench_plant)
-add_test(NAME elastic_run
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/elastic_run_test.sh $<TARGET_FILE:swimbench>
-                 ${PROJECT_SOURCE_DIR}/examples)
-set_tests_properties(elastic_run PROPERTIES LABELS integration TIMEOUT 600)
+# Not in sanitizer builds: its grading search is hundreds of simulated trials; the same code
+# runs there in experiment_tests and PlantGrader (simulated_trial_tests).
+if(NOT SWIMBENCH_SANITIZE)
+  add_test(NAME elastic_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/elastic_run_test.sh $<TARGET_FILE:swimbench>
+                   ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(elastic_run PROPERTIES LABELS integration TIMEOUT 600)
+endif()
 # The shared trial sequence through its in-process and LCM adapters (needs root for the demo's
 # private network namespace; real time, so not in sanitizer builds).
 if(NOT SWIMBENCH_SANITIZE)

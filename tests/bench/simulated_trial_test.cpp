@@ -1,10 +1,15 @@
 // A trial on the simulated plant, in one process: what the bench measures through the camera
 // against the plant's own truth, and against the model where the plant has no mismatch.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include <cmath>
+#include <cstdio>
 
 #include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/bench/trial/plant_grader.hpp"
 #include "swimbench/bench/trial/simulated_trial.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
@@ -117,11 +122,43 @@ TEST(SimulatedTrial, EnergyPerCycleFromThePowerFramesMatchesTheBodys) {
   EXPECT_GT(r.truth_energy_per_cycle, 0.01);
   EXPECT_NEAR(r.energy_per_cycle, r.truth_energy_per_cycle, 0.02 * r.truth_energy_per_cycle);
   EXPECT_NEAR(r.energy_efficiency, r.displacement / r.energy_per_cycle, 1e-12);
-  const TrialResult k = run_simulated_trial(ideal_plant(), serpenoid_trial(),
-                                            {optimizer::Regime::Low, 2.0, 100.0});
+  const TrialResult k =
+      run_simulated_trial(ideal_plant(), serpenoid_trial(), {optimizer::Regime::Low, 2.0, 100.0});
   ASSERT_TRUE(k.valid) << k.reason;
   EXPECT_TRUE(std::isnan(k.energy_per_cycle));
   EXPECT_TRUE(std::isnan(k.energy_efficiency));
+}
+
+// The grader on a plant that is the model (ideal actuators, the model's water): from a serpenoid
+// at half the envelope's amplitude its search must climb to the model's own efficiency for the
+// largest amplitude the envelope allows (conventions.md's anchor, 0.253 at 6.5), and never find
+// more than the model admits; a second call is served from the cache.
+TEST(PlantGrader, FindsTheModelsOptimumOnAPlantThatIsTheModel) {
+  const PlantSetup plant = ideal_plant();
+  GradeRequest q;
+  q.plant_text = "ideal serpenoid plant (test)";
+  q.model_fluid = {optimizer::Regime::Low, 2.0, 100.0};
+  q.harmonics = 1;
+  q.evaluations_per_start = 24;
+  Eigen::MatrixXd half(400, 2);
+  for (int j = 0; j < 400; ++j) {
+    half(j, 0) = 0.5 * std::cos(2 * M_PI * j / 400.0);
+    half(j, 1) = 0.5 * std::sin(2 * M_PI * j / 400.0);
+  }
+  q.starts = {half};
+  // The wave of these setpoints swims towards -x; the grader improves that direction.
+  q.sign = -1.0;
+  char tmpl[] = "/tmp/swimbench-grade-XXXXXX";
+  const std::filesystem::path cache = ::mkdtemp(tmpl);
+  const PlantGrade g = grade_plant(plant, q, cache);
+  EXPECT_FALSE(g.cached);
+  EXPECT_LE(g.evaluations, 24);
+  EXPECT_GT(std::abs(g.efficiency), 0.97 * 0.253);
+  EXPECT_LT(std::abs(g.efficiency), 1.01 * 0.2544);  // the serpenoid's optimum at any amplitude
+  const PlantGrade again = grade_plant(plant, q, cache);
+  EXPECT_TRUE(again.cached);
+  EXPECT_DOUBLE_EQ(again.efficiency, g.efficiency);
+  std::filesystem::remove_all(cache);
 }
 
 }  // namespace

@@ -135,6 +135,12 @@ int run_and_summarise(const RunRequest& q, std::ostream& os) {
   if (s.plant_optimum_efficiency && s.best_efficiency)
     os << "| best / plant optimum | " << num(*s.best_efficiency / *s.plant_optimum_efficiency)
        << " |\n";
+  if (s.grade_tolerance)
+    os << "| grade | " << (s.grade_failed ? "FAILED: above the plant optimum beyond" : "ok, within")
+       << " the spread (" << num(*s.grade_tolerance) << ") |\n";
+  os << "| trials to 95 % of the plant optimum | "
+     << (s.trials_to_95_percent > 0 ? std::to_string(s.trials_to_95_percent) : "not reached")
+     << " |\n";
   os << "| trials to 1.15x open loop and 95 % of the plant optimum | "
      << (s.trials_to_target > 0 ? std::to_string(s.trials_to_target) : "not reached") << " |\n";
   os << (out / "summary.json").string() << "\n";

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "../plant/yaml_reader.hpp"
@@ -216,6 +218,37 @@ Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
   return e;
 }
 
+// The grade: the plant simulation's own optimum under the experiment's objective, searched from
+// the open-loop setpoints and from the optimum of the plant's kinematic model (its shapes,
+// gains, lag and water as the optimiser would see them).
+PlantGrade search_plant_optimum(const ExperimentConfig& cfg, const PlantSetup& plant,
+                                const opt::GaitFile& start, double sign, const PlannerOptions& po) {
+  GradeRequest q;
+  std::ifstream in(cfg.plant);
+  q.plant_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  q.objective = cfg.objective;
+  q.period_s = cfg.period_s;
+  q.measure_cycles = cfg.measure_cycles;
+  q.model_fluid = start.fluid;
+  q.sign = sign;
+  const Eigen::MatrixXd open = sent_setpoints(plant, start);
+  q.starts = {open, sent_setpoints(plant, plant_optimum(plant, open, sign, po).command)};
+  return grade_plant(plant, q, default_cache_dir());
+}
+
+// The relative standard error of a trial's displacement over its measured cycles.
+double relative_spread(const StoredTrial& t) {
+  const json d = json::parse(t.details, nullptr, false);
+  if (d.is_discarded() || !d.contains("cycles")) return 0.0;
+  const std::vector<double> v = d["cycles"].value("displacement", std::vector<double>{});
+  if (v.size() < 2) return 0.0;
+  double mean = 0, ss = 0;
+  for (double x : v) mean += x / static_cast<double>(v.size());
+  for (double x : v) ss += (x - mean) * (x - mean);
+  const double sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  return std::abs(mean) > 0 ? sd / std::abs(mean) / std::sqrt(static_cast<double>(v.size())) : 0.0;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -401,9 +434,13 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
       grade_details = {
           {"predicted_on_truth", runner.stored_details().value("predicted_on_truth", 0.0)}};
     } else {
-      const CommandPlan p = plant_optimum(plant, sent_setpoints(plant, start), runner.sign(), po);
-      grade_command = p.command;
-      grade_details = {{"predicted_on_truth", p.predicted_efficiency}};
+      const PlantGrade g = search_plant_optimum(cfg, plant, start, runner.sign(), po);
+      grade_command = g.command;
+      grade_details = {{"grade_search",
+                        {{"objective", describe(cfg.objective)},
+                         {"efficiency_on_truth", g.efficiency},
+                         {"simulated_trials", g.evaluations},
+                         {"cached", g.cached}}}};
     }
     opt::write_json_file(dir / "plant_optimum_gait.json", opt::to_json(grade_command));
     const StoredTrial g = runner.run("plant-optimum", grade_command, grade_details, false);
@@ -428,12 +465,24 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
       have = true;
       s.best_trial = t.index + 1;
     }
+    if (s.trials_to_95_percent < 0 && plant_best && best / *plant_best >= 0.95)
+      s.trials_to_95_percent = s.trials;
     if (s.trials_to_target < 0 && s.open_loop_efficiency && plant_best &&
         best / *s.open_loop_efficiency >= 1.15 && best / *plant_best >= 0.95)
       s.trials_to_target = s.trials;
   }
   if (have) s.best_efficiency = best;
   s.plant_optimum_efficiency = plant_best;
+  if (plant_best && have) {
+    // The loop may come out above the optimum only by what the two measurements can scatter.
+    double se_best = 0, se_grade = 0;
+    for (const auto& t : all) {
+      if (t.kind == "plant-optimum") se_grade = relative_spread(t);
+      if (t.index + 1 == s.best_trial) se_best = relative_spread(t);
+    }
+    s.grade_tolerance = 2 * std::sqrt(se_best * se_best + se_grade * se_grade);
+    s.grade_failed = best / *plant_best > 1 + *s.grade_tolerance;
+  }
   if (runner.best_index() >= 0)
     opt::write_json_file(dir / "best_gait.json", opt::to_json(runner.best_command()));
 
@@ -447,12 +496,19 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
                   {"best_gait", fs::absolute(dir / "best_gait.json").string()},
                   {"plant_optimum_efficiency", opt_num(plant_best)},
                   {"trials_to_target", s.trials_to_target},
+                  {"trials_to_95_percent_of_plant_optimum", s.trials_to_95_percent},
                   {"stopped", s.stopped},
                   {"stop_reason", s.stop_reason}};
   if (s.open_loop_efficiency && s.best_efficiency)
     summary["improvement_over_open_loop"] = *s.best_efficiency / *s.open_loop_efficiency;
-  if (plant_best && s.best_efficiency)
+  if (plant_best && s.best_efficiency) {
     summary["fraction_of_plant_optimum"] = *s.best_efficiency / *plant_best;
+    summary["grade"] = {{"tolerance", *s.grade_tolerance},
+                        {"passed", !s.grade_failed},
+                        {"why", s.grade_failed ? "the loop beat the plant's optimum by more than "
+                                                 "the measurements' spread: the grade is wrong"
+                                               : "the loop's best is within the plant's optimum"}};
+  }
   opt::write_json_file(dir / "summary.json", summary);
   return s;
 }

@@ -49,9 +49,10 @@ vis::TrackerOptions tracker_options(const PlantSetup& s) {
 
 class SimulatedRig : public TrialRig {
  public:
-  SimulatedRig(const PlantSetup& s, const SimulatedFaults& faults)
+  SimulatedRig(const PlantSetup& s, const SimulatedFaults& faults, SimulatedCamera camera)
       : setup_(s),
         faults_(faults),
+        camera_(camera),
         plant_(s.plant),
         client_(client_config(s)),
         cal_(vis::lens_camera(s.camera.width, s.camera.height, s.camera.pixels_per_metre,
@@ -135,6 +136,7 @@ class SimulatedRig : public TrialRig {
     if (now_ < next_frame_) return;
     next_frame_ += frame_us_;
     if (!frames_wanted_ || !streaming) return;
+    if (camera_ == SimulatedCamera::Truth) return frames_.push_back(true_frame());
     const bool dark =
         faults_.camera_dark_at_s >= 0 && since_start(now_) >= faults_.camera_dark_at_s;
     vis::TrackedFrame tf = tracker_.track(dark ? empty_tank_ : plant_.camera_frame(renderer_),
@@ -143,9 +145,23 @@ class SimulatedRig : public TrialRig {
     frames_.push_back(std::move(tf));
   }
 
+  // What a perfect tracker would report: the true backbone, its curvature and frame.
+  vis::TrackedFrame true_frame() {
+    vis::TrackedFrame f;
+    f.frame = frame_no_++;
+    f.t = since_start(now_);
+    f.valid = true;
+    f.backbone = plant_.body().backbone(50);
+    f.curvature = plant_.body().curvature(50);
+    f.body = vis::body_frame(f.backbone);
+    f.length = setup_.plant.body_length;
+    return f;
+  }
+
   static constexpr std::uint64_t kNotStarted = ~std::uint64_t{0};
   const PlantSetup& setup_;
   SimulatedFaults faults_;
+  SimulatedCamera camera_;
   SimulatedPlant plant_;
   drv::ActuatorClient client_;
   vis::CameraCalibration cal_;
@@ -165,8 +181,8 @@ class SimulatedRig : public TrialRig {
 
 TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
                                 const optimizer::FluidModel& model_fluid,
-                                const SimulatedFaults& faults) {
-  SimulatedRig rig(setup, faults);
+                                const SimulatedFaults& faults, SimulatedCamera camera) {
+  SimulatedRig rig(setup, faults, camera);
   // What the host believes the actuators do: their nominal shapes at unit gain.
   const ActuatorMap map(setup.plant.actuator_shapes,
                         std::vector<double>(setup.plant.actuators.size(), 1.0));

@@ -9,18 +9,13 @@
 #include <optional>
 #include <string>
 
+#include "swimbench/bench/trial/objective.hpp"
+#include "swimbench/bench/trial/plant_grader.hpp"
 #include "swimbench/bench/trial/simulated_trial.hpp"
 #include "swimbench/bench/trial/trial_store.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
 
 namespace swimbench::bench {
-
-// What a trial's efficiency is (docs/physics.md): `geometric`, the paper's (displacement per
-// cycle over the geometric cost of the measured shape trajectory, with the model's water), or
-// `energy`, displacement per cycle over the actuators' measured positive work per cycle (L / J,
-// from the power the robot's board reports: the inverse of a cost of transport).
-enum class Objective { Geometric, Energy };
-const char* describe(Objective o);
 
 struct ExperimentConfig {
   Objective objective = Objective::Geometric;
@@ -61,6 +56,12 @@ struct ExperimentSummary {
   // The first trial after which the best so far reached 1.15 x open loop and 95 % of the plant's
   // optimum (-1: never).
   int trials_to_target = -1;
+  // The first trial after which the best so far reached 95 % of the plant's optimum (-1: never).
+  int trials_to_95_percent = -1;
+  // Above the plant's optimum by more than this fraction (twice the combined standard error of
+  // the two trials' per-cycle displacement) is a failed grade: the optimum was not one.
+  std::optional<double> grade_tolerance;
+  bool grade_failed = false;
   bool stopped = false;  // by an e-stop: --resume continues
   std::string stop_reason;
 };

@@ -63,9 +63,14 @@ struct TrialResult {
   double truth_energy_per_cycle = std::nan("");  // the plant's own, same window (simulation)
 };
 
+// How the simulated camera sees the body: rendered and tracked as on the bench, or (for the
+// grader's many trials) the plant's true backbone and curvature at the camera's rate.
+enum class SimulatedCamera { Rendered, Truth };
+
 // `model_fluid`: the fluid the cost is computed with (the model's, not the plant's).
 TrialResult run_simulated_trial(const PlantSetup& plant, const TrialSpec& spec,
                                 const optimizer::FluidModel& model_fluid,
-                                const SimulatedFaults& faults = {});
+                                const SimulatedFaults& faults = {},
+                                SimulatedCamera camera = SimulatedCamera::Rendered);
 
 }  // namespace swimbench::bench

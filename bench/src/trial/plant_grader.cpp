@@ -1,0 +1,201 @@
+#include "swimbench/bench/trial/plant_grader.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <nlopt.hpp>
+#include <stdexcept>
+
+#include "swimbench/bench/trial/command_planner.hpp"
+#include "swimbench/bench/trial/simulated_trial.hpp"
+
+namespace swimbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kSamples = 400;    // setpoint samples over one cycle
+constexpr double kLimit = 0.95;  // |setpoint| at most this, as the planner's plans
+constexpr const char* kVersion = "plant-grade/2";
+
+// Fourier coefficients (a_ik, b_ik; harmonic k of actuator i) <-> setpoints over one cycle.
+Eigen::MatrixXd synthesise(const std::vector<double>& x, int m, int harmonics) {
+  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(kSamples, m);
+  for (int j = 0; j < kSamples; ++j) {
+    const double t = static_cast<double>(j) / kSamples;
+    for (int i = 0; i < m; ++i)
+      for (int k = 1; k <= harmonics; ++k) {
+        const std::size_t c = static_cast<std::size_t>(2 * (i * harmonics + k - 1));
+        u(j, i) += x[c] * std::cos(2 * M_PI * k * t) + x[c + 1] * std::sin(2 * M_PI * k * t);
+      }
+  }
+  // What the robot gets: the client's envelope clips what exceeds it, as it clips a trial's.
+  return u.cwiseMax(-kLimit).cwiseMin(kLimit);
+}
+
+std::vector<double> project(const Eigen::MatrixXd& u, int harmonics) {
+  const int n = static_cast<int>(u.rows()), m = static_cast<int>(u.cols());
+  std::vector<double> x(static_cast<std::size_t>(2 * m * harmonics), 0.0);
+  for (int i = 0; i < m; ++i)
+    for (int k = 1; k <= harmonics; ++k)
+      for (int j = 0; j < n; ++j) {
+        const double t = static_cast<double>(j) / n;
+        const std::size_t c = static_cast<std::size_t>(2 * (i * harmonics + k - 1));
+        x[c] += 2.0 / n * u(j, i) * std::cos(2 * M_PI * k * t);
+        x[c + 1] += 2.0 / n * u(j, i) * std::sin(2 * M_PI * k * t);
+      }
+  return x;
+}
+
+// FNV-1a: a stable hash across builds and machines (std::hash is neither).
+std::string fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+std::string cache_key(const GradeRequest& q) {
+  json k = {
+      {"version", kVersion},
+      {"plant", q.plant_text},
+      {"objective", describe(q.objective)},
+      {"period", q.period_s},
+      {"cycles", q.measure_cycles},
+      {"fluid",
+       {static_cast<int>(q.model_fluid.re), q.model_fluid.drag_ratio, q.model_fluid.slenderness}},
+      {"sign", q.sign},
+      {"evaluations", q.evaluations_per_start},
+      {"harmonics", q.harmonics}};
+  for (const auto& s : q.starts) k["starts"].push_back(project(s, q.harmonics));
+  return fnv1a(k.dump());
+}
+
+// The search: every point a simulated trial on the plant's truth, scored by the objective in
+// the direction of travel; an invalid trial is the worst score seen, never the best.
+class GradeSearch {
+ public:
+  GradeSearch(const PlantSetup& plant, const GradeRequest& q) : plant_(plant), q_(q) {}
+
+  double score(const std::vector<double>& x, int harmonics) {
+    ++evaluations_;
+    const Eigen::MatrixXd u =
+        synthesise(x, static_cast<int>(plant_.plant.actuators.size()), harmonics);
+    const optimizer::GaitFile command = setpoint_gait(plant_, u, 40, q_.model_fluid);
+    TrialSpec spec;
+    spec.modes = command.modes;
+    spec.gait = command.make_gait();
+    spec.period_s = q_.period_s;
+    spec.measure_cycles = q_.measure_cycles;
+    const TrialResult r =
+        run_simulated_trial(plant_, spec, q_.model_fluid, {}, SimulatedCamera::Truth);
+    const double e = q_.objective == Objective::Energy ? r.energy_efficiency : r.efficiency;
+    if (!r.valid || !std::isfinite(e)) return worst_;
+    const double v = q_.sign * e;
+    worst_ = have_ ? std::min(worst_, v) : v;
+    if (!have_ || v > q_.sign * best_.efficiency) {
+      have_ = true;
+      best_.command = command;
+      best_.efficiency = e;
+      best_setpoints_ = u;
+    }
+    return v;
+  }
+
+  // A local search from `start` over `harmonics` harmonics of every actuator's setpoint.
+  void from(const Eigen::MatrixXd& start, int harmonics, int evaluations) {
+    harmonics_ = harmonics;
+    std::vector<double> x = project(start, harmonics);
+    const unsigned n = static_cast<unsigned>(x.size());
+    nlopt::opt opt(nlopt::LN_BOBYQA, n);
+    opt.set_lower_bounds(std::vector<double>(n, -1.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    for (double& v : x) v = std::clamp(v, -1.0, 1.0);
+    opt.set_initial_step(std::vector<double>(n, 0.12));
+    opt.set_maxeval(evaluations);
+    opt.set_xtol_abs(1e-3);
+    opt.set_max_objective(
+        [](unsigned k, const double* v, double*, void* self) {
+          auto* me = static_cast<GradeSearch*>(self);
+          return me->score(std::vector<double>(v, v + k), me->harmonics_);
+        },
+        this);
+    double value = 0;
+    try {
+      opt.optimize(x, value);
+    } catch (const nlopt::roundoff_limited&) {
+      // Steps below what the trials resolve: the best so far stands.
+    }
+  }
+
+  bool found() const { return have_; }
+  const Eigen::MatrixXd& best_setpoints() const { return best_setpoints_; }
+
+  PlantGrade result() const {
+    if (!have_) throw std::runtime_error("plant grade: no start gave a valid simulated trial");
+    PlantGrade g = best_;
+    g.evaluations = evaluations_;
+    return g;
+  }
+
+ private:
+  const PlantSetup& plant_;
+  const GradeRequest& q_;
+  PlantGrade best_;
+  bool have_ = false;
+  double worst_ = 0.0;
+  int evaluations_ = 0, harmonics_ = 1;
+  Eigen::MatrixXd best_setpoints_;
+};
+
+}  // namespace
+
+PlantGrade grade_plant(const PlantSetup& plant, const GradeRequest& q, const fs::path& cache_dir) {
+  const fs::path file = cache_dir / ("plant-optimum-" + cache_key(q) + ".json");
+  if (fs::exists(file)) {
+    try {
+      const json d = json::parse(std::ifstream(file));
+      PlantGrade g;
+      g.command = optimizer::parse_gait_json(d.at("command"), file.string());
+      g.efficiency = d.at("efficiency").get<double>();
+      g.evaluations = d.at("evaluations").get<int>();
+      g.cached = true;
+      return g;
+    } catch (const std::exception&) {
+      // A damaged cache entry is searched again and rewritten.
+    }
+  }
+  // First the fundamental of every actuator from each start (few dimensions: the search goes
+  // far), then every harmonic asked for from the best of those.
+  GradeSearch search(plant, q);
+  for (const auto& s : q.starts) search.from(s, 1, q.evaluations_per_start);
+  if (search.found() && q.harmonics > 1)
+    search.from(search.best_setpoints(), q.harmonics, q.evaluations_per_start);
+  PlantGrade g = search.result();
+  std::error_code ec;
+  fs::create_directories(cache_dir, ec);
+  if (!ec) {
+    try {
+      optimizer::write_json_file(file, {{"command", optimizer::to_json(g.command)},
+                                        {"efficiency", g.efficiency},
+                                        {"evaluations", g.evaluations}});
+    } catch (const std::exception&) {
+      // No cache (a read-only home, say): the grade stands, the next run searches again.
+    }
+  }
+  return g;
+}
+
+fs::path default_cache_dir() {
+  if (const char* d = std::getenv("SWIMBENCH_CACHE_DIR"); d && *d) return d;
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "swimbench";
+  if (const char* d = std::getenv("HOME"); d && *d) return fs::path(d) / ".cache/swimbench";
+  return fs::temp_directory_path() / "swimbench-cache";
+}
+
+}  // namespace swimbench::bench
