@@ -25,9 +25,9 @@
 #include "node_support.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
-#include "swimbench/drivers/control_loops.hpp"
 #include "swimbench/drivers/actuator_protocol.hpp"
 #include "swimbench/drivers/can_transport.hpp"
+#include "swimbench/drivers/control_loops.hpp"
 #include "swimbench/drivers/frame_description.hpp"
 
 namespace swimbench::bench {
@@ -290,10 +290,9 @@ int run_plant(const PlantNodeOptions& o) {
             << " (" << drv::describe(plant.controller().vent_reason()) << ")\n";
   arrivals.report(std::cerr);
   if (!physics_lateness.lateness_us.empty()) {
-    std::cerr << "physics tick lateness: " << physics_lateness.lateness_us.size()
-              << " ticks, p50 " << physics_lateness.percentile(50) << " us, p99 "
-              << physics_lateness.percentile(99) << " us, max " << physics_lateness.max()
-              << " us\n";
+    std::cerr << "physics tick lateness: " << physics_lateness.lateness_us.size() << " ticks, p50 "
+              << physics_lateness.percentile(50) << " us, p99 " << physics_lateness.percentile(99)
+              << " us, max " << physics_lateness.max() << " us\n";
   }
   return 0;
 }

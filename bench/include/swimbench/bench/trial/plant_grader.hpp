@@ -25,8 +25,8 @@ struct GradeRequest {
   optimizer::FluidModel model_fluid;    // the geometric cost's water (the model's)
   std::vector<Eigen::MatrixXd> starts;  // setpoints (samples over a cycle x actuators)
   double sign = 1.0;                    // the direction of travel improved
-  int evaluations_per_start = 50;  // simulated trials per local search
-  int harmonics = 2;               // of each setpoint, in the last search
+  int evaluations_per_start = 50;       // simulated trials per local search
+  int harmonics = 2;                    // of each setpoint, in the last search
 };
 
 struct PlantGrade {
