@@ -42,17 +42,17 @@ controller:
   node_id: 1
   fd: false
   watchdog_ms: 150
-camera:
-  width: 640
-  height: 480
+camera:                  # over a water tank of 3 m x 1.5 m (a body at 0.1 m/s crosses 1 m in 10 s)
+  width: 1280
+  height: 640
   fps: 60
   noise: 4
-  pixels_per_metre: 533
+  pixels_per_metre: 400
   distortion: [-0.1, 0.03, 0.0, 0.0, 0.0]
   keystone: 0.03
 tank:
-  x_min: -0.6
-  x_max: 0.6
-  y_min: -0.4
-  y_max: 0.4
+  x_min: -1.5
+  x_max: 1.5
+  y_min: -0.75
+  y_max: 0.75
   wall_margin: 0.05

@@ -14,11 +14,12 @@ plants=("$@")
 [ ${#plants[@]} -gt 0 ] || plants=(elastic-plant elastic-plant-high-re elastic-four-segments elastic-tapered)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-echo "| plant | objective | open loop / optimum | trials to 95 % | final / optimum | grade | wall time |"
-echo "|---|---|---|---|---|---|---|"
+echo "| plant | objective | open loop / optimum | trials to 95 % | final / optimum | grade (tolerance) | valid trials | wall time |"
+echo "|---|---|---|---|---|---|---|---|"
 for plant in "${plants[@]}"; do
-  gait=two_mode_low_re.json
-  grep -q "re: high" "examples/$plant.yaml" && gait=serpenoid_high_re_a6.5.json
+  gait=two_mode_low_re.json settle=1
+  # At high Re the body coasts: three cycles at full amplitude before measuring.
+  grep -q "re: high" "examples/$plant.yaml" && gait=serpenoid_high_re_a6.5.json settle=3
   for objective in geometric energy; do
     cat > "$dir/$plant-$objective.yaml" <<YAML
 plant: $PWD/examples/$plant.yaml
@@ -26,6 +27,7 @@ gait: $PWD/examples/$gait
 period_s: 1.0
 trials: $trials
 measure_cycles: 3
+settle_cycles: $settle
 identify: true
 grade: true
 objective: $objective
@@ -39,13 +41,14 @@ path, plant, objective, a, b = sys.argv[1:]
 try:
     s = json.load(open(path))
 except (OSError, ValueError):
-    print("| %s | %s | (no summary) | | | | |" % (plant, objective)); sys.exit()
+    print("| %s | %s | (no summary) | | | | | |" % (plant, objective)); sys.exit()
 opt, ol, best = s.get("plant_optimum_efficiency"), s.get("open_loop_efficiency"), s.get("best_efficiency")
 frac = lambda v: "%.3f" % (v / opt) if v is not None and opt else "-"
 t95 = s.get("trials_to_95_percent_of_plant_optimum", -1)
 g = s.get("grade", {})
-print("| %s | %s | %s | %s | %s | %s | %.0f s |" % (plant, objective, frac(ol), t95 if t95 > 0 else "not reached",
-      frac(best), "ok" if g.get("passed") else "FAILED", float(b) - float(a)))
+grade = ("ok" if g.get("passed") else "FAILED") + (" (%.3f)" % g["tolerance"] if "tolerance" in g else "")
+print("| %s | %s | %s | %s | %s | %s | %d of %d | %.0f s |" % (plant, objective, frac(ol), t95 if t95 > 0 else "not reached",
+      frac(best), grade, s.get("valid_trials", 0), s.get("trials", 0), float(b) - float(a)))
 PY
   done
 done

@@ -142,5 +142,46 @@ TEST(Experiment, ALockedExperimentIsRefusedWithItsHoldersPid) {
   EXPECT_EQ(run_experiment(cfg, tmp.path / "run", false).trials, 3);
 }
 
+// The experiment's own keys: an unknown objective, a missing actuate file, an actuate
+// configuration whose actuator count is not the robot's, and the energy objective on a plant
+// whose board reports no power are refused naming the key; the lab's model comes from the
+// actuate file when there is one.
+TEST(Experiment, BadObjectiveAndActuateKeysAreRefusedByName) {
+  TempDir tmp;
+  const std::string ex = SWIMBENCH_EXAMPLES_DIR;
+  auto write = [&](const std::string& extra, const std::string& plant) {
+    const fs::path p = tmp.path / "e.yaml";
+    std::ofstream(p) << "plant: " << ex << "/" << plant << "\ngait: " << ex
+                     << "/two_mode_low_re.json\ntrials: 2\n"
+                     << extra;
+    return p.string();
+  };
+  struct Case {
+    std::string extra, plant, key;
+  };
+  const Case cases[] = {
+      {"objective: speed\n", "elastic-plant.yaml", "objective"},
+      {"actuate: no-such-file.yaml\n", "elastic-plant.yaml", "actuate"},
+      {"actuate: " + ex + "/actuate.yaml\n", "elastic-four-segments.yaml", "actuators.count"},
+      {"objective: energy\n", "mismatch-plant.yaml", "objective"},
+  };
+  for (const auto& c : cases) {
+    try {
+      run_experiment(write(c.extra, c.plant), tmp.path / ("run-" + c.key), false);
+      ADD_FAILURE() << "accepted " << c.extra;
+    } catch (const PlantConfigError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+    }
+  }
+  const ExperimentConfig cfg = read_experiment_config(write(
+      "actuate: " + ex + "/elastic-four-segments-actuate.yaml\n", "elastic-four-segments.yaml"));
+  const PlantSetup plant = read_plant_config(cfg.plant.string());
+  const PlantSetup host = host_view(cfg, plant);
+  ASSERT_EQ(host.plant.actuator_shapes.size(), 4u);
+  // The lab's shapes, not the plant's footprints: the first actuator's reaches past s = 0.3.
+  EXPECT_GT(std::abs(host.plant.actuator_shapes[0].curvature(0.3)), 0.1);
+  EXPECT_NEAR(plant.plant.actuator_shapes[0].curvature(0.3), 0.0, 0.5);
+}
+
 }  // namespace
 }  // namespace swimbench::bench

@@ -92,11 +92,16 @@ int run_and_summarise(const RunRequest& q, std::ostream& os) {
     if (over_lcm) {
       // The host's view of the robot (shapes, body, tank, camera rate): the experiment's own copy
       // on --resume.
-      const fs::path plant_file =
-          q.resume ? q.out / "plant.yaml" : read_experiment_config(q.config).plant;
+      ExperimentConfig ec = read_experiment_config(q.config);
+      if (q.resume) {
+        ec.plant = q.out / "plant.yaml";
+        ec.actuate.reset();
+        if (fs::exists(q.out / "actuate.yaml")) ec.actuate = q.out / "actuate.yaml";
+      }
       LcmTrialSetup setup;
       setup.lcm_url = q.lcm_url;
-      setup.plant = read_plant_config(plant_file.string());
+      // The host's view: the plant file's tank, camera and body, the lab's actuator model.
+      setup.plant = host_view(ec, read_plant_config(ec.plant.string()));
       setup.simulation = q.target == RunRequest::Target::SimulatedNodes;
       setup.reposition = [](const std::string& why) {
         std::fprintf(stderr, "%s: put it back in the middle of the tank, then press Enter\n",

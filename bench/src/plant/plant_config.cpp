@@ -188,27 +188,6 @@ std::vector<double> per_actuator(const YamlReader& r, const YAML::Node& n, const
   return v;
 }
 
-// Footprints [start, end] along the body (fractions of its length, tail 0, head 1): each
-// segment actuator's raised-cosine bump spans its own.
-optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& n, int count,
-                                   double amplitude) {
-  if (!n.IsSequence() || static_cast<int>(n.size()) != count)
-    throw PlantConfigError(r.file, "actuators.footprints",
-                           std::to_string(count) + " pairs [start, end]");
-  optimizer::Design d;
-  for (int i = 0; i < count; ++i) {
-    const std::string key = "actuators.footprints[" + std::to_string(i) + "]";
-    if (!n[i].IsSequence() || n[i].size() != 2)
-      throw PlantConfigError(r.file, key, "a pair [start, end]");
-    const double a = r.number(n[i][0], key + "[0]", 0, 0, 1),
-                 b = r.number(n[i][1], key + "[1]", 0, 0, 1);
-    if (b - a < 0.1)
-      throw PlantConfigError(r.file, key, "end at least 0.1 past start, within [0, 1]");
-    d.push_back(bump(0.5 * (a + b), 0.5 * (b - a), amplitude));
-  }
-  return d;
-}
-
 void read_actuators(const YamlReader& r, const YAML::Node& act, PlantSetup& s) {
   if (act)
     r.only(act, "actuators",
@@ -245,6 +224,27 @@ void read_actuators(const YamlReader& r, const YAML::Node& act, PlantSetup& s) {
 }
 
 }  // namespace
+
+// Footprints [start, end] along the body (fractions of its length, tail 0, head 1): each
+// segment actuator's raised-cosine bump spans its own.
+optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& n, int count,
+                                   double amplitude) {
+  if (!n.IsSequence() || static_cast<int>(n.size()) != count)
+    throw PlantConfigError(r.file, "actuators.footprints",
+                           std::to_string(count) + " pairs [start, end]");
+  optimizer::Design d;
+  for (int i = 0; i < count; ++i) {
+    const std::string key = "actuators.footprints[" + std::to_string(i) + "]";
+    if (!n[i].IsSequence() || n[i].size() != 2)
+      throw PlantConfigError(r.file, key, "a pair [start, end]");
+    const double a = r.number(n[i][0], key + "[0]", 0, 0, 1),
+                 b = r.number(n[i][1], key + "[1]", 0, 0, 1);
+    if (b - a < 0.1)
+      throw PlantConfigError(r.file, key, "end at least 0.1 past start, within [0, 1]");
+    d.push_back(bump(0.5 * (a + b), 0.5 * (b - a), amplitude));
+  }
+  return d;
+}
 
 PlantSetup read_plant_config(const std::string& path) {
   const YamlReader r{path};

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../plant/yaml_reader.hpp"
+#include "swimbench/bench/nodes/actuate_config.hpp"
 #include "swimbench/bench/trial/actuator_identification.hpp"
 #include "swimbench/bench/trial/command_planner.hpp"
 #include "swimbench/bench/trial/experiment_lock.hpp"
@@ -44,10 +45,11 @@ Eigen::MatrixXd sent_setpoints(const PlantSetup& plant, const opt::GaitFile& com
 
 class TrialRunner {
  public:
-  TrialRunner(const ExperimentConfig& cfg, const PlantSetup& plant, const opt::FluidModel& fluid,
-              TrialStore& store, const ExperimentHooks& hooks)
+  TrialRunner(const ExperimentConfig& cfg, const PlantSetup& plant, opt::Design host_shapes,
+              const opt::FluidModel& fluid, TrialStore& store, const ExperimentHooks& hooks)
       : cfg_(cfg),
         plant_(plant),
+        host_shapes_(std::move(host_shapes)),
         fluid_(fluid),
         store_(store),
         hooks_(hooks),
@@ -78,6 +80,7 @@ class TrialRunner {
       spec.gait = command.make_gait();
       spec.period_s = cfg_.period_s;
       spec.measure_cycles = cfg_.measure_cycles;
+      spec.settle_cycles = cfg_.settle_cycles;
       spec.abort_requested = [this]() -> std::string {
         if (!hooks_.abort_requested) return {};
         std::string why = hooks_.abort_requested();
@@ -89,8 +92,10 @@ class TrialRunner {
       t.kind = kind;
       t.parameters = p;
       t.started_s = now_s();
-      const TrialResult r = hooks_.run_trial ? hooks_.run_trial(spec, fluid_, faults)
-                                             : run_simulated_trial(plant_, spec, fluid_, faults);
+      const TrialResult r = hooks_.run_trial
+                                ? hooks_.run_trial(spec, fluid_, faults)
+                                : run_simulated_trial(plant_, spec, fluid_, faults,
+                                                      SimulatedCamera::Rendered, &host_shapes_);
       t.finished_s = now_s();
       const bool energy = cfg_.objective == Objective::Energy;
       t.valid = r.valid && (!energy || std::isfinite(r.energy_efficiency));
@@ -179,6 +184,7 @@ class TrialRunner {
  private:
   const ExperimentConfig& cfg_;
   const PlantSetup& plant_;
+  opt::Design host_shapes_;  // the lab's model of the actuators, for the host's actuator map
   opt::FluidModel fluid_;
   TrialStore& store_;
   const ExperimentHooks& hooks_;
@@ -222,16 +228,20 @@ Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
 // the open-loop setpoints and from the optimum of the plant's kinematic model (its shapes,
 // gains, lag and water as the optimiser would see them).
 PlantGrade search_plant_optimum(const ExperimentConfig& cfg, const PlantSetup& plant,
-                                const opt::GaitFile& start, double sign, const PlannerOptions& po) {
+                                const PlantSetup& host, const opt::GaitFile& start, double sign,
+                                const PlannerOptions& po) {
   GradeRequest q;
   std::ifstream in(cfg.plant);
   q.plant_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   q.objective = cfg.objective;
   q.period_s = cfg.period_s;
   q.measure_cycles = cfg.measure_cycles;
+  q.settle_cycles = cfg.settle_cycles;
   q.model_fluid = start.fluid;
   q.sign = sign;
-  const Eigen::MatrixXd open = sent_setpoints(plant, start);
+  q.host_shapes = host.plant.actuator_shapes;
+  const Eigen::MatrixXd open = sent_setpoints(host, start);
+  // The kinematic-model optimum's command is in the plant's own shapes: decoded with them.
   q.starts = {open, sent_setpoints(plant, plant_optimum(plant, open, sign, po).command)};
   return grade_plant(plant, q, default_cache_dir());
 }
@@ -269,9 +279,9 @@ const char* describe(Objective o) {
 ExperimentConfig read_experiment_config(const std::string& path) {
   const YamlReader r{path};
   const YAML::Node root = r.load();
-  r.only(
-      root, "",
-      {"plant", "gait", "period_s", "trials", "measure_cycles", "identify", "grade", "objective"});
+  r.only(root, "",
+         {"plant", "gait", "actuate", "period_s", "trials", "measure_cycles", "settle_cycles",
+          "identify", "grade", "objective"});
   ExperimentConfig c;
   c.objective =
       r.text(root["objective"], "objective", "geometric", {"geometric", "energy"}) == "energy"
@@ -285,9 +295,18 @@ ExperimentConfig read_experiment_config(const std::string& path) {
     if (!fs::exists(p)) throw PlantConfigError(path, key, "an existing file (" + p.string() + ")");
     (std::string(key) == "plant" ? c.plant : c.gait) = p;
   }
+  if (root["actuate"]) {
+    if (!root["actuate"].IsScalar())
+      throw PlantConfigError(path, "actuate", "a file name (relative to this file)");
+    const fs::path p = here / root["actuate"].as<std::string>();
+    if (!fs::exists(p))
+      throw PlantConfigError(path, "actuate", "an existing file (" + p.string() + ")");
+    c.actuate = p;
+  }
   c.period_s = r.number(root["period_s"], "period_s", 1.0, 0.1, 60);
   c.trials = static_cast<int>(r.number(root["trials"], "trials", 20, 1, 1000));
   c.measure_cycles = static_cast<int>(r.number(root["measure_cycles"], "measure_cycles", 3, 1, 50));
+  c.settle_cycles = static_cast<int>(r.number(root["settle_cycles"], "settle_cycles", 1, 0, 50));
   for (const char* key : {"identify", "grade"}) {
     const YAML::Node n = root[key];
     bool v = true;
@@ -299,6 +318,19 @@ ExperimentConfig read_experiment_config(const std::string& path) {
     (std::string(key) == "identify" ? c.identify : c.grade) = v;
   }
   return c;
+}
+
+PlantSetup host_view(const ExperimentConfig& cfg, const PlantSetup& plant) {
+  PlantSetup host = plant;
+  if (!cfg.actuate) return host;
+  const ActuateConfig a = read_actuate_config(cfg.actuate->string());
+  const std::size_t n = plant.plant.actuators.size();
+  if (a.shapes.size() != n)
+    throw PlantConfigError(
+        cfg.actuate->string(), "actuators.count",
+        std::to_string(n) + ": the robot's status frames carry " + std::to_string(n) + " channels");
+  host.plant.actuator_shapes = a.shapes;
+  return host;
 }
 
 ExperimentSummary run_experiment(const std::string& config_path, const fs::path& dir, bool resume,
@@ -316,11 +348,13 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     // The experiment's own copies: the one that was started is the one continued.
     cfg.plant = dir / "plant.yaml";
     cfg.gait = dir / "open_loop_gait.json";
+    if (fs::exists(dir / "actuate.yaml")) cfg.actuate = dir / "actuate.yaml";
   } else {
     if (overrides.gait) cfg.gait = *overrides.gait;
     if (overrides.trials) cfg.trials = *overrides.trials;
   }
   const PlantSetup plant = read_plant_config(cfg.plant.string());
+  const PlantSetup host = host_view(cfg, plant);  // what the lab believes of the robot
   const opt::GaitFile start = opt::read_gait_file(cfg.gait);
   if (cfg.objective == Objective::Energy && !hooks.run_trial &&
       plant.plant.body_model != BodyModel::Elastic)
@@ -334,6 +368,8 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     store.set_meta("trials", std::to_string(cfg.trials));
     fs::copy_file(config_path, dir / "config.yaml", fs::copy_options::overwrite_existing);
     fs::copy_file(cfg.plant, dir / "plant.yaml", fs::copy_options::overwrite_existing);
+    if (cfg.actuate)
+      fs::copy_file(*cfg.actuate, dir / "actuate.yaml", fs::copy_options::overwrite_existing);
     opt::write_json_file(dir / "open_loop_gait.json", opt::to_json(start));
     // The camera calibration the simulated trials track with (the plant's lens, exactly).
     const CameraConfig& cam = plant.camera;
@@ -347,7 +383,7 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     if (hooks.log) hooks.log(s);
   };
   const opt::FluidModel model_fluid = start.fluid;
-  TrialRunner runner(cfg, plant, model_fluid, store, hooks);
+  TrialRunner runner(cfg, plant, host.plant.actuator_shapes, model_fluid, store, hooks);
   const int m = static_cast<int>(plant.plant.actuator_shapes.size());
   PlannerOptions po;
   po.period_s = cfg.period_s;
@@ -356,7 +392,7 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
   if (!runner.stopped() && cfg.identify && cfg.trials >= 3) {
     // Each actuator on its own harmonic, within the envelope's slew (0.05 per 5 ms tick).
     const Eigen::MatrixXd u = identification_setpoints(m, kSetpointSamples, 0.6, 8.0, cfg.period_s);
-    runner.run("identify", setpoint_gait(plant, u, 40, model_fluid), json::object());
+    runner.run("identify", setpoint_gait(host, u, 40, model_fluid), json::object());
     for (int round = 0; round < 2 && !runner.stopped() && runner.next() < cfg.trials; ++round) {
       std::vector<StoredTrial> so_far = store.trials();
       so_far.resize(std::min(so_far.size(), static_cast<std::size_t>(runner.next())));
@@ -365,15 +401,15 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
         runner.run("model-refit", *stored, {{"identified", d.value("identified", json::object())}});
         continue;
       }
-      const Evidence e = gather(so_far, plant, model_fluid);
+      const Evidence e = gather(so_far, host, model_fluid);
       try {
         const IdentifiedActuators ia = identify_actuators(e.actuators, cfg.period_s);
         ActuatorFluidModel model{ia.design(), ia.time_constant, model_fluid};
         if (!e.drag_ratios.empty()) model.fluid.drag_ratio = median(e.drag_ratios);
         const Eigen::MatrixXd from = runner.best_index() >= 0
-                                         ? sent_setpoints(plant, runner.best_command())
-                                         : sent_setpoints(plant, start);
-        const CommandPlan plan = plan_commands(model, plant.plant.actuator_shapes, from, po);
+                                         ? sent_setpoints(host, runner.best_command())
+                                         : sent_setpoints(host, start);
+        const CommandPlan plan = plan_commands(model, host.plant.actuator_shapes, from, po);
         // A later round re-identifies with more data; a plan its own model expects to do no
         // better than the best trial so far is not worth a trial: measured steps take over.
         if (runner.best_index() >= 0 && runner.best_command_kind() == "model-refit") {
@@ -434,7 +470,7 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
       grade_details = {
           {"predicted_on_truth", runner.stored_details().value("predicted_on_truth", 0.0)}};
     } else {
-      const PlantGrade g = search_plant_optimum(cfg, plant, start, runner.sign(), po);
+      const PlantGrade g = search_plant_optimum(cfg, plant, host, start, runner.sign(), po);
       grade_command = g.command;
       grade_details = {{"grade_search",
                         {{"objective", describe(cfg.objective)},

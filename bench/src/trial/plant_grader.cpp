@@ -67,12 +67,18 @@ std::string cache_key(const GradeRequest& q) {
       {"objective", describe(q.objective)},
       {"period", q.period_s},
       {"cycles", q.measure_cycles},
+      {"settle", q.settle_cycles},
       {"fluid",
        {static_cast<int>(q.model_fluid.re), q.model_fluid.drag_ratio, q.model_fluid.slenderness}},
       {"sign", q.sign},
       {"evaluations", q.evaluations_per_start},
       {"harmonics", q.harmonics}};
   for (const auto& s : q.starts) k["starts"].push_back(project(s, q.harmonics));
+  for (const auto& m : q.host_shapes)
+    k["host"].push_back(
+        {static_cast<int>(m.type()),
+         m.type() == optimizer::ModeType::Spline ? m.control_points() : std::vector<double>{},
+         m.wavenumber(), static_cast<int>(m.phase()), m.joint_position().value_or(0)});
   return fnv1a(k.dump());
 }
 
@@ -80,20 +86,23 @@ std::string cache_key(const GradeRequest& q) {
 // the direction of travel; an invalid trial is the worst score seen, never the best.
 class GradeSearch {
  public:
-  GradeSearch(const PlantSetup& plant, const GradeRequest& q) : plant_(plant), q_(q) {}
+  GradeSearch(const PlantSetup& plant, const GradeRequest& q) : plant_(plant), host_(plant), q_(q) {
+    if (!q.host_shapes.empty()) host_.plant.actuator_shapes = q.host_shapes;
+  }
 
   double score(const std::vector<double>& x, int harmonics) {
     ++evaluations_;
     const Eigen::MatrixXd u =
         synthesise(x, static_cast<int>(plant_.plant.actuators.size()), harmonics);
-    const optimizer::GaitFile command = setpoint_gait(plant_, u, 40, q_.model_fluid);
+    const optimizer::GaitFile command = setpoint_gait(host_, u, 40, q_.model_fluid);
     TrialSpec spec;
     spec.modes = command.modes;
     spec.gait = command.make_gait();
     spec.period_s = q_.period_s;
     spec.measure_cycles = q_.measure_cycles;
-    const TrialResult r =
-        run_simulated_trial(plant_, spec, q_.model_fluid, {}, SimulatedCamera::Truth);
+    spec.settle_cycles = q_.settle_cycles;
+    const TrialResult r = run_simulated_trial(plant_, spec, q_.model_fluid, {},
+                                              SimulatedCamera::Truth, &host_.plant.actuator_shapes);
     const double e = q_.objective == Objective::Energy ? r.energy_efficiency : r.efficiency;
     if (!r.valid || !std::isfinite(e)) return worst_;
     const double v = q_.sign * e;
@@ -145,6 +154,7 @@ class GradeSearch {
 
  private:
   const PlantSetup& plant_;
+  PlantSetup host_;
   const GradeRequest& q_;
   PlantGrade best_;
   bool have_ = false;

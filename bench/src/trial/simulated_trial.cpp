@@ -181,10 +181,11 @@ class SimulatedRig : public TrialRig {
 
 TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
                                 const optimizer::FluidModel& model_fluid,
-                                const SimulatedFaults& faults, SimulatedCamera camera) {
+                                const SimulatedFaults& faults, SimulatedCamera camera,
+                                const optimizer::Design* host_shapes) {
   SimulatedRig rig(setup, faults, camera);
   // What the host believes the actuators do: their nominal shapes at unit gain.
-  const ActuatorMap map(setup.plant.actuator_shapes,
+  const ActuatorMap map(host_shapes ? *host_shapes : setup.plant.actuator_shapes,
                         std::vector<double>(setup.plant.actuators.size(), 1.0));
   const TrialHost host{map, setup.plant.body_length, setup.wall_margin, 1.0 / setup.camera.fps};
   TrialResult r = run_trial(rig, spec, host, model_fluid);

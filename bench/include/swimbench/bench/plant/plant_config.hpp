@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <yaml-cpp/node/node.h>
+
 #include "swimbench/bench/plant/simulated_plant.hpp"
 
 namespace swimbench::bench {
@@ -37,6 +39,12 @@ struct PlantSetup {
 // The actuators' bending shapes as the lab models them: "serpenoid" (two: cos and sin of one
 // wave) or "segments" (count smooth bumps along the body), `amplitude` in 1/L per unit state.
 optimizer::Design nominal_actuator_shapes(int count, const std::string& kind, double amplitude);
+
+struct YamlReader;
+// Segment actuators over footprints [start, end] (fractions of the length, tail 0): each a
+// raised-cosine bump of `amplitude` over its own. `n`: the YAML list; errors name the key.
+optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& n, int count,
+                                   double amplitude);
 
 // Reads and checks every key; unknown keys are refused (a typo must not silently use a default).
 PlantSetup read_plant_config(const std::string& path);

@@ -20,15 +20,25 @@ namespace swimbench::bench {
 struct ExperimentConfig {
   Objective objective = Objective::Geometric;
   std::filesystem::path plant, gait;  // the plant's YAML; the open-loop gait (a model optimum)
+  // The lab's model of the robot (the actuate node's configuration: actuator count, shapes,
+  // amplitude, footprints); absent: the plant file's nominal shapes stand in for it.
+  std::optional<std::filesystem::path> actuate;
   double period_s = 1.0;
   int trials = 20;  // the budget, open-loop and identification trials included
   int measure_cycles = 3;
+  // Cycles at full amplitude before measuring: long enough for the body to reach its periodic
+  // swimming (at high Re a body coasts for seconds; the measurement's spread says if it did not).
+  int settle_cycles = 1;
   bool identify = true;  // identification and re-optimisation before the measured steps
   bool grade = true;     // also measure the plant's own optimum (simulation only, not counted)
 };
 
 // Reads the YAML; paths in it are relative to the file. PlantConfigError names a bad key.
 ExperimentConfig read_experiment_config(const std::string& path);
+
+// The host's view of the robot: the plant's setup with the actuators' shapes the lab believes
+// (from cfg.actuate). PlantConfigError when its actuator count is not the robot's channel count.
+PlantSetup host_view(const ExperimentConfig& cfg, const PlantSetup& plant);
 
 struct TrialProgress {
   int index = 0, budget = 0;

@@ -22,11 +22,13 @@ struct GradeRequest {
   Objective objective = Objective::Geometric;
   double period_s = 1.0;
   int measure_cycles = 3;
+  int settle_cycles = 1;
   optimizer::FluidModel model_fluid;    // the geometric cost's water (the model's)
   std::vector<Eigen::MatrixXd> starts;  // setpoints (samples over a cycle x actuators)
   double sign = 1.0;                    // the direction of travel improved
   int evaluations_per_start = 50;       // simulated trials per local search
   int harmonics = 2;                    // of each setpoint, in the last search
+  optimizer::Design host_shapes;        // the host's actuator shapes (empty: the plant's)
 };
 
 struct PlantGrade {

@@ -71,6 +71,9 @@ enum class SimulatedCamera { Rendered, Truth };
 TrialResult run_simulated_trial(const PlantSetup& plant, const TrialSpec& spec,
                                 const optimizer::FluidModel& model_fluid,
                                 const SimulatedFaults& faults = {},
-                                SimulatedCamera camera = SimulatedCamera::Rendered);
+                                SimulatedCamera camera = SimulatedCamera::Rendered,
+                                const optimizer::Design* host_shapes = nullptr);
+// `host_shapes`: the actuator shapes the host's actuator map believes (the lab's model); null:
+// the plant's own nominal shapes.
 
 }  // namespace swimbench::bench
