@@ -90,3 +90,8 @@ if(NOT SWIMBENCH_SANITIZE)
                    ${PROJECT_SOURCE_DIR}/examples)
   set_tests_properties(trial_paths PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
+add_test(NAME one_commander
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_commander_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples ${SWIMBENCH_LCM_PYTHON}
+                 ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
+set_tests_properties(one_commander PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)

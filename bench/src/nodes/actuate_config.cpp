@@ -27,7 +27,8 @@ ActuateConfig read_actuate_config(const std::string& path) {
     throw PlantConfigError(path, "actuators.shapes", "'segments' unless count is 2");
   const double amplitude = r.number(act["amplitude"], "actuators.amplitude", 6.5, 0.01, 100);
   if (act && act["footprints"] && kind != "segments")
-    throw PlantConfigError(path, "actuators.footprints", "no such key unless actuators.shapes is segments");
+    throw PlantConfigError(path, "actuators.footprints",
+                           "no such key unless actuators.shapes is segments");
   c.shapes = act && act["footprints"] ? footprint_shapes(r, act["footprints"], count, amplitude)
                                       : nominal_actuator_shapes(count, kind, amplitude);
   c.gains.assign(static_cast<std::size_t>(count),

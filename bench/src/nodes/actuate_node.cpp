@@ -15,11 +15,12 @@
 #include <swimbench_lcm/estop_t.hpp>
 #include <swimbench_lcm/node_status_t.hpp>
 
+#include <unistd.h>
 #include "../plant/yaml_reader.hpp"
 #include "gait_plan_message.hpp"
 #include "node_support.hpp"
-#include "swimbench/bench/nodes/actuate_config.hpp"
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/actuate_config.hpp"
 #include "swimbench/bench/nodes/actuator_map.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
 #include "swimbench/drivers/can_transport.hpp"
@@ -35,6 +36,22 @@ class Actuate {
  public:
   Actuate(const ActuateConfig& c) : config_(c), client_(c.client), map_(c.shapes, c.gains) {}
 
+  // One commander at a time: a source holds the node while its plan runs or its direct command
+  // is live, and for one second after its last message; meanwhile others are refused, counted.
+  bool admit(const std::string& given, const char* channel) {
+    const std::string source = given.empty() ? "(unnamed)" : given;
+    const std::uint64_t now = drv::monotonic_now_us();
+    if (!commander_.empty() && source != commander_ && now < held_until_us_) {
+      ++refused_other_source_;
+      last_rejection_ = std::string(channel) + " refused: the node follows " + commander_;
+      return false;
+    }
+    commander_ = source;
+    held_until_us_ = now + 1000000;
+    return true;
+  }
+  void hold_until(std::uint64_t t) { held_until_us_ = std::max(held_until_us_, t); }
+
   void on_plan(const swimbench_lcm::gait_plan_t& message) {
     const swimbench_lcm::gait_plan_t* m = &message;
     ++messages_in_;
@@ -45,8 +62,14 @@ class Actuate {
       last_rejection_ = "GAIT_PLAN refused: " + why;
       return;
     }
+    if (!admit(m->source, "GAIT_PLAN")) return;
     plan_ = std::move(p);
     plan_start_us_ = drv::monotonic_now_us();
+    if (plan_->cycles > 0)
+      hold_until(plan_start_us_ +
+                 static_cast<std::uint64_t>(plan_->cycles * plan_->period_s * 1e6));
+    else
+      hold_until(~std::uint64_t{0} / 2);  // until replaced: the plan's source keeps the node
   }
 
   void on_command(const swimbench_lcm::actuator_command_t& message) {
@@ -66,10 +89,12 @@ class Actuate {
       last_rejection_ = "ACTUATOR_COMMAND refused: " + why;
       return;
     }
+    if (!admit(m->source, "ACTUATOR_COMMAND")) return;
     direct_ = m->setpoint;
     direct_until_us_ = drv::monotonic_now_us() +
                        std::min<std::uint64_t>(config_.command_timeout_us,
                                                static_cast<std::uint64_t>(m->expires_utime - now));
+    hold_until(direct_until_us_ + 1000000);
   }
 
   void on_undecodable(const char* channel) {
@@ -102,7 +127,9 @@ class Actuate {
   std::uint64_t plan_start_us_ = 0;
   std::vector<double> direct_;
   std::uint64_t direct_until_us_ = 0;
-  std::int64_t messages_in_ = 0, rejected_ = 0;
+  std::int64_t messages_in_ = 0, rejected_ = 0, refused_other_source_ = 0;
+  std::string commander_;
+  std::uint64_t held_until_us_ = 0;
   std::string last_rejection_;
 };
 
@@ -200,6 +227,8 @@ int run_actuate(const ActuateOptions& o) {
       s.slew_clamps = static_cast<std::int64_t>(a.client_.envelope_counters().slew_clamps);
       s.tx_dropped = static_cast<std::int64_t>(a.client_.counters().tx_dropped);
       s.commands_rejected = a.rejected_;
+      s.commander = a.commander_;
+      s.commands_refused_other_source = a.refused_other_source_;
       lcm.publish("ACTUATOR_STATUS", &s);
     }
     if (now >= next_node_status) {
@@ -244,8 +273,8 @@ int run_plan(const PlanOptions& o) {
     std::cerr << "swimbench plan: LCM provider did not start\n";
     return 1;
   }
-  const swimbench_lcm::gait_plan_t m =
-      to_message(p, static_cast<std::int64_t>(drv::realtime_now_us()));
+  swimbench_lcm::gait_plan_t m = to_message(p, static_cast<std::int64_t>(drv::realtime_now_us()));
+  m.source = "swimbench plan " + std::to_string(::getpid());
   lcm.publish("GAIT_PLAN", &m);
   std::cout << "GAIT_PLAN " << o.id << " published: " << f.modes.size() << " modes, period "
             << o.period << " s, "

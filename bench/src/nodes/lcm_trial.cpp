@@ -1,5 +1,7 @@
 #include "swimbench/bench/nodes/lcm_trial.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <lcm/lcm-cpp.hpp>
@@ -112,6 +114,11 @@ class LcmRig : public TrialRig {
     }
     start_rt_ = drv::realtime_now_us();
     start_mono_ = drv::monotonic_now_us();
+    if (const std::string who = other_commander(); !who.empty())
+      return "another commander holds the robot (" + who + "); the trial did not start";
+    refused_at_start_ = s_.status ? s_.status->commands_refused_other_source : 0;
+    start_rt_ = drv::realtime_now_us();
+    start_mono_ = drv::monotonic_now_us();
     s_.bodies.clear();
     s_.truth.reset();
     return "";
@@ -132,10 +139,15 @@ class LcmRig : public TrialRig {
     c.expires_utime = static_cast<std::int64_t>(
         now_rt + static_cast<std::uint64_t>(3e6 / setup_.command_rate_hz));
     c.count = static_cast<std::int16_t>(u.size());
+    c.source = source_;
     c.setpoint = u;
     s_.lcm.publish("ACTUATOR_COMMAND", &c);
   }
   std::string actuator_problem() override {
+    // Another program holds the robot (a plan still running, say): not this trial's motion.
+    if (s_.status && !s_.status->commander.empty() && s_.status->commander != source_ &&
+        s_.status->commands_refused_other_source > refused_at_start_)
+      return "another commander holds the robot (" + s_.status->commander + ")";
     if (!s_.status || drv::monotonic_now_us() - s_.status_at > 500000)
       return "lost heartbeat: no ACTUATOR_STATUS from the actuate node for 0.5 s";
     if (s_.status->client_state != "streaming")
@@ -175,6 +187,16 @@ class LcmRig : public TrialRig {
   }
 
  private:
+  // Safe setpoints from this trial's source, then the node's word on whom it follows.
+  std::string other_commander() {
+    send(std::vector<double>(setup_.plant.plant.actuator_shapes.size(), 0.0));
+    const std::uint64_t sent = drv::monotonic_now_us();
+    while (drv::monotonic_now_us() < sent + 300000 && (!s_.status || s_.status_at < sent + 60000))
+      s_.pump(10);
+    if (!s_.status || s_.status->commander.empty() || s_.status->commander == source_) return "";
+    return s_.status->commander;
+  }
+
   double since_start(std::int64_t utime) const {
     return static_cast<double>(utime - static_cast<std::int64_t>(start_rt_)) * 1e-6;
   }
@@ -189,6 +211,8 @@ class LcmRig : public TrialRig {
   LcmTrialSetup& setup_;
   LcmTrialRunner::State& s_;
   std::uint64_t start_rt_ = 0, start_mono_ = 0;
+  std::int64_t refused_at_start_ = 0;
+  const std::string source_ = "swimbench run " + std::to_string(::getpid());
 };
 
 }  // namespace
