@@ -13,12 +13,8 @@ namespace {
 
 using namespace swimbench::bench;
 
-void run_one_second(benchmark::State& state, const char* example) {
-  const PlantSetup s = read_plant_config(std::string(SWIMBENCH_EXAMPLES_DIR) + "/" + example);
-  ElasticBodyParams p = s.plant.elastic;
-  p.length = s.plant.body_length;
-  p.segments = static_cast<int>(state.range(0));
-  ElasticBody body(s.plant.actuator_shapes, p);
+// One simulated second per iteration: the serpenoid actuator states, the body stepped each ms.
+void swim_seconds(benchmark::State& state, PlantBody& body) {
   int k = 0;
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i, ++k) {
@@ -30,6 +26,15 @@ void run_one_second(benchmark::State& state, const char* example) {
   }
   state.counters["x_real_time"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void run_one_second(benchmark::State& state, const char* example) {
+  const PlantSetup s = read_plant_config(std::string(SWIMBENCH_EXAMPLES_DIR) + "/" + example);
+  ElasticBodyParams p = s.plant.elastic;
+  p.length = s.plant.body_length;
+  p.segments = static_cast<int>(state.range(0));
+  ElasticBody body(s.plant.actuator_shapes, p);
+  swim_seconds(state, body);
 }
 
 void BM_ElasticLowRe(benchmark::State& state) {
@@ -46,17 +51,7 @@ void BM_Kinematic(benchmark::State& state) {
   const PlantSetup s = read_plant_config(std::string(SWIMBENCH_EXAMPLES_DIR) + "/plant.yaml");
   SwimmingBody body(s.plant.actuator_shapes, s.plant.fluid, s.plant.body_length,
                     static_cast<int>(state.range(0)));
-  int k = 0;
-  for (auto _ : state) {
-    for (int i = 0; i < 1000; ++i, ++k) {
-      Eigen::VectorXd b(2);
-      b << std::cos(2 * M_PI * k / 1000.0), std::sin(2 * M_PI * k / 1000.0);
-      body.advance(b, 1e-3);
-    }
-    benchmark::DoNotOptimize(body.pose());
-  }
-  state.counters["x_real_time"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  swim_seconds(state, body);
 }
 BENCHMARK(BM_Kinematic)->Arg(60)->Unit(benchmark::kMillisecond);
 

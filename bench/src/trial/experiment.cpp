@@ -75,12 +75,7 @@ class TrialRunner {
                               ") is not the one this experiment runs next (" + kind + ")");
       stored = true;
     } else {
-      TrialSpec spec;
-      spec.modes = command.modes;
-      spec.gait = command.make_gait();
-      spec.period_s = cfg_.period_s;
-      spec.measure_cycles = cfg_.measure_cycles;
-      spec.settle_cycles = cfg_.settle_cycles;
+      TrialSpec spec = trial_spec(command, cfg_.period_s, cfg_.measure_cycles, cfg_.settle_cycles);
       spec.abort_requested = [this]() -> std::string {
         if (!hooks_.abort_requested) return {};
         std::string why = hooks_.abort_requested();

@@ -95,12 +95,7 @@ class GradeSearch {
     const Eigen::MatrixXd u =
         synthesise(x, static_cast<int>(plant_.plant.actuators.size()), harmonics);
     const optimizer::GaitFile command = setpoint_gait(host_, u, 40, q_.model_fluid);
-    TrialSpec spec;
-    spec.modes = command.modes;
-    spec.gait = command.make_gait();
-    spec.period_s = q_.period_s;
-    spec.measure_cycles = q_.measure_cycles;
-    spec.settle_cycles = q_.settle_cycles;
+    const TrialSpec spec = trial_spec(command, q_.period_s, q_.measure_cycles, q_.settle_cycles);
     const TrialResult r = run_simulated_trial(plant_, spec, q_.model_fluid, {},
                                               SimulatedCamera::Truth, &host_.plant.actuator_shapes);
     const double e = q_.objective == Objective::Energy ? r.energy_efficiency : r.efficiency;

@@ -179,6 +179,17 @@ class SimulatedRig : public TrialRig {
 
 }  // namespace
 
+TrialSpec trial_spec(const optimizer::GaitFile& command, double period_s, int measure_cycles,
+                     int settle_cycles) {
+  TrialSpec spec;
+  spec.modes = command.modes;
+  spec.gait = command.make_gait();
+  spec.period_s = period_s;
+  spec.measure_cycles = measure_cycles;
+  spec.settle_cycles = settle_cycles;
+  return spec;
+}
+
 TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
                                 const optimizer::FluidModel& model_fluid,
                                 const SimulatedFaults& faults, SimulatedCamera camera,

@@ -16,6 +16,7 @@
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/optimizer/fluid.hpp"
 #include "swimbench/optimizer/gait.hpp"
+#include "swimbench/optimizer/gait_file.hpp"
 #include "swimbench/optimizer/shape_mode.hpp"
 
 namespace swimbench::bench {
@@ -35,6 +36,10 @@ struct TrialSpec {
   std::function<std::string()> abort_requested;
   int max_lost_frames = 30;  // consecutive untracked frames that abort the trial (0.5 s at 60)
 };
+
+// A trial of a command file with the experiment's timing.
+TrialSpec trial_spec(const optimizer::GaitFile& command, double period_s, int measure_cycles,
+                     int settle_cycles);
 
 // Faults a test injects into the simulated plant (seconds from the start of the plan; < 0: none).
 struct SimulatedFaults {
