@@ -98,8 +98,9 @@ class ElasticBody : public PlantBody {
   ElasticBodyParams params_;
   int n_;
   double h_;
-  std::vector<double> b_joint_, eta_joint_;  // at joints j = 1 .. N-1 (index j - 1)
-  Eigen::MatrixXd shape_joint_;              // actuator x joint: preferred curvature per state
+  // Joint stiffness B_j / h and damping eta_j / h at joints j = 1 .. N-1 (index j - 1).
+  std::vector<double> b_joint_, eta_joint_;
+  Eigen::MatrixXd shape_joint_;  // actuator x joint: preferred angle change per unit state
   Eigen::VectorXd q_, v_, dq_prev_, v_prev_;
   Eigen::VectorXd states_, mid_states_;
   optimizer::SE2 pose_;
