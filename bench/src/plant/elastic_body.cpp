@@ -54,6 +54,9 @@ ElasticBody::ElasticBody(optimizer::Design shapes, ElasticBodyParams params)
           shapes_[i].tangent_angle(b) - shapes_[i].tangent_angle(a);
     }
   }
+  // Where each actuator bends the body most: the joint its reported moment is taken at.
+  for (Eigen::Index i = 0; i < shape_joint_.rows(); ++i)
+    shape_joint_.row(i).cwiseAbs().maxCoeff(&peak_joint_.emplace_back());
   place(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(shapes_.size())), SE2());
 }
 
@@ -78,8 +81,7 @@ void ElasticBody::advance(const Eigen::VectorXd& states, double dt) {
   }
   states_ = states;
   for (Eigen::Index i = 0; i < states_.size(); ++i) {
-    Eigen::Index peak = 0;
-    shape_joint_.row(i).cwiseAbs().maxCoeff(&peak);
+    const Eigen::Index peak = peak_joint_[static_cast<std::size_t>(i)];
     loads_.moment[static_cast<std::size_t>(i)] =
         b_joint_[static_cast<std::size_t>(peak)] * shape_joint_(i, peak) * states_[i];
     loads_.power[static_cast<std::size_t>(i)] =

@@ -33,10 +33,21 @@ void ElasticBody::reposition(const SE2& pose) {
   q_[0] = move.x() + c * tail.x() - s * tail.y();
   q_[1] = move.y() + s * tail.x() + c * tail.y();
   q_.tail(n_).array() += move.theta();
+  come_to_rest();
+  update_pose();
+}
+
+void ElasticBody::come_to_rest() {
   v_.setZero();
   v_prev_.setZero();
   dq_prev_.setZero();
-  update_pose();
+}
+
+double ElasticBody::elastic_energy() const {
+  const Eigen::VectorXd d = rod::joint_angles(q_, n_);
+  double e = 0;
+  for (int j = 0; j < n_ - 1; ++j) e += 0.5 * b_joint_[static_cast<std::size_t>(j)] * d[j] * d[j];
+  return e;
 }
 
 void ElasticBody::place(const Eigen::VectorXd& states, const SE2& pose) {
@@ -57,23 +68,14 @@ void ElasticBody::place(const Eigen::VectorXd& states, const SE2& pose) {
   energy_ = ElasticEnergy{};
   update_pose();
   reposition(pose);
-  energy_.elastic = 0;
-  for (int j = 0; j < n_ - 1; ++j) {
-    const double d = q_[2 + j + 1] - q_[2 + j];
-    energy_.elastic += 0.5 * b_joint_[static_cast<std::size_t>(j)] * d * d;
-  }
+  energy_.elastic = elastic_energy();
 }
 
 void ElasticBody::set_coordinates(const Eigen::VectorXd& q) {
   q_ = q;
-  v_.setZero();
-  v_prev_.setZero();
-  dq_prev_.setZero();
+  come_to_rest();
   energy_ = ElasticEnergy{};
-  for (int j = 0; j < n_ - 1; ++j) {
-    const double d = q_[2 + j + 1] - q_[2 + j];
-    energy_.elastic += 0.5 * b_joint_[static_cast<std::size_t>(j)] * d * d;
-  }
+  energy_.elastic = elastic_energy();
   update_pose();
 }
 

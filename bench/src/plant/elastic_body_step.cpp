@@ -144,11 +144,9 @@ void ElasticBody::step_high(const Eigen::VectorXd& moment, double dt) {
 void ElasticBody::account_joints(const Eigen::VectorXd& q_old, double dt) {
   const Eigen::VectorXd d0 = rod::joint_angles(q_old, n_), d1 = rod::joint_angles(q_, n_);
   const Eigen::VectorXd dd = d1 - d0;
-  double elastic = 0, internal = 0;
-  for (int j = 0; j < n_ - 1; ++j) {
-    elastic += 0.5 * b_joint_[static_cast<std::size_t>(j)] * d1[j] * d1[j];
+  double internal = 0;
+  for (int j = 0; j < n_ - 1; ++j)
     internal += eta_joint_[static_cast<std::size_t>(j)] * dd[j] * dd[j] / dt;
-  }
   // Each actuator's share of the active moment, times the bending it did.
   for (Eigen::Index i = 0; i < shape_joint_.rows(); ++i) {
     double wi = 0;
@@ -157,7 +155,7 @@ void ElasticBody::account_joints(const Eigen::VectorXd& q_old, double dt) {
     loads_.work[static_cast<std::size_t>(i)] += wi * mid_states_[i];
     energy_.actuator_work += wi * mid_states_[i];
   }
-  energy_.elastic = elastic;
+  energy_.elastic = elastic_energy();
   energy_.internal_dissipation += internal;
   energy_.kinetic = kinetic_energy();
 }

@@ -76,8 +76,7 @@ std::vector<double> profile(const YamlReader& r, const YAML::Node& n, const std:
     out.push_back(r.number(n, key, fallback, lo, hi));
   }
   for (double v : out)
-    if (v <= lo && lo >= 0)
-      throw PlantConfigError(r.file, key, "greater than " + std::to_string(lo));
+    if (v <= lo) throw PlantConfigError(r.file, key, "greater than " + std::to_string(lo));
   return out;
 }
 

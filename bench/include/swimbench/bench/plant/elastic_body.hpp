@@ -92,6 +92,8 @@ class ElasticBody : public PlantBody {
   Eigen::VectorXd active_moments(const Eigen::VectorXd& states) const;
   void account_joints(const Eigen::VectorXd& q_old, double dt);
   double kinetic_energy() const;
+  double elastic_energy() const;  // sum of B/2 kappa^2 ds of the coordinates now
+  void come_to_rest();            // velocities and the last step's increment to zero
   void update_pose();
 
   optimizer::Design shapes_;
@@ -100,7 +102,8 @@ class ElasticBody : public PlantBody {
   double h_;
   // Joint stiffness B_j / h and damping eta_j / h at joints j = 1 .. N-1 (index j - 1).
   std::vector<double> b_joint_, eta_joint_;
-  Eigen::MatrixXd shape_joint_;  // actuator x joint: preferred angle change per unit state
+  std::vector<Eigen::Index> peak_joint_;  // per actuator: where its shape bends most
+  Eigen::MatrixXd shape_joint_;           // actuator x joint: preferred angle change per unit state
   Eigen::VectorXd q_, v_, dq_prev_, v_prev_;
   Eigen::VectorXd states_, mid_states_;
   optimizer::SE2 pose_;
