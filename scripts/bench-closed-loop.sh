@@ -3,26 +3,37 @@
 # and objective, a 20-trial experiment from the model's optimum (two-mode at low Re, serpenoid at
 # high Re), graded against the plant simulation's own optimum under the same objective. Prints
 # one table row per case: the open-loop fraction of the plant optimum, the trials to 95 % of it,
-# the final fraction, whether the grade held, and the wall time.
-#   scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
+# the final fraction, whether the grade held, and the wall time. Each plant's camera is first
+# calibrated the tank's way (`calibrate views`, then `calibrate intrinsics` and `calibrate tank`),
+# and the lab's model of the robot is the plant's -actuate.yaml, never the plant file.
+#   [REFINER=bobyqa|bayes] scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
 trials=${2:-20}
+refiner=${REFINER:-bobyqa}
 shift $(( $# > 2 ? 2 : $# ))
 plants=("$@")
-[ ${#plants[@]} -gt 0 ] || plants=(elastic-plant elastic-plant-high-re elastic-four-segments elastic-tapered)
+[ ${#plants[@]} -gt 0 ] || plants=(elastic-plant elastic-plant-high-re elastic-four-segments elastic-tapered
+                                    elastic-stiff-pair elastic-soft-triple)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+echo "measured steps: $refiner"
 echo "| plant | objective | open loop / optimum | trials to 95 % | final / optimum | grade (tolerance) | valid trials | wall time |"
 echo "|---|---|---|---|---|---|---|---|"
 for plant in "${plants[@]}"; do
   gait=two_mode_low_re.json settle=1
   # At high Re the body coasts: three cycles at full amplitude before measuring.
   grep -q "re: high" "examples/$plant.yaml" && gait=serpenoid_high_re_a6.5.json settle=3
+  views="$dir/$plant-views" cal="$dir/$plant-views/calibration.yaml"
+  "$build/swimbench" calibrate views "examples/$plant.yaml" --out "$views" > /dev/null
+  "$build/swimbench" calibrate intrinsics "$views"/board-*.png --board chessboard:9x6:0.025 --out "$cal" > /dev/null
+  "$build/swimbench" calibrate tank "$views/tank-floor.png" --markers "$views/markers.json" --calib "$cal" --out "$cal" > /dev/null
   for objective in geometric energy; do
     cat > "$dir/$plant-$objective.yaml" <<YAML
 plant: $PWD/examples/$plant.yaml
+actuate: $PWD/examples/$plant-actuate.yaml
+calibration: $cal
 gait: $PWD/examples/$gait
 period_s: 1.0
 trials: $trials
@@ -31,6 +42,7 @@ settle_cycles: $settle
 identify: true
 grade: true
 objective: $objective
+refiner: $refiner
 YAML
     start=$(date +%s.%N)
     "$build/swimbench" run "$dir/$plant-$objective.yaml" --out "$dir/$plant-$objective" > /dev/null 2>&1 || true

@@ -2,6 +2,7 @@
 add_library(swimbench_vision STATIC
   src/aruco_compat.cpp
   src/board_calibration.cpp
+  src/calibration_views.cpp
   src/body_curve.cpp
   src/body_tracker.cpp
   src/camera_calibration.cpp

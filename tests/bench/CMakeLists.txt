@@ -50,6 +50,8 @@ add_test(NAME run_kill_resume
 set_tests_properties(run_kill_resume PROPERTIES LABELS integration TIMEOUT 900)
 swimbench_test(actuator_identification_tests integration actuator_identification_test.cpp)
 target_link_libraries(actuator_identification_tests PRIVATE swimbench_trial)
+swimbench_test(frequency_response_tests integration frequency_response_test.cpp)
+target_link_libraries(frequency_response_tests PRIVATE swimbench_trial)
 swimbench_test(experiment_tests integration experiment_test.cpp)
 target_link_libraries(experiment_tests PRIVATE swimbench_trial nlohmann_json::nlohmann_json)
 add_test(NAME estop_lcm
@@ -73,7 +75,7 @@ target_link_libraries(gait_refiner_tests PRIVATE swimbench_trial)
 swimbench_test(elastic_body_tests unit elastic_body_test.cpp)
 target_link_libraries(elastic_body_tests PRIVATE swimbench_plant)
 swimbench_test(elastic_plant_tests integration elastic_plant_test.cpp)
-target_link_libraries(elastic_plant_tests PRIVATE swimbench_plant)
+target_link_libraries(elastic_plant_tests PRIVATE swimbench_trial)
 # Not in sanitizer builds: its grading search is hundreds of simulated trials; the same code
 # runs there in experiment_tests and PlantGrader (simulated_trial_tests).
 if(NOT SWIMBENCH_SANITIZE)

@@ -1,6 +1,6 @@
-// Identification of the actuators and the fluid, against responses derived independently (the
-// analytic first-order response to a sinusoid, the design's own model of the displacement), and
-// the command planner against the envelope and the lag it must undo.
+// Identification of the fluid against the design's own model of the displacement, and the command
+// planner against the envelope and the lag it must undo (the actuators' response is tested in
+// frequency_response_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,54 +15,6 @@ namespace swimbench::bench {
 namespace {
 
 namespace opt = swimbench::optimizer;
-
-// Bin means of a*sin(w t) through a first-order lag tau, in steady state, from the closed form
-// x(t) = a / sqrt(1 + (w tau)^2) sin(w t - atan(w tau)) integrated over each bin.
-Eigen::VectorXd analytic_bins(double a, int harmonic, double tau, double period, int bins) {
-  const double w = 2 * M_PI * harmonic / period;
-  const double g = a / std::sqrt(1 + w * w * tau * tau), ph = std::atan(w * tau);
-  Eigen::VectorXd out(bins);
-  for (int k = 0; k < bins; ++k) {
-    const double t0 = period * k / bins, t1 = period * (k + 1) / bins;
-    out(k) = g * (std::cos(w * t0 - ph) - std::cos(w * t1 - ph)) / (w * (t1 - t0));
-  }
-  return out;
-}
-
-TEST(ActuatorIdentification, RecoversTheLagAndEachShapeFromTheMeasuredField) {
-  const int m = 3, bins = 20, points = 20;
-  const double tau = 0.07, period = 1.0;
-  Eigen::MatrixXd shapes(points, m);
-  for (int j = 0; j < points; ++j) {
-    const double s = static_cast<double>(j) / (points - 1);
-    shapes(j, 0) = 8 * std::exp(-std::pow((s - 0.2) / 0.15, 2));
-    shapes(j, 1) = 6 * std::cos(2 * M_PI * s);
-    shapes(j, 2) = -5 + 4 * s;
-  }
-  const Eigen::MatrixXd u = identification_setpoints(m, 2000, 0.6, 8.0, period);
-  Eigen::MatrixXd field = Eigen::MatrixXd::Zero(bins, points);
-  for (int i = 0; i < m; ++i) {
-    const double a = u.col(i).cwiseAbs().maxCoeff();
-    field += analytic_bins(a, i + 1, tau, period, bins) * shapes.col(i).transpose();
-  }
-  const IdentifiedActuators id = identify_actuators({{field, u}}, period);
-  // The fit holds each setpoint over its sample (as a controller does): half a sample of delay.
-  EXPECT_NEAR(id.time_constant, tau, 0.002);
-  EXPECT_LT((id.shapes - shapes).cwiseAbs().maxCoeff(), 0.02 * shapes.cwiseAbs().maxCoeff());
-  EXPECT_LT(id.residual_rms, 0.01 * id.field_rms);
-}
-
-TEST(ActuatorIdentification, RefusesSetpointsThatDoNotTellTheActuatorsApart) {
-  Eigen::MatrixXd u(1000, 2);
-  for (int k = 0; k < 1000; ++k) u(k, 0) = u(k, 1) = 0.5 * std::sin(2 * M_PI * k / 1000.0);
-  const Eigen::MatrixXd field = Eigen::MatrixXd::Random(20, 20);
-  EXPECT_THROW(identify_actuators({{field, u}}, 1.0), IdentificationError);
-  EXPECT_THROW(identify_actuators({}, 1.0), IdentificationError);
-  Eigen::MatrixXd bad = field;
-  bad(3, 4) = std::nan("");
-  Eigen::MatrixXd u2 = identification_setpoints(2, 1000, 0.6, 8.0, 1.0);
-  EXPECT_THROW(identify_actuators({{bad, u2}}, 1.0), IdentificationError);
-}
 
 TEST(DragRatioIdentification, FindsTheRatioTheBodySwamIn) {
   // The "robot": the serpenoid example swimming in water of drag ratio 1.6, its displacement from

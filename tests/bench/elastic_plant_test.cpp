@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 
+#include "swimbench/bench/nodes/actuate_config.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/bench/plant/simulated_plant.hpp"
 
@@ -24,6 +25,41 @@ std::string text_of(const std::string& path) {
   std::stringstream text;
   text << std::ifstream(path).rdbuf();
   return text.str();
+}
+
+// The closed loop's low-Re CI plants span what they are meant to: 2 to 4 actuators, dead time 0 to
+// 30 ms, backlash, sperm numbers 3 to 8 at 1 Hz (Sp = L (zeta_n omega / B)^(1/4), by hand from
+// the drag and the stiffness profile's ends), and each a lab model (its -actuate.yaml) with the
+// robot's actuator count.
+TEST(ElasticPlant, TheClosedLoopsPlantsSpanTheRangeTheyStandFor) {
+  double min_sp = 1e9, max_sp = 0, max_dead = 0, min_dead = 1;
+  std::size_t min_m = 99, max_m = 0;
+  for (const char* name : {"elastic-plant", "elastic-four-segments", "elastic-tapered",
+                           "elastic-stiff-pair", "elastic-soft-triple"}) {
+    const PlantSetup p = read_plant_config(example_path((std::string(name) + ".yaml").c_str()));
+    ASSERT_EQ(p.plant.body_model, BodyModel::Elastic) << name;
+    for (double b : p.plant.elastic.stiffness) {
+      const double sp =
+          p.plant.body_length * std::pow(p.plant.elastic.water.normal_drag * 2 * M_PI / b, 0.25);
+      min_sp = std::min(min_sp, sp), max_sp = std::max(max_sp, sp);
+      EXPECT_GE(sp, 3.0) << name;
+      EXPECT_LE(sp, 8.5) << name;
+    }
+    const std::size_t m = p.plant.actuators.size();
+    min_m = std::min(min_m, m), max_m = std::max(max_m, m);
+    EXPECT_GT(p.plant.actuators[0].hysteresis, 0.0) << name;
+    min_dead = std::min(min_dead, p.plant.actuators[0].dead_time);
+    max_dead = std::max(max_dead, p.plant.actuators[0].dead_time);
+    const ActuateConfig lab =
+        read_actuate_config(example_path((std::string(name) + "-actuate.yaml").c_str()));
+    EXPECT_EQ(lab.shapes.size(), m) << name;
+  }
+  EXPECT_LT(min_sp, 4.0);
+  EXPECT_GT(max_sp, 7.0);
+  EXPECT_EQ(min_m, 2u);
+  EXPECT_EQ(max_m, 4u);
+  EXPECT_EQ(min_dead, 0.0);
+  EXPECT_DOUBLE_EQ(max_dead, 0.030);
 }
 
 TEST(ElasticPlant, ExamplesReadAsDocumented) {

@@ -13,6 +13,7 @@ swimbench=$1 examples=$2
 source "$(dirname "$0")/../../scripts/lcm-netns.sh"
 cat > "$dir/exp.yaml" <<YAML
 plant: $examples/mismatch-plant.yaml
+actuate: $examples/mismatch-actuate.yaml
 gait: $examples/two_mode_low_re.json
 trials: 5
 measure_cycles: 2

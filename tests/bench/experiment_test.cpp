@@ -34,6 +34,7 @@ std::string write_config(const fs::path& dir, int trials, bool grade) {
   const std::string ex = SWIMBENCH_EXAMPLES_DIR;
   const fs::path p = dir / "experiment.yaml";
   std::ofstream(p) << "plant: " << ex << "/mismatch-plant.yaml\n"
+                   << "actuate: " << ex << "/mismatch-actuate.yaml\n"
                    << "gait: " << ex << "/two_mode_low_re.json\n"
                    << "period_s: 1.0\ntrials: " << trials << "\nmeasure_cycles: 3\n"
                    << "identify: true\ngrade: " << (grade ? "true" : "false") << "\n";
@@ -42,32 +43,32 @@ std::string write_config(const fs::path& dir, int trials, bool grade) {
 
 TEST(Experiment, ClosesTheGapToTheMismatchedPlantWithinAFewTrials) {
   TempDir tmp;
-  const std::string cfg = write_config(tmp.path, 6, false);
+  const std::string cfg = write_config(tmp.path, 8, false);
   ExperimentHooks hooks;
-  // Trial 6 loses its camera: it must be recorded invalid and never be the best.
+  // Trial 8 loses its camera: it must be recorded invalid and never be the best.
   hooks.faults = [](int index) {
     SimulatedFaults f;
-    if (index == 5) f.camera_dark_at_s = 2.5;
+    if (index == 7) f.camera_dark_at_s = 2.5;
     return f;
   };
   const ExperimentSummary s = run_experiment(cfg, tmp.path / "run", false, hooks);
   ASSERT_TRUE(s.open_loop_efficiency.has_value());
   ASSERT_TRUE(s.best_efficiency.has_value());
-  EXPECT_EQ(s.trials, 6);
-  EXPECT_EQ(s.valid_trials, 5);
-  EXPECT_NE(s.best_trial, 6);
+  EXPECT_EQ(s.trials, 8);
+  EXPECT_EQ(s.valid_trials, 7);
+  EXPECT_NE(s.best_trial, 8);
   EXPECT_GE(*s.best_efficiency / *s.open_loop_efficiency, 1.15)
       << "open loop " << *s.open_loop_efficiency << ", best " << *s.best_efficiency;
 
   const TrialStore store((tmp.path / "run/trials.sqlite").string());
   const auto trials = store.trials();
-  ASSERT_EQ(trials.size(), 6u);
+  ASSERT_EQ(trials.size(), 8u);
   EXPECT_EQ(trials[0].kind, "open-loop");
-  EXPECT_EQ(trials[1].kind, "identify");
-  EXPECT_EQ(trials[2].kind, "model-refit");
-  EXPECT_FALSE(trials[5].valid);
-  EXPECT_NE(trials[5].reason.find("tracking lost"), std::string::npos) << trials[5].reason;
-  EXPECT_TRUE(std::isnan(trials[5].efficiency));
+  for (int i = 1; i <= 4; ++i) EXPECT_EQ(trials[i].kind, "identify");  // one per actuator
+  EXPECT_EQ(trials[5].kind, "model-refit");
+  EXPECT_FALSE(trials[7].valid);
+  EXPECT_NE(trials[7].reason.find("tracking lost"), std::string::npos) << trials[7].reason;
+  EXPECT_TRUE(std::isnan(trials[7].efficiency));
   int compared = 0;
   for (const auto& t : trials) {
     if (!t.valid || std::abs(t.truth_displacement) < 0.02) continue;
@@ -77,8 +78,13 @@ TEST(Experiment, ClosesTheGapToTheMismatchedPlantWithinAFewTrials) {
   }
   EXPECT_GE(compared, 3);
   // What identification found, against what the plant was configured with.
-  const json d = json::parse(trials[2].details);
-  EXPECT_NEAR(d["identified"]["time_constant_s"].get<double>(), 0.05, 0.01);
+  // The plant's actuators are first-order lags of 50 ms without dead time: the lag-and-dead-time
+  // reading of the identified response must say so for each.
+  const json d = json::parse(trials[5].details);
+  for (double tau : d["identified"]["time_constant_s"].get<std::vector<double>>())
+    EXPECT_NEAR(tau, 0.05, 0.015);
+  for (double dead : d["identified"]["dead_time_s"].get<std::vector<double>>())
+    EXPECT_LT(dead, 0.012);
   EXPECT_NEAR(d["identified"]["drag_ratio"].get<double>(), 1.6, 0.08);
 
   const json summary = json::parse(std::ifstream(tmp.path / "run/summary.json"));
@@ -149,32 +155,35 @@ TEST(Experiment, ALockedExperimentIsRefusedWithItsHoldersPid) {
 TEST(Experiment, BadObjectiveAndActuateKeysAreRefusedByName) {
   TempDir tmp;
   const std::string ex = SWIMBENCH_EXAMPLES_DIR;
-  auto write = [&](const std::string& extra, const std::string& plant) {
+  // Every case names its actuate file (or none, the first case): the lab's model is required.
+  auto write = [&](const std::string& extra, const std::string& plant,
+                   const std::string& actuate = "") {
     const fs::path p = tmp.path / "e.yaml";
     std::ofstream(p) << "plant: " << ex << "/" << plant << "\ngait: " << ex
                      << "/two_mode_low_re.json\ntrials: 2\n"
-                     << extra;
+                     << (actuate.empty() ? "" : "actuate: " + ex + "/" + actuate + "\n") << extra;
     return p.string();
   };
   struct Case {
-    std::string extra, plant, key;
+    std::string extra, plant, actuate, key;
   };
   const Case cases[] = {
-      {"objective: speed\n", "elastic-plant.yaml", "objective"},
-      {"actuate: no-such-file.yaml\n", "elastic-plant.yaml", "actuate"},
-      {"actuate: " + ex + "/actuate.yaml\n", "elastic-four-segments.yaml", "actuators.count"},
-      {"objective: energy\n", "mismatch-plant.yaml", "objective"},
+      {"", "elastic-plant.yaml", "", "actuate"},
+      {"objective: speed\n", "elastic-plant.yaml", "elastic-plant-actuate.yaml", "objective"},
+      {"actuate: no-such-file.yaml\n", "elastic-plant.yaml", "", "actuate"},
+      {"", "elastic-four-segments.yaml", "actuate.yaml", "actuators.count"},
+      {"objective: energy\n", "mismatch-plant.yaml", "mismatch-actuate.yaml", "objective"},
   };
   for (const auto& c : cases) {
     try {
-      run_experiment(write(c.extra, c.plant), tmp.path / ("run-" + c.key), false);
+      run_experiment(write(c.extra, c.plant, c.actuate), tmp.path / ("run-" + c.key), false);
       ADD_FAILURE() << "accepted " << c.extra;
     } catch (const PlantConfigError& e) {
       EXPECT_EQ(e.key(), c.key) << e.what();
     }
   }
-  const ExperimentConfig cfg = read_experiment_config(write(
-      "actuate: " + ex + "/elastic-four-segments-actuate.yaml\n", "elastic-four-segments.yaml"));
+  const ExperimentConfig cfg = read_experiment_config(
+      write("", "elastic-four-segments.yaml", "elastic-four-segments-actuate.yaml"));
   const PlantSetup plant = read_plant_config(cfg.plant.string());
   const PlantSetup host = host_view(cfg, plant);
   ASSERT_EQ(host.plant.actuator_shapes.size(), 4u);

@@ -65,6 +65,61 @@ TEST(GaitRefiner, AnInvalidTrialIsNeverTheBestAndTheSearchRepeatsItself) {
   EXPECT_EQ(a.best, b.best);
 }
 
+// Measurement noise that is a function of the point (so a repeated search sees the same trials).
+double noise_at(const std::vector<double>& p, double sd) {
+  const double h = std::sin(12.9898 * p[0] + 78.233 * p[1] + 37.719 * p[2]) * 43758.5453;
+  return sd * 2 * (h - std::floor(h) - 0.5) * std::sqrt(3.0);  // uniform with this sd
+}
+
+TEST(GaitRefiner, BayesianSearchClimbsANoisyBowlWithFewTrials) {
+  const double sd = 0.004;
+  std::vector<std::vector<double>> asked;
+  auto noisy = [&](const std::vector<double>& p) {
+    asked.push_back(p);
+    RefineStep s = bowl(p);
+    s.efficiency += noise_at(p, sd);
+    s.spread = sd;
+    return s;
+  };
+  const RefineResult r = refine_gait_bayes(two_variable_gait(), 15, noisy);
+  ASSERT_EQ(asked.size(), 15u);
+  EXPECT_EQ(asked[0], (std::vector<double>{1.0, 1.0, 0.0}));
+  const auto [lo, hi] = refine_bounds(2);
+  for (const auto& p : asked)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      EXPECT_GE(p[i], lo[i]);
+      EXPECT_LE(p[i], hi[i]);
+    }
+  // The start is 0.06 below the top (0.25); the best found must be within 0.015 of it, truly.
+  EXPECT_GT(-bowl(r.best).efficiency, 0.235) << r.best[0] << " " << r.best[1] << " " << r.best[2];
+}
+
+TEST(GaitRefiner, BayesianSearchNeverTakesAnInvalidTrialAndRepeatsItself) {
+  auto with_hole = [](const std::vector<double>& p) {
+    RefineStep s = bowl(p);
+    if (p[0] > 1.1) s = {false, -99.0, 0.0};
+    return s;
+  };
+  const RefineStep known{true, bowl({1.0, 1.0, 0.0}).efficiency, 0.0};
+  auto search = [&](std::vector<std::vector<double>>& asked) {
+    return refine_gait_bayes(
+        two_variable_gait(), 10,
+        [&](const std::vector<double>& p) {
+          asked.push_back(p);
+          return with_hole(p);
+        },
+        &known);
+  };
+  std::vector<std::vector<double>> first, second;
+  const RefineResult a = search(first), b = search(second);
+  EXPECT_EQ(first.size(), 10u);  // the known start costs no trial
+  EXPECT_NE(first.front(), (std::vector<double>{1.0, 1.0, 0.0}));
+  EXPECT_GT(a.best_efficiency, -1.0);
+  EXPECT_LE(a.best[0], 1.1);
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(a.best, b.best);
+}
+
 TEST(GaitRefiner, TheSubspaceScalesAndShiftsTheGait) {
   const optimizer::GaitFile f = two_variable_gait();
   const optimizer::GaitFile same = gait_at(f, open_loop_point(f));

@@ -12,6 +12,7 @@ swimbench=$1 examples=$2 types=$3 decoder=$4
 source "$(dirname "$0")/../../scripts/lcm-netns.sh"
 cat > "$dir/exp.yaml" <<YAML
 plant: $examples/plant.yaml
+actuate: $examples/actuate.yaml
 gait: $examples/serpenoid_low_re_a6.5.json
 trials: 1
 measure_cycles: 1

@@ -11,6 +11,7 @@ dir=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$dir"' EXIT
 cat > "$dir/refine.yaml" <<YAML
 plant: $examples/mismatch-plant.yaml
+actuate: $examples/mismatch-actuate.yaml
 gait: $examples/two_mode_low_re.json
 period_s: 1.0
 trials: 8

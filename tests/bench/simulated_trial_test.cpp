@@ -140,6 +140,7 @@ TEST(PlantGrader, FindsTheModelsOptimumOnAPlantThatIsTheModel) {
   q.model_fluid = {optimizer::Regime::Low, 2.0, 100.0};
   q.harmonics = 1;
   q.evaluations_per_start = 24;
+  q.subspace_evaluations = 0;
   Eigen::MatrixXd half(400, 2);
   for (int j = 0; j < 400; ++j) {
     half(j, 0) = 0.5 * std::cos(2 * M_PI * j / 400.0);
@@ -152,7 +153,7 @@ TEST(PlantGrader, FindsTheModelsOptimumOnAPlantThatIsTheModel) {
   const std::filesystem::path cache = ::mkdtemp(tmpl);
   const PlantGrade g = grade_plant(plant, q, cache);
   EXPECT_FALSE(g.cached);
-  EXPECT_LE(g.evaluations, 24);
+  EXPECT_LE(g.evaluations, 1 + 24);  // the start as it is, then the search
   EXPECT_GT(std::abs(g.efficiency), 0.97 * 0.253);
   EXPECT_LT(std::abs(g.efficiency), 1.01 * 0.2544);  // the serpenoid's optimum at any amplitude
   const PlantGrade again = grade_plant(plant, q, cache);

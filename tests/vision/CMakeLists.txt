@@ -1,6 +1,6 @@
 set(SWIMBENCH_TEST_LIBS swimbench::vision)
 swimbench_test(vision_unit_tests unit body_curve_test.cpp calibration_test.cpp)
-swimbench_test(vision_calibration_tests integration board_calibration_test.cpp)
+swimbench_test(vision_calibration_tests integration board_calibration_test.cpp calibration_views_test.cpp)
 swimbench_test(vision_tracking_tests integration body_tracker_test.cpp)
 
 # Live V4L2 capture in Debian's stock kernel under qemu with the vivid virtual camera (see

@@ -162,7 +162,7 @@ int run_demo(DemoOptions o) {
                  "--write-calibration", calib},
                 dir / "nodes/plant.log");
     nodes.start({exe, "actuate", "--can", "udp:127.0.0.1:29100@29101", "--config",
-                 std::string(SWIMBENCH_EXAMPLES_DIR) + "/mismatch-actuate.yaml"},
+                 cfg.actuate->string()},  // the lab's model of the robot, as the experiment's
                 dir / "nodes/actuate.log");
     for (int i = 0; i < 100 && !fs::exists(calib); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -171,8 +171,11 @@ int run_demo(DemoOptions o) {
                 << ")\n";
       return 1;
     }
-    nodes.start({exe, "track", "lcm:CAMERA", "--calib", calib, "--publish", "BODY_STATE", "--out",
-                 "/dev/null"},
+    // The tracker uses the lab's calibration when the experiment names one, as at the tank.
+    const std::string track_calib =
+        cfg.calibration ? fs::absolute(*cfg.calibration).string() : calib;
+    nodes.start({exe, "track", "lcm:CAMERA", "--calib", track_calib, "--publish", "BODY_STATE",
+                 "--out", "/dev/null"},
                 dir / "nodes/track.log");
     // The session's log, without the camera's frames (5 MB a second): everything else on LCM.
     nodes.start({"/usr/bin/lcm-logger", "-q", "--invert-channels", "--channel=CAMERA",

@@ -52,7 +52,7 @@ void add_examples_command(CLI::App& app, int& status) {
     std::sort(files.begin(), files.end());
     json rows = json::array();
     if (!args->json) {
-      std::printf("Example swimmers, N = %d segments (anchors: ../shared/docs/conventions.md)\n\n",
+      std::printf("Example swimmers, N = %d segments (anchors: docs/conventions.md)\n\n",
                   args->segments);
       std::printf("%-26s %-4s %9s %9s %9s %9s %9s | %9s %9s %9s %8s\n", "swimmer", "Re", "x", "y",
                   "theta", "S", "eta", "anchor|d|", "anchor S", "anchor eta", "max dev");

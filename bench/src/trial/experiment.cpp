@@ -14,7 +14,9 @@
 #include "swimbench/bench/trial/actuator_identification.hpp"
 #include "swimbench/bench/trial/command_planner.hpp"
 #include "swimbench/bench/trial/experiment_lock.hpp"
+#include "swimbench/bench/trial/frequency_response.hpp"
 #include "swimbench/bench/trial/gait_refiner.hpp"
+#include "swimbench/bench/trial/response_planner.hpp"
 #include "swimbench/bench/trial/trial_details.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
 #include "swimbench/vision/camera_calibration.hpp"
@@ -27,6 +29,9 @@ namespace opt = swimbench::optimizer;
 using nlohmann::json;
 
 constexpr int kSetpointSamples = 1000;  // one cycle of commanded setpoints, for identification
+// Under `energy`, a trial must swim at least this far per cycle (body lengths) to count in full,
+// however little the open loop swam: smaller strokes are lost in the camera's noise.
+constexpr double kMinUsefulDisplacement = 0.01;
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -46,7 +51,8 @@ Eigen::MatrixXd sent_setpoints(const PlantSetup& plant, const opt::GaitFile& com
 class TrialRunner {
  public:
   TrialRunner(const ExperimentConfig& cfg, const PlantSetup& plant, opt::Design host_shapes,
-              const opt::FluidModel& fluid, TrialStore& store, const ExperimentHooks& hooks)
+              const opt::FluidModel& fluid, TrialStore& store, const ExperimentHooks& hooks,
+              std::optional<vision::CameraCalibration> tracking)
       : cfg_(cfg),
         plant_(plant),
         host_shapes_(std::move(host_shapes)),
@@ -54,7 +60,8 @@ class TrialRunner {
         store_(store),
         hooks_(hooks),
         done_(store.trials()),
-        t0_(std::chrono::steady_clock::now()) {}
+        t0_(std::chrono::steady_clock::now()),
+        tracking_(std::move(tracking)) {}
 
   // Runs trial `next` (or returns it from the store when resuming). `counts`: part of the
   // budget and a candidate for the best (the grading trial is neither).
@@ -87,10 +94,11 @@ class TrialRunner {
       t.kind = kind;
       t.parameters = p;
       t.started_s = now_s();
-      const TrialResult r = hooks_.run_trial
-                                ? hooks_.run_trial(spec, fluid_, faults)
-                                : run_simulated_trial(plant_, spec, fluid_, faults,
-                                                      SimulatedCamera::Rendered, &host_shapes_);
+      const TrialResult r =
+          hooks_.run_trial
+              ? hooks_.run_trial(spec, fluid_, faults)
+              : run_simulated_trial(plant_, spec, fluid_, faults, SimulatedCamera::Rendered,
+                                    &host_shapes_, tracking_ ? &*tracking_ : nullptr);
       t.finished_s = now_s();
       const bool energy = cfg_.objective == Objective::Energy;
       t.valid = r.valid && (!energy || std::isfinite(r.energy_efficiency));
@@ -128,8 +136,10 @@ class TrialRunner {
     }
     if (counts && t.valid) {
       if (sign_ == 0.0) sign_ = t.efficiency < 0 ? -1.0 : 1.0;
-      if (best_index_ < 0 || sign_ * t.efficiency > sign_ * best_) {
+      if (i == 0 && !floor_set_) set_floor(t.displacement);
+      if (best_index_ < 0 || sign_ * score(t) > sign_ * best_score_) {
         best_ = t.efficiency;
+        best_score_ = score(t);
         best_index_ = i;
         best_command_ = command;
         best_kind_ = kind;
@@ -153,6 +163,11 @@ class TrialRunner {
     return t;
   }
 
+  // The search's value of a trial (floored_efficiency with the experiment's floor).
+  double score(const StoredTrial& t) const {
+    return floored_efficiency(t.efficiency, t.displacement, floor_);
+  }
+  double floor() const { return floor_; }
   int next() const { return next_; }
   // The command of the next trial when the store already holds it: a resumed run takes it from
   // there instead of planning it again (planning is deterministic, but takes seconds).
@@ -172,6 +187,7 @@ class TrialRunner {
   const std::string& stop_reason() const { return estop_; }
   int best_index() const { return best_index_; }
   double best() const { return best_; }
+  double best_score() const { return best_score_; }
   double sign() const { return sign_ == 0.0 ? 1.0 : sign_; }
   const std::string& best_command_kind() const { return best_kind_; }
   const opt::GaitFile& best_command() const { return best_command_; }
@@ -189,11 +205,24 @@ class TrialRunner {
   double sign_ = 0.0, best_ = 0.0;
   opt::GaitFile best_command_;
   std::string best_kind_, estop_;
+  std::optional<vision::CameraCalibration> tracking_;  // the lab's calibration; none: exact
+  double floor_ = 0.0, best_score_ = 0.0;
+  bool floor_set_ = false;
+
+  // From the configuration, or from the open-loop trial's displacement (energy only).
+  void set_floor(double open_loop_displacement) {
+    floor_set_ = true;
+    if (cfg_.min_displacement)
+      floor_ = *cfg_.min_displacement;
+    else if (cfg_.objective == Objective::Energy && std::isfinite(open_loop_displacement))
+      floor_ = std::max(kMinUsefulDisplacement, 0.5 * std::abs(open_loop_displacement));
+  }
 };
 
 // Everything the valid trials so far say about the actuators and the fluid.
 struct Evidence {
   std::vector<ActuatorEvidence> actuators;
+  std::vector<double> energies;  // J per cycle, with the actuators' (NaN: not measured)
   std::vector<double> drag_ratios;
 };
 
@@ -208,6 +237,9 @@ Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
     if (field.size() == 0) continue;
     const opt::GaitFile command = opt::parse_gait_json(d["command"], "trial command");
     e.actuators.push_back({field, sent_setpoints(plant, command)});
+    const json energy = d.value("objectives", json::object()).value("energy", json::object());
+    const json joules = energy.value("energy_per_cycle_j", json(nullptr));
+    e.energies.push_back(joules.is_number() ? joules.get<double>() : std::nan(""));
     // A trial that hardly moved says little about the drag.
     if (model_fluid.re == opt::Regime::Low && std::abs(t.displacement) > 0.01) {
       try {
@@ -217,28 +249,6 @@ Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
     }
   }
   return e;
-}
-
-// The grade: the plant simulation's own optimum under the experiment's objective, searched from
-// the open-loop setpoints and from the optimum of the plant's kinematic model (its shapes,
-// gains, lag and water as the optimiser would see them).
-PlantGrade search_plant_optimum(const ExperimentConfig& cfg, const PlantSetup& plant,
-                                const PlantSetup& host, const opt::GaitFile& start, double sign,
-                                const PlannerOptions& po) {
-  GradeRequest q;
-  std::ifstream in(cfg.plant);
-  q.plant_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  q.objective = cfg.objective;
-  q.period_s = cfg.period_s;
-  q.measure_cycles = cfg.measure_cycles;
-  q.settle_cycles = cfg.settle_cycles;
-  q.model_fluid = start.fluid;
-  q.sign = sign;
-  q.host_shapes = host.plant.actuator_shapes;
-  const Eigen::MatrixXd open = sent_setpoints(host, start);
-  // The kinematic-model optimum's command is in the plant's own shapes: decoded with them.
-  q.starts = {open, sent_setpoints(plant, plant_optimum(plant, open, sign, po).command)};
-  return grade_plant(plant, q, default_cache_dir());
 }
 
 // The relative standard error of a trial's displacement over its measured cycles.
@@ -260,6 +270,189 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+constexpr int kHarmonics = 3;      // of the gait frequency, identified and planned
+constexpr double kPoorFit = 0.35;  // residual over field above which the model is not trusted
+constexpr int kModelRounds = 3;    // re-identify and re-plan at most this often
+
+// The lab's footprints (believed curvature per unit setpoint) at the field's points.
+Eigen::MatrixXd footprints(const opt::Design& shapes, int points) {
+  Eigen::MatrixXd f(points, static_cast<Eigen::Index>(shapes.size()));
+  for (int j = 0; j < points; ++j)
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+      f(j, static_cast<Eigen::Index>(i)) =
+          shapes[i].curvature(static_cast<double>(j) / (points - 1));
+  return f;
+}
+
+// The model of the robot every valid trial so far supports, or nothing (and why) when the
+// response cannot be identified or fits too poorly to plan on.
+std::optional<ResponseModel> identified_model(const ExperimentConfig& cfg, const PlantSetup& host,
+                                              const Evidence& e, const opt::FluidModel& fluid,
+                                              double floor, std::string& why) {
+  try {
+    ResponseModel model;
+    model.response = identify_frequency_response(e.actuators, kHarmonics, cfg.period_s);
+    model.fluid = fluid;
+    if (!e.drag_ratios.empty()) model.fluid.drag_ratio = median(e.drag_ratios);
+    model.objective = cfg.objective;
+    model.min_displacement = floor;
+    model.footprints = footprints(host.plant.actuator_shapes, model.response.points());
+    std::vector<std::pair<double, double>> pairs;
+    for (std::size_t t = 0; t < e.actuators.size(); ++t)
+      pairs.emplace_back(modelled_work(model, e.actuators[t].setpoints), e.energies[t]);
+    model.joules_per_work = fit_energy_scale(pairs);
+    if (model.response.relative_residual() > kPoorFit) {
+      char b[200];
+      std::snprintf(b, sizeof b,
+                    "the identified response leaves %.0f %% of the measured fields unexplained "
+                    "(above %.0f %%): not planning on it; measured steps next",
+                    100 * model.response.relative_residual(), 100 * kPoorFit);
+      why = b;
+      return std::nullopt;
+    }
+    return model;
+  } catch (const IdentificationError& ex) {
+    why = std::string("identification skipped: ") + ex.what();
+    return std::nullopt;
+  }
+}
+
+json identification_json(const ResponseModel& model, const ResponsePlan& plan) {
+  const FrequencyResponse& r = model.response;
+  json gains = json::array();
+  for (const auto& g : r.gain)
+    gains.push_back({{"re", matrix_json(g.real())}, {"im", matrix_json(g.imag())}});
+  return {{"harmonics_identified", r.identified},
+          {"dead_time_s", r.dead_time_s},
+          {"time_constant_s", r.time_constant_s},
+          {"lag_model_residual", r.lag_model_residual},
+          {"drag_ratio", model.fluid.drag_ratio},
+          {"residual_rms", r.residual_rms},
+          {"field_rms", r.field_rms},
+          {"gain", gains},
+          {"joules_per_work", model.joules_per_work},
+          {"predicted_on_identified", plan.predicted.efficiency},
+          {"planner_evaluations", plan.evaluations}};
+}
+
+// Identification trials (every actuator on harmonics 1..3 with orthogonal phases), then rounds
+// of: identify the response from every valid trial so far, plan on it, run the plan; ended when
+// the model fits poorly or expects no gain over the best trial.
+void model_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt::GaitFile& start,
+                 TrialStore& store, TrialRunner& runner,
+                 const std::function<void(const std::string&)>& log) {
+  const int m = static_cast<int>(host.plant.actuator_shapes.size());
+  for (int t = 0; t < m && !runner.stopped(); ++t) {
+    // Within the envelope's slew (0.05 per 5 ms tick), at most 0.9 of the range.
+    const Eigen::MatrixXd u = response_identification_setpoints(m, t, kHarmonics, kSetpointSamples,
+                                                                0.9, 8.0, cfg.period_s);
+    runner.run("identify", setpoint_gait(host, u, 40, start.fluid),
+               {{"identification", {{"trial", t + 1}, {"of", m}}}});
+  }
+  for (int round = 0; round < kModelRounds && !runner.stopped() && runner.next() < cfg.trials;
+       ++round) {
+    if (const auto stored = runner.stored_command("model-refit")) {
+      runner.run("model-refit", *stored,
+                 {{"identified", runner.stored_details().value("identified", json::object())}});
+      continue;
+    }
+    std::vector<StoredTrial> so_far = store.trials();
+    so_far.resize(std::min(so_far.size(), static_cast<std::size_t>(runner.next())));
+    std::string why;
+    const auto model = identified_model(cfg, host, gather(so_far, host, start.fluid), start.fluid,
+                                        runner.floor(), why);
+    if (!model) {
+      log(why);
+      return;
+    }
+    const Eigen::MatrixXd best =
+        sent_setpoints(host, runner.best_index() >= 0 ? runner.best_command() : start);
+    const ResponsePlan plan =
+        plan_on_response(*model, {best, sent_setpoints(host, start)}, runner.sign());
+    auto floored = [&](const ResponsePrediction& q) {
+      return floored_efficiency(q.efficiency, q.displacement, model->min_displacement);
+    };
+    const double best_predicted = floored(predict(*model, best));
+    const double plan_predicted = floored(plan.predicted);
+    const FrequencyResponse& r = model->response;
+    char line[300];
+    std::snprintf(line, sizeof line,
+                  "identified: response residual %.1f %% of the field (a lag-and-dead-time model "
+                  "misses %.0f %% of it), drag ratio %.3g; planned: predicted %.4f, the best trial "
+                  "so far predicted %.4f",
+                  100 * r.relative_residual(), 100 * r.lag_model_residual, model->fluid.drag_ratio,
+                  plan_predicted, best_predicted);
+    log(line);
+    if (plan.setpoints.size() == 0 ||
+        runner.sign() * plan_predicted <= 1.01 * runner.sign() * best_predicted) {
+      log("the model expects no gain over the best trial: measured steps next");
+      return;
+    }
+    runner.run("model-refit", setpoint_gait(host, plan.setpoints, 40, start.fluid),
+               {{"identified", identification_json(*model, plan)}});
+  }
+}
+
+// The plan a perfect identification would make: the plant's frequency response from
+// identification trials in simulated time with the true backbone for a camera, planned on.
+// The open-loop setpoints when the response cannot be identified or fits poorly.
+Eigen::MatrixXd response_plan_on_truth(const ExperimentConfig& cfg, const PlantSetup& plant,
+                                       const PlantSetup& host, const opt::GaitFile& start,
+                                       double sign, double floor) {
+  const int m = static_cast<int>(host.plant.actuator_shapes.size());
+  const Eigen::MatrixXd open = sent_setpoints(host, start);
+  Evidence e;
+  for (int t = 0; t < m; ++t) {
+    const opt::GaitFile command =
+        setpoint_gait(host,
+                      response_identification_setpoints(m, t, kHarmonics, kSetpointSamples, 0.9,
+                                                        8.0, cfg.period_s),
+                      40, start.fluid);
+    const TrialSpec spec = trial_spec(command, cfg.period_s, cfg.measure_cycles, cfg.settle_cycles);
+    const TrialResult r = run_simulated_trial(plant, spec, start.fluid, {}, SimulatedCamera::Truth,
+                                              &host.plant.actuator_shapes);
+    if (!r.valid) return open;
+    e.actuators.push_back({r.measured_field, sent_setpoints(host, command)});
+    e.energies.push_back(r.energy_per_cycle);
+    if (start.fluid.re == opt::Regime::Low && std::abs(r.displacement) > 0.01) {
+      try {
+        e.drag_ratios.push_back(identify_drag_ratio(r.measured_field, r.displacement, start.fluid));
+      } catch (const IdentificationError&) {
+      }
+    }
+  }
+  std::string why;
+  const auto model = identified_model(cfg, host, e, start.fluid, floor, why);
+  if (!model) return open;
+  const ResponsePlan plan = plan_on_response(*model, {open}, sign);
+  return plan.setpoints.size() ? plan.setpoints : open;
+}
+
+// The grade: the plant simulation's own optimum under the experiment's objective, searched from
+// the open-loop setpoints and from the optimum of the plant's kinematic model (its shapes,
+// gains, lag and water as the optimiser would see them), and from a plan on the plant's own
+// frequency response.
+PlantGrade search_plant_optimum(const ExperimentConfig& cfg, const PlantSetup& plant,
+                                const PlantSetup& host, const opt::GaitFile& start, double sign,
+                                double floor, const PlannerOptions& po) {
+  GradeRequest q;
+  std::ifstream in(cfg.plant);
+  q.plant_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  q.objective = cfg.objective;
+  q.period_s = cfg.period_s;
+  q.measure_cycles = cfg.measure_cycles;
+  q.settle_cycles = cfg.settle_cycles;
+  q.model_fluid = start.fluid;
+  q.sign = sign;
+  q.min_displacement = floor;
+  q.host_shapes = host.plant.actuator_shapes;
+  const Eigen::MatrixXd open = sent_setpoints(host, start);
+  // The kinematic-model optimum's command is in the plant's own shapes: decoded with them.
+  q.starts = {open, sent_setpoints(plant, plant_optimum(plant, open, sign, po).command),
+              response_plan_on_truth(cfg, plant, host, start, sign, floor)};
+  return grade_plant(plant, q, default_cache_dir());
+}
+
 }  // namespace
 
 double predicted_efficiency(const opt::GaitFile& command) {
@@ -276,7 +469,7 @@ ExperimentConfig read_experiment_config(const std::string& path) {
   const YAML::Node root = r.load();
   r.only(root, "",
          {"plant", "gait", "actuate", "period_s", "trials", "measure_cycles", "settle_cycles",
-          "identify", "grade", "objective"});
+          "identify", "grade", "objective", "calibration", "min_displacement", "refiner"});
   ExperimentConfig c;
   c.objective =
       r.text(root["objective"], "objective", "geometric", {"geometric", "energy"}) == "energy"
@@ -290,18 +483,33 @@ ExperimentConfig read_experiment_config(const std::string& path) {
     if (!fs::exists(p)) throw PlantConfigError(path, key, "an existing file (" + p.string() + ")");
     (std::string(key) == "plant" ? c.plant : c.gait) = p;
   }
-  if (root["actuate"]) {
-    if (!root["actuate"].IsScalar())
-      throw PlantConfigError(path, "actuate", "a file name (relative to this file)");
-    const fs::path p = here / root["actuate"].as<std::string>();
-    if (!fs::exists(p))
-      throw PlantConfigError(path, "actuate", "an existing file (" + p.string() + ")");
-    c.actuate = p;
+  // The lab's model of the robot comes from the actuate node's configuration, never from the
+  // plant's file (a tank has no plant file to read it from).
+  if (!root["actuate"] || !root["actuate"].IsScalar())
+    throw PlantConfigError(path, "actuate",
+                           "a file name (relative to this file): the actuate node's configuration, "
+                           "the lab's model of the robot (actuator count, shapes, amplitude)");
+  const fs::path act = here / root["actuate"].as<std::string>();
+  if (!fs::exists(act))
+    throw PlantConfigError(path, "actuate", "an existing file (" + act.string() + ")");
+  c.actuate = act;
+  if (root["calibration"]) {
+    const fs::path cal = here / root["calibration"].as<std::string>("");
+    try {
+      vision::read_calibration(cal.string());
+    } catch (const std::exception& e) {
+      throw PlantConfigError(path, "calibration",
+                             "a readable camera calibration file (" + std::string(e.what()) + ")");
+    }
+    c.calibration = cal;
   }
   c.period_s = r.number(root["period_s"], "period_s", 1.0, 0.1, 60);
   c.trials = static_cast<int>(r.number(root["trials"], "trials", 20, 1, 1000));
   c.measure_cycles = static_cast<int>(r.number(root["measure_cycles"], "measure_cycles", 3, 1, 50));
   c.settle_cycles = static_cast<int>(r.number(root["settle_cycles"], "settle_cycles", 1, 0, 50));
+  c.refiner = r.text(root["refiner"], "refiner", "bayes", {"bayes", "bobyqa"});
+  if (root["min_displacement"])
+    c.min_displacement = r.number(root["min_displacement"], "min_displacement", 0.0, 0.0, 1.0);
   for (const char* key : {"identify", "grade"}) {
     const YAML::Node n = root[key];
     bool v = true;
@@ -344,6 +552,7 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     cfg.plant = dir / "plant.yaml";
     cfg.gait = dir / "open_loop_gait.json";
     if (fs::exists(dir / "actuate.yaml")) cfg.actuate = dir / "actuate.yaml";
+    if (cfg.calibration) cfg.calibration = dir / "calibration.yaml";
   } else {
     if (overrides.gait) cfg.gait = *overrides.gait;
     if (overrides.trials) cfg.trials = *overrides.trials;
@@ -366,11 +575,17 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     if (cfg.actuate)
       fs::copy_file(*cfg.actuate, dir / "actuate.yaml", fs::copy_options::overwrite_existing);
     opt::write_json_file(dir / "open_loop_gait.json", opt::to_json(start));
-    // The camera calibration the simulated trials track with (the plant's lens, exactly).
+    // The camera calibration the trials track with: the lab's, or the plant's lens exactly.
     const CameraConfig& cam = plant.camera;
-    vision::write_calibration(
-        (dir / "calibration.yaml").string(),
-        vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens));
+    const vision::CameraCalibration cal =
+        cfg.calibration
+            ? vision::read_calibration(cfg.calibration->string())
+            : vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens);
+    if (cal.image_width != cam.width || cal.image_height != cam.height)
+      throw PlantConfigError(config_path, "calibration",
+                             "a calibration of the plant's " + std::to_string(cam.width) + "x" +
+                                 std::to_string(cam.height) + " camera");
+    vision::write_calibration((dir / "calibration.yaml").string(), cal);
     store.set_meta("version", SWIMBENCH_VERSION);
     store.set_meta("config", fs::absolute(config_path).string());
   }
@@ -378,82 +593,31 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     if (hooks.log) hooks.log(s);
   };
   const opt::FluidModel model_fluid = start.fluid;
-  TrialRunner runner(cfg, plant, host.plant.actuator_shapes, model_fluid, store, hooks);
+  std::optional<vision::CameraCalibration> tracking;
+  if (cfg.calibration) tracking = vision::read_calibration((dir / "calibration.yaml").string());
+  TrialRunner runner(cfg, plant, host.plant.actuator_shapes, model_fluid, store, hooks, tracking);
   const int m = static_cast<int>(plant.plant.actuator_shapes.size());
   PlannerOptions po;
   po.period_s = cfg.period_s;
 
   runner.run("open-loop", start, json::object());
-  if (!runner.stopped() && cfg.identify && cfg.trials >= 3) {
-    // Each actuator on its own harmonic, within the envelope's slew (0.05 per 5 ms tick).
-    const Eigen::MatrixXd u = identification_setpoints(m, kSetpointSamples, 0.6, 8.0, cfg.period_s);
-    runner.run("identify", setpoint_gait(host, u, 40, model_fluid), json::object());
-    for (int round = 0; round < 2 && !runner.stopped() && runner.next() < cfg.trials; ++round) {
-      std::vector<StoredTrial> so_far = store.trials();
-      so_far.resize(std::min(so_far.size(), static_cast<std::size_t>(runner.next())));
-      if (const auto stored = runner.stored_command("model-refit")) {
-        json d = runner.stored_details();
-        runner.run("model-refit", *stored, {{"identified", d.value("identified", json::object())}});
-        continue;
-      }
-      const Evidence e = gather(so_far, host, model_fluid);
-      try {
-        const IdentifiedActuators ia = identify_actuators(e.actuators, cfg.period_s);
-        ActuatorFluidModel model{ia.design(), ia.time_constant, model_fluid};
-        if (!e.drag_ratios.empty()) model.fluid.drag_ratio = median(e.drag_ratios);
-        const Eigen::MatrixXd from = runner.best_index() >= 0
-                                         ? sent_setpoints(host, runner.best_command())
-                                         : sent_setpoints(host, start);
-        const CommandPlan plan = plan_commands(model, host.plant.actuator_shapes, from, po);
-        // A later round re-identifies with more data; a plan its own model expects to do no
-        // better than the best trial so far is not worth a trial: measured steps take over.
-        if (runner.best_index() >= 0 && runner.best_command_kind() == "model-refit") {
-          const double now_best = predicted_efficiency(model, from, po);
-          if (runner.sign() * plan.predicted_efficiency <= 1.01 * runner.sign() * now_best) {
-            char why[160];
-            std::snprintf(why, sizeof why,
-                          "re-identified: the new plan (predicted %.4f) is no better than the best "
-                          "trial on the same model (%.4f); measured steps next",
-                          plan.predicted_efficiency, now_best);
-            log(why);
-            break;
-          }
-        }
-        char line[256];
-        std::snprintf(line, sizeof line,
-                      "identified: lag %.0f ms, drag ratio %.3g (%zu estimates), fit residual "
-                      "%.1f %% of the field; re-optimised: predicted %.4f, envelope scale %.2f",
-                      1e3 * ia.time_constant, model.fluid.drag_ratio, e.drag_ratios.size(),
-                      100 * ia.residual_rms / ia.field_rms, plan.predicted_efficiency,
-                      plan.envelope_scale);
-        log(line);
-        json ident = {{"time_constant_s", ia.time_constant},
-                      {"drag_ratio", model.fluid.drag_ratio},
-                      {"drag_ratio_estimates", e.drag_ratios},
-                      {"residual_rms", ia.residual_rms},
-                      {"field_rms", ia.field_rms},
-                      {"shapes", matrix_json(ia.shapes)},
-                      {"predicted_on_identified", plan.predicted_efficiency},
-                      {"envelope_scale", plan.envelope_scale}};
-        runner.run("model-refit", plan.command, {{"identified", ident}});
-      } catch (const IdentificationError& ex) {
-        log(std::string("identification skipped: ") + ex.what());
-        break;
-      }
-    }
-  }
+  if (!runner.stopped() && cfg.identify && cfg.trials >= m + 2)
+    model_stage(cfg, host, start, store, runner, log);
   const int left = cfg.trials - runner.next();
   if (!runner.stopped() && left > 0 && runner.best_index() >= 0) {
     const opt::GaitFile around = runner.best_command();
-    const RefineStep known{true, runner.best()};
-    refine_gait(
-        around, left,
-        [&](const std::vector<double>& p) {
-          const StoredTrial t = runner.run("refine", gait_at(around, p), {{"subspace", p}});
-          if (runner.stopped()) throw RefineStop{};
-          return RefineStep{t.valid, t.valid ? t.efficiency : 0.0};
-        },
-        &known);
+    const RefineStep known{true, runner.best_score()};
+    const auto step = [&](const std::vector<double>& p) {
+      const StoredTrial t = runner.run("refine", gait_at(around, p), {{"subspace", p}});
+      if (runner.stopped()) throw RefineStop{};
+      if (!t.valid) return RefineStep{false, 0.0, 0.0};
+      const double v = runner.score(t);
+      return RefineStep{true, v, relative_spread(t) * std::abs(v)};
+    };
+    if (cfg.refiner == "bayes")
+      refine_gait_bayes(around, left, step, &known);
+    else
+      refine_gait(around, left, step, &known);
   }
 
   std::optional<double> plant_best;
@@ -465,7 +629,8 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
       grade_details = {
           {"predicted_on_truth", runner.stored_details().value("predicted_on_truth", 0.0)}};
     } else {
-      const PlantGrade g = search_plant_optimum(cfg, plant, host, start, runner.sign(), po);
+      const PlantGrade g =
+          search_plant_optimum(cfg, plant, host, start, runner.sign(), runner.floor(), po);
       grade_command = g.command;
       grade_details = {{"grade_search",
                         {{"objective", describe(cfg.objective)},
@@ -475,34 +640,38 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     }
     opt::write_json_file(dir / "plant_optimum_gait.json", opt::to_json(grade_command));
     const StoredTrial g = runner.run("plant-optimum", grade_command, grade_details, false);
-    if (g.valid) plant_best = g.efficiency;
+    if (g.valid) plant_best = runner.score(g);
   }
 
   ExperimentSummary s;
   s.stopped = runner.stopped();
   s.stop_reason = runner.stop_reason();
   const std::vector<StoredTrial> all = store.trials();
-  double sign = 0.0, best = 0.0;
+  double sign = 0.0, best = 0.0, best_score = 0.0;
   bool have = false;
   for (const auto& t : all) {
     if (t.kind == "plant-optimum") continue;
     ++s.trials;
     if (!t.valid) continue;
     ++s.valid_trials;
-    if (t.kind == "open-loop") s.open_loop_efficiency = t.efficiency;
+    if (t.kind == "open-loop") s.open_loop_efficiency = runner.score(t);
     if (sign == 0.0) sign = t.efficiency < 0 ? -1.0 : 1.0;
-    if (!have || sign * t.efficiency > sign * best) {
+    if (!have || sign * runner.score(t) > sign * best_score) {
       best = t.efficiency;
+      best_score = runner.score(t);
       have = true;
       s.best_trial = t.index + 1;
     }
-    if (s.trials_to_95_percent < 0 && plant_best && best / *plant_best >= 0.95)
+    // Counted on the floored efficiency: a stroke below the floor reaches no target.
+    if (s.trials_to_95_percent < 0 && plant_best && best_score / *plant_best >= 0.95)
       s.trials_to_95_percent = s.trials;
     if (s.trials_to_target < 0 && s.open_loop_efficiency && plant_best &&
-        best / *s.open_loop_efficiency >= 1.15 && best / *plant_best >= 0.95)
+        best_score / *s.open_loop_efficiency >= 1.15 && best_score / *plant_best >= 0.95)
       s.trials_to_target = s.trials;
   }
-  if (have) s.best_efficiency = best;
+  // The summary's efficiencies are floored (floored_efficiency): the measured ones for every trial
+  // that swam at least the floor; the store keeps each trial's measured one.
+  if (have) s.best_efficiency = best_score;
   s.plant_optimum_efficiency = plant_best;
   if (plant_best && have) {
     // The loop may come out above the optimum only by what the two measurements can scatter.
@@ -512,15 +681,17 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
       if (t.index + 1 == s.best_trial) se_best = relative_spread(t);
     }
     s.grade_tolerance = 2 * std::sqrt(se_best * se_best + se_grade * se_grade);
-    s.grade_failed = best / *plant_best > 1 + *s.grade_tolerance;
+    s.grade_failed = best_score / *plant_best > 1 + *s.grade_tolerance;
   }
   if (runner.best_index() >= 0)
     opt::write_json_file(dir / "best_gait.json", opt::to_json(runner.best_command()));
 
   auto opt_num = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   json summary = {{"objective", describe(cfg.objective)},
+                  {"min_displacement", runner.floor()},
                   {"open_loop_efficiency", opt_num(s.open_loop_efficiency)},
                   {"best_efficiency", opt_num(s.best_efficiency)},
+                  {"best_measured_efficiency", have ? json(best) : json(nullptr)},
                   {"best_trial", s.best_trial},
                   {"trials", s.trials},
                   {"valid_trials", s.valid_trials},

@@ -32,6 +32,13 @@ optimizer::GaitFile gait_at(const optimizer::GaitFile& start, const std::vector<
   return f;
 }
 
+std::pair<std::vector<double>, std::vector<double>> refine_bounds(std::size_t m) {
+  std::vector<double> lo(m + 1, 0.5), hi(m + 1, 1.5);
+  lo[m] = -0.15;  // a phase shift of up to 0.15 cycle either way
+  hi[m] = 0.15;
+  return {lo, hi};
+}
+
 RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
                          const std::function<RefineStep(const std::vector<double>&)>& trial,
                          const RefineStep* known_start) {
@@ -75,9 +82,7 @@ RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
     unsigned n;
   } data{objective, n};
   nlopt::opt opt(nlopt::LN_BOBYQA, n);
-  std::vector<double> lo(n, 0.5), hi(n, 1.5);
-  lo[n - 1] = -0.15;  // a phase shift of up to 0.15 cycle either way
-  hi[n - 1] = 0.15;
+  const auto [lo, hi] = refine_bounds(n - 1);
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   std::vector<double> step(n, 0.15);

@@ -18,9 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr int kSamples = 400;    // setpoint samples over one cycle
-constexpr double kLimit = 0.95;  // |setpoint| at most this, as the planner's plans
-constexpr const char* kVersion = "plant-grade/2";
+constexpr int kSamples = 400;   // setpoint samples over one cycle
+constexpr double kLimit = 1.0;  // |setpoint| at most this: the envelope, as a trial sends it
+constexpr const char* kVersion = "plant-grade/4";
 
 // Fourier coefficients (a_ik, b_ik; harmonic k of actuator i) <-> setpoints over one cycle.
 Eigen::MatrixXd synthesise(const std::vector<double>& x, int m, int harmonics) {
@@ -71,9 +71,11 @@ std::string cache_key(const GradeRequest& q) {
       {"fluid",
        {static_cast<int>(q.model_fluid.re), q.model_fluid.drag_ratio, q.model_fluid.slenderness}},
       {"sign", q.sign},
+      {"floor", q.min_displacement},
       {"evaluations", q.evaluations_per_start},
-      {"harmonics", q.harmonics}};
-  for (const auto& s : q.starts) k["starts"].push_back(project(s, q.harmonics));
+      {"harmonics", q.harmonics},
+      {"subspace", q.subspace_evaluations}};
+  for (const auto& s : q.starts) k["starts"].push_back(project(s, 8));
   for (const auto& m : q.host_shapes)
     k["host"].push_back(
         {static_cast<int>(m.type()),
@@ -91,18 +93,23 @@ class GradeSearch {
   }
 
   double score(const std::vector<double>& x, int harmonics) {
+    return score(synthesise(x, static_cast<int>(plant_.plant.actuators.size()), harmonics));
+  }
+
+  // Setpoints over one cycle as they are (clipped to the envelope as a trial's are).
+  double score(const Eigen::MatrixXd& setpoints) {
     ++evaluations_;
-    const Eigen::MatrixXd u =
-        synthesise(x, static_cast<int>(plant_.plant.actuators.size()), harmonics);
+    const Eigen::MatrixXd u = setpoints.cwiseMax(-kLimit).cwiseMin(kLimit);
     const optimizer::GaitFile command = setpoint_gait(host_, u, 40, q_.model_fluid);
     const TrialSpec spec = trial_spec(command, q_.period_s, q_.measure_cycles, q_.settle_cycles);
     const TrialResult r = run_simulated_trial(plant_, spec, q_.model_fluid, {},
                                               SimulatedCamera::Truth, &host_.plant.actuator_shapes);
     const double e = q_.objective == Objective::Energy ? r.energy_efficiency : r.efficiency;
     if (!r.valid || !std::isfinite(e)) return worst_;
-    const double v = q_.sign * e;
+    const double v = q_.sign * floored_efficiency(e, r.displacement, q_.min_displacement);
     worst_ = have_ ? std::min(worst_, v) : v;
-    if (!have_ || v > q_.sign * best_.efficiency) {
+    if (!have_ || v > best_score_) {
+      best_score_ = v;
       have_ = true;
       best_.command = command;
       best_.efficiency = e;
@@ -137,6 +144,40 @@ class GradeSearch {
     }
   }
 
+  // A local search from `start` over each actuator's amplitude (x 0.5 to 1.5) and time shift
+  // (+-0.15 cycle, the first actuator's fixed): the few directions in which a closed loop's
+  // measured steps move, so that the grade has tried them too, harmonics and all.
+  void around(const Eigen::MatrixXd& start, int evaluations) {
+    const int m = static_cast<int>(start.cols()), n = 2 * m - 1;
+    std::vector<double> x(static_cast<std::size_t>(n), 0.0), lo(x), hi(x), step(x);
+    for (int i = 0; i < n; ++i) {
+      const bool scale = i < m;
+      x[static_cast<std::size_t>(i)] = scale ? 1.0 : 0.0;
+      lo[static_cast<std::size_t>(i)] = scale ? 0.5 : -0.15;
+      hi[static_cast<std::size_t>(i)] = scale ? 1.5 : 0.15;
+      step[static_cast<std::size_t>(i)] = scale ? 0.1 : 0.03;
+    }
+    around_start_ = start;
+    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(n));
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    opt.set_initial_step(step);
+    opt.set_maxeval(evaluations);
+    opt.set_xtol_abs(1e-3);
+    opt.set_max_objective(
+        [](unsigned k, const double* v, double*, void* self) {
+          auto* me = static_cast<GradeSearch*>(self);
+          return me->score(me->scaled_and_shifted(std::vector<double>(v, v + k)));
+        },
+        this);
+    double value = 0;
+    try {
+      opt.optimize(x, value);
+    } catch (const nlopt::roundoff_limited&) {
+      // Steps below what the trials resolve: the best so far stands.
+    }
+  }
+
   bool found() const { return have_; }
   const Eigen::MatrixXd& best_setpoints() const { return best_setpoints_; }
 
@@ -153,9 +194,22 @@ class GradeSearch {
   const GradeRequest& q_;
   PlantGrade best_;
   bool have_ = false;
-  double worst_ = 0.0;
+  double worst_ = 0.0, best_score_ = 0.0;
   int evaluations_ = 0, harmonics_ = 1;
-  Eigen::MatrixXd best_setpoints_;
+  Eigen::MatrixXd best_setpoints_, around_start_;
+
+  Eigen::MatrixXd scaled_and_shifted(const std::vector<double>& p) const {
+    const Eigen::Index n = around_start_.rows(), m = around_start_.cols();
+    Eigen::MatrixXd u(n, m);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const double shift = i == 0 ? 0.0 : p[static_cast<std::size_t>(m + i - 1)];
+      const Eigen::Index lag =
+          static_cast<Eigen::Index>(std::lround(shift * static_cast<double>(n)));
+      for (Eigen::Index k = 0; k < n; ++k)
+        u(k, i) = p[static_cast<std::size_t>(i)] * around_start_(((k - lag) % n + n) % n, i);
+    }
+    return u;
+  }
 };
 
 }  // namespace
@@ -175,12 +229,17 @@ PlantGrade grade_plant(const PlantSetup& plant, const GradeRequest& q, const fs:
       // A damaged cache entry is searched again and rewritten.
     }
   }
-  // First the fundamental of every actuator from each start (few dimensions: the search goes
-  // far), then every harmonic asked for from the best of those.
+  // Each start as given, then the fundamental of every actuator from each start (few dimensions:
+  // the search goes far), then every harmonic asked for from the best of those.
   GradeSearch search(plant, q);
+  for (const auto& s : q.starts) search.score(s);  // each start as it is, harmonics and all
   for (const auto& s : q.starts) search.from(s, 1, q.evaluations_per_start);
   if (search.found() && q.harmonics > 1)
     search.from(search.best_setpoints(), q.harmonics, q.evaluations_per_start);
+  if (search.found() && q.subspace_evaluations > 0) {
+    const Eigen::MatrixXd best = search.best_setpoints();
+    search.around(best, q.subspace_evaluations);
+  }
   PlantGrade g = search.result();
   std::error_code ec;
   fs::create_directories(cache_dir, ec);

@@ -49,7 +49,9 @@ vis::TrackerOptions tracker_options(const PlantSetup& s) {
 
 class SimulatedRig : public TrialRig {
  public:
-  SimulatedRig(const PlantSetup& s, const SimulatedFaults& faults, SimulatedCamera camera)
+  // `tracking`: the calibration the host tracks with (null: the lens that draws the frames).
+  SimulatedRig(const PlantSetup& s, const SimulatedFaults& faults, SimulatedCamera camera,
+               const vis::CameraCalibration* tracking)
       : setup_(s),
         faults_(faults),
         camera_(camera),
@@ -59,7 +61,7 @@ class SimulatedRig : public TrialRig {
                               s.camera.lens)),
         effects_(noise(s)),
         renderer_(cal_, appearance(s), effects_, s.seed),
-        tracker_(cal_, tracker_options(s)),
+        tracker_(tracking ? *tracking : cal_, tracker_options(s)),
         frame_us_(static_cast<std::uint64_t>(std::llround(1e6 / s.camera.fps))),
         targets_(s.plant.actuators.size(), 0.0) {
     if (faults.camera_dark_at_s >= 0)
@@ -193,8 +195,14 @@ TrialSpec trial_spec(const optimizer::GaitFile& command, double period_s, int me
 TrialResult run_simulated_trial(const PlantSetup& setup, const TrialSpec& spec,
                                 const optimizer::FluidModel& model_fluid,
                                 const SimulatedFaults& faults, SimulatedCamera camera,
-                                const optimizer::Design* host_shapes) {
-  SimulatedRig rig(setup, faults, camera);
+                                const optimizer::Design* host_shapes,
+                                const vision::CameraCalibration* tracking) {
+  if (tracking && (tracking->image_width != setup.camera.width ||
+                   tracking->image_height != setup.camera.height))
+    throw std::invalid_argument(
+        "the tracking calibration is for another image size than the "
+        "plant's camera");
+  SimulatedRig rig(setup, faults, camera, tracking);
   // What the host believes the actuators do: their nominal shapes at unit gain.
   const ActuatorMap map(host_shapes ? *host_shapes : setup.plant.actuator_shapes,
                         std::vector<double>(setup.plant.actuators.size(), 1.0));

@@ -23,12 +23,22 @@ struct ExperimentConfig {
   // The lab's model of the robot (the actuate node's configuration: actuator count, shapes,
   // amplitude, footprints); absent: the plant file's nominal shapes stand in for it.
   std::optional<std::filesystem::path> actuate;
+  // The camera calibration the host tracks with (`swimbench calibrate`, as at the tank; for a
+  // simulated plant from `swimbench calibrate views`); absent: the plant camera's exact lens.
+  std::optional<std::filesystem::path> calibration;
   double period_s = 1.0;
   int trials = 20;  // the budget, open-loop and identification trials included
   int measure_cycles = 3;
   // Cycles at full amplitude before measuring: long enough for the body to reach its periodic
   // swimming (at high Re a body coasts for seconds; the measurement's spread says if it did not).
   int settle_cycles = 1;
+  // The least displacement per cycle (body lengths) a trial must swim to count in full
+  // (floored_efficiency); absent: under `energy` half the open-loop trial's and at least 0.01,
+  // under `geometric` none.
+  std::optional<double> min_displacement;
+  // The measured steps: `bobyqa` (NLopt's, trusting each measurement) or `bayes` (a Gaussian
+  // process surrogate with each trial's measured spread as its noise).
+  std::string refiner = "bayes";
   bool identify = true;  // identification and re-optimisation before the measured steps
   bool grade = true;     // also measure the plant's own optimum (simulation only, not counted)
 };

@@ -19,6 +19,7 @@ std::vector<double> open_loop_point(const optimizer::GaitFile& start);
 struct RefineStep {
   bool valid = false;
   double efficiency = 0.0;  // measured, signed
+  double spread = 0.0;      // its standard error, from the trial's cycles (0: not known)
 };
 
 struct RefineResult {
@@ -36,5 +37,17 @@ struct RefineStop {};
 RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
                          const std::function<RefineStep(const std::vector<double>& point)>& trial,
                          const RefineStep* known_start = nullptr);
+
+// The same search by Bayesian optimisation: a Gaussian-process surrogate of the measured
+// efficiency over the same subspace and bounds, each trial's own spread its noise, the next
+// point the one of greatest expected improvement. Deterministic in the measurements (resumable
+// like refine_gait).
+RefineResult refine_gait_bayes(
+    const optimizer::GaitFile& start, int budget,
+    const std::function<RefineStep(const std::vector<double>& point)>& trial,
+    const RefineStep* known_start = nullptr);
+
+// The subspace's bounds (lower, upper): each amplitude scale 0.5 to 1.5, the phase +-0.15 cycle.
+std::pair<std::vector<double>, std::vector<double>> refine_bounds(std::size_t shape_variables);
 
 }  // namespace swimbench::bench

@@ -3,8 +3,10 @@
 // found by many simulated trials (simulated time, the camera replaced by the plant's true
 // backbone, the objective measured exactly as a trial measures it) from several starts, so that
 // a closed loop's best is a fraction of an optimum it cannot beat by more than the measurement's
-// spread. Each actuator's setpoint is searched as a short Fourier series (BOBYQA). Cached by a
-// hash of the plant file's content and everything else the search depends on.
+// spread. Each start is tried as it is; then each actuator's setpoint is searched as a short
+// Fourier series (BOBYQA), first its fundamental, then its first harmonics; last each actuator's
+// amplitude and time shift around the best. Cached by a hash of the plant file's content and
+// everything else the search depends on.
 #include <Eigen/Core>
 #include <cmath>
 #include <filesystem>
@@ -26,8 +28,10 @@ struct GradeRequest {
   optimizer::FluidModel model_fluid;    // the geometric cost's water (the model's)
   std::vector<Eigen::MatrixXd> starts;  // setpoints (samples over a cycle x actuators)
   double sign = 1.0;                    // the direction of travel improved
+  double min_displacement = 0.0;        // L per cycle to count in full (floored_efficiency)
   int evaluations_per_start = 50;       // simulated trials per local search
-  int harmonics = 2;                    // of each setpoint, in the last search
+  int harmonics = 3;                    // of each setpoint, in the harmonic search
+  int subspace_evaluations = 40;        // then each actuator's amplitude and time shift
   optimizer::Design host_shapes;        // the host's actuator shapes (empty: the plant's)
 };
 

@@ -77,8 +77,11 @@ TrialResult run_simulated_trial(const PlantSetup& plant, const TrialSpec& spec,
                                 const optimizer::FluidModel& model_fluid,
                                 const SimulatedFaults& faults = {},
                                 SimulatedCamera camera = SimulatedCamera::Rendered,
-                                const optimizer::Design* host_shapes = nullptr);
+                                const optimizer::Design* host_shapes = nullptr,
+                                const vision::CameraCalibration* tracking = nullptr);
 // `host_shapes`: the actuator shapes the host's actuator map believes (the lab's model); null:
-// the plant's own nominal shapes.
+// the plant's own nominal shapes. `tracking`: the calibration the host tracks the frames with
+// (the lab's, from `swimbench calibrate`); null: the exact lens that drew them.
+// std::invalid_argument when its image size is not the camera's.
 
 }  // namespace swimbench::bench
