@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # `swimbench demo --multiprocess`, small: the plant, actuate and track nodes as separate processes
 # (the demo moves itself into a private network namespace as root), every trial over LCM and the
-# UDP CAN transport in real time. The closed loop must beat the open-loop model optimum (by 10 %
-# in 4 trials: real-time latencies vary from run to run and shift the identified lag, so this
-# smoke test asks for less than the deterministic in-process demo's 15 %), and each trial's measured displacement per cycle (camera, tracker, BODY_STATE) must
+# UDP CAN transport in real time. The closed loop must beat the open-loop model optimum by 10 %
+# in 7 trials (the open loop, one identification trial per actuator, the plan on the identified
+# response, one measured step; a smoke test, so less than the deterministic in-process demo's
+# 15 %), and each trial's measured displacement per cycle (camera, tracker, BODY_STATE) must
 # agree with the plant's own (PLANT_TRUTH) within 2 %. Usage: demo_multiprocess_test.sh SWIMBENCH
 set -euo pipefail
 swimbench=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir" || true' EXIT
-if ! "$swimbench" demo --multiprocess --out "$dir/demo" --trials 4 > "$dir/out" 2> "$dir/err"; then
+if ! "$swimbench" demo --multiprocess --out "$dir/demo" --trials 7 > "$dir/out" 2> "$dir/err"; then
   echo "FAIL: demo --multiprocess failed"; cat "$dir/out" "$dir/err"; tail -n 5 "$dir"/demo/nodes/*.log; exit 1
 fi
 cat "$dir/out"; grep -v "^trial" "$dir/err" || true
@@ -24,7 +25,7 @@ d = sys.argv[1]
 s = json.load(open(d + "/summary.json"))
 ratio = s["best_efficiency"] / s["open_loop_efficiency"]
 print("best / open loop %.3f over %d trials (%d valid)" % (ratio, s["trials"], s["valid_trials"]))
-if s["trials"] != 4 or s["valid_trials"] < 3: sys.exit("FAIL: too few valid trials")
+if s["trials"] != 7 or s["valid_trials"] < 6: sys.exit("FAIL: too few valid trials")
 if ratio < 1.10: sys.exit("FAIL: best / open loop %.3f < 1.10" % ratio)
 rows = sqlite3.connect(d + "/trials.sqlite").execute(
     "SELECT trial, displacement, truth_displacement FROM trials WHERE valid = 1").fetchall()

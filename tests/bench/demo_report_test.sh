@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # The main job end to end, small: `swimbench demo` (model optimum, closed loop on the mismatched
-# simulated plant, report) with a budget of 5 trials must beat the open-loop model optimum by
+# simulated plant, report) with a budget of 7 trials (open loop, one identification
+# trial per actuator, then the plan on the identified response) must beat the open-loop model optimum by
 # 15 %, write the summary the issue names, and a report that a real browser (Debian's headless
 # Chromium) renders with every figure. Usage: demo_report_test.sh SWIMBENCH
 set -euo pipefail
 swimbench=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir" || true' EXIT
-"$swimbench" demo --out "$dir/demo" --trials 5 > "$dir/demo.out" 2> "$dir/demo.err" || {
+"$swimbench" demo --out "$dir/demo" --trials 7 > "$dir/demo.out" 2> "$dir/demo.err" || {
   echo "FAIL: demo exited with $?"; cat "$dir/demo.out" "$dir/demo.err"; exit 1; }
 cat "$dir/demo.out"
-grep -q "trial 5 of 5" "$dir/demo.err" || { echo "FAIL: no progress line for trial 5"; exit 1; }
+grep -q "trial 7 of 7" "$dir/demo.err" || { echo "FAIL: no progress line for trial 7"; exit 1; }
 grep -q "^| best / open loop |" "$dir/demo.out" || { echo "FAIL: no summary table"; exit 1; }
 python3 - "$dir/demo/summary.json" <<'PY'
 import json, os, sys
@@ -18,7 +19,7 @@ s = json.load(open(sys.argv[1]))
 for k in ("open_loop_efficiency", "best_efficiency", "trials", "valid_trials", "best_gait",
           "plant_optimum_efficiency"):
     if k not in s or s[k] is None: sys.exit("FAIL: summary lacks %s" % k)
-if s["trials"] != 5: sys.exit("FAIL: %d trials, asked for 5" % s["trials"])
+if s["trials"] != 7: sys.exit("FAIL: %d trials, asked for 7" % s["trials"])
 g = json.load(open(s["best_gait"]))
 if g.get("format") != "swimbench.gait/1": sys.exit("FAIL: best_gait is not a gait file")
 ratio = s["best_efficiency"] / s["open_loop_efficiency"]
@@ -30,7 +31,7 @@ html="$dir/demo/report.html"
 n=$(grep -o 'src="data:image/png;base64,' "$html" | wc -l)
 [ "$n" -eq 4 ] || { echo "FAIL: $n embedded figures, expected 4"; exit 1; }
 rows=$(grep -c '^<tr[^>]*><td>[0-9]' "$html")
-[ "$rows" -eq 6 ] || { echo "FAIL: $rows trial rows, expected 6 (5 and the plant optimum)"; exit 1; }
+[ "$rows" -eq 8 ] || { echo "FAIL: $rows trial rows, expected 8 (7 and the plant optimum)"; exit 1; }
 "$swimbench" report "$dir/demo" --screenshot "$dir/page.png" > "$dir/report.out"
 info=$(file "$dir/page.png")
 echo "$info"
