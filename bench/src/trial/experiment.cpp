@@ -136,7 +136,7 @@ class TrialRunner {
     }
     if (counts && t.valid) {
       if (sign_ == 0.0) sign_ = t.efficiency < 0 ? -1.0 : 1.0;
-      if (i == 0 && !floor_set_) set_floor(t.displacement);
+      if (i == 0) set_floor(t.displacement);
       if (best_index_ < 0 || sign_ * score(t) > sign_ * best_score_) {
         best_ = t.efficiency;
         best_score_ = score(t);
@@ -207,11 +207,9 @@ class TrialRunner {
   std::string best_kind_, estop_;
   std::optional<vision::CameraCalibration> tracking_;  // the lab's calibration; none: exact
   double floor_ = 0.0, best_score_ = 0.0;
-  bool floor_set_ = false;
 
   // From the configuration, or from the open-loop trial's displacement (energy only).
   void set_floor(double open_loop_displacement) {
-    floor_set_ = true;
     if (cfg_.min_displacement)
       floor_ = *cfg_.min_displacement;
     else if (cfg_.objective == Objective::Energy && std::isfinite(open_loop_displacement))
@@ -224,6 +222,20 @@ struct Evidence {
   std::vector<ActuatorEvidence> actuators;
   std::vector<double> energies;  // J per cycle, with the actuators' (NaN: not measured)
   std::vector<double> drag_ratios;
+
+  // One valid trial's: its field against the setpoints sent, its energy, and (low Re) the drag
+  // ratio its displacement implies.
+  void add(const Eigen::MatrixXd& field, Eigen::MatrixXd setpoints, double joules,
+           double displacement, const opt::FluidModel& model_fluid) {
+    actuators.push_back({field, std::move(setpoints)});
+    energies.push_back(joules);
+    // A trial that hardly moved says little about the drag.
+    if (model_fluid.re != opt::Regime::Low || std::abs(displacement) <= 0.01) return;
+    try {
+      drag_ratios.push_back(identify_drag_ratio(field, displacement, model_fluid));
+    } catch (const IdentificationError&) {
+    }
+  }
 };
 
 Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
@@ -236,17 +248,10 @@ Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
     const Eigen::MatrixXd field = matrix_from_json(d["field"]);
     if (field.size() == 0) continue;
     const opt::GaitFile command = opt::parse_gait_json(d["command"], "trial command");
-    e.actuators.push_back({field, sent_setpoints(plant, command)});
     const json energy = d.value("objectives", json::object()).value("energy", json::object());
     const json joules = energy.value("energy_per_cycle_j", json(nullptr));
-    e.energies.push_back(joules.is_number() ? joules.get<double>() : std::nan(""));
-    // A trial that hardly moved says little about the drag.
-    if (model_fluid.re == opt::Regime::Low && std::abs(t.displacement) > 0.01) {
-      try {
-        e.drag_ratios.push_back(identify_drag_ratio(field, t.displacement, model_fluid));
-      } catch (const IdentificationError&) {
-      }
-    }
+    e.add(field, sent_setpoints(plant, command),
+          joules.is_number() ? joules.get<double>() : std::nan(""), t.displacement, model_fluid);
   }
   return e;
 }
@@ -412,14 +417,8 @@ Eigen::MatrixXd response_plan_on_truth(const ExperimentConfig& cfg, const PlantS
     const TrialResult r = run_simulated_trial(plant, spec, start.fluid, {}, SimulatedCamera::Truth,
                                               &host.plant.actuator_shapes);
     if (!r.valid) return open;
-    e.actuators.push_back({r.measured_field, sent_setpoints(host, command)});
-    e.energies.push_back(r.energy_per_cycle);
-    if (start.fluid.re == opt::Regime::Low && std::abs(r.displacement) > 0.01) {
-      try {
-        e.drag_ratios.push_back(identify_drag_ratio(r.measured_field, r.displacement, start.fluid));
-      } catch (const IdentificationError&) {
-      }
-    }
+    e.add(r.measured_field, sent_setpoints(host, command), r.energy_per_cycle, r.displacement,
+          start.fluid);
   }
   std::string why;
   const auto model = identified_model(cfg, host, e, start.fluid, floor, why);

@@ -64,12 +64,10 @@ struct Search {
   }
 };
 
-}  // namespace
-
-double modelled_work(const ResponseModel& model, const Eigen::MatrixXd& u) {
+// The modelled work of setpoints u (samples x actuators) whose harmonics are uh.
+double work_of(const ResponseModel& model, const Eigen::MatrixXd& u, const Eigen::MatrixXcd& uh) {
   const FrequencyResponse& r = model.response;
   const int n = static_cast<int>(u.rows()), m = static_cast<int>(u.cols());
-  const Eigen::MatrixXcd uh = setpoint_harmonics(u, r.harmonics());
   // The actuators' states lag their setpoints by the fitted dead time and time constant.
   Eigen::MatrixXcd xh = uh;
   const double w = 2 * M_PI / r.period_s;
@@ -93,6 +91,12 @@ double modelled_work(const ResponseModel& model, const Eigen::MatrixXd& u) {
   return work;
 }
 
+}  // namespace
+
+double modelled_work(const ResponseModel& model, const Eigen::MatrixXd& u) {
+  return work_of(model, u, setpoint_harmonics(u, model.response.harmonics()));
+}
+
 double fit_energy_scale(const std::vector<std::pair<double, double>>& pairs) {
   double num = 0.0, den = 0.0;
   for (const auto& [modelled, measured] : pairs)
@@ -107,7 +111,7 @@ ResponsePrediction predict(const ResponseModel& model, const Eigen::MatrixXd& u)
   ResponsePrediction p;
   p.displacement = optimizer::measured_displacement(field, model.fluid, kSegments).x();
   p.cost = model.objective == Objective::Energy
-               ? model.joules_per_work * modelled_work(model, u)
+               ? model.joules_per_work * work_of(model, u, uh)
                : optimizer::measured_cost(field, model.fluid, kSegments, kTimeSamples);
   p.efficiency = p.cost > 0 ? p.displacement / p.cost : std::nan("");
   return p;
