@@ -194,6 +194,41 @@ TEST(BodyTracker, MissingMarkerIsBridgedByContinuityButNotAtTheStart) {
   }
 }
 
+// A live tracker that fell behind, or started late, skips frames; the frames it does track must
+// come out as they would from a tracker that saw them all, including across the robot being
+// moved by hand (a jump larger than the search margin, so the window around the old position
+// cuts the body). Checked with a learned background and with one estimated per frame.
+TEST(BodyTracker, SkippedFramesDoNotChangeTheFramesTracked) {
+  for (const bool learned : {true, false}) {
+    Scene s;
+    std::vector<cv::Mat> frames;
+    for (int f = 0; f < 90; ++f) {
+      auto backbone = s.swimmer.backbone(f / 60.0);
+      if (f >= 45)
+        for (auto& p : backbone) p += cv::Point2d(0.10, -0.04);
+      frames.push_back(render_frame(s.cal, backbone, s.body, s.effects, s.rng));
+    }
+    BodyTracker all(s.cal, s.options), some(s.cal, s.options);
+    if (learned) {
+      all.set_background(render_background(s.cal, s.body, s.effects));
+      some.set_background(render_background(s.cal, s.body, s.effects));
+    }
+    int compared = 0, valid = 0;
+    for (int f = 0; f < 90; ++f) {
+      const TrackedFrame a = all.track(frames[f], f, f / 60.0);
+      if (f < 7 || f % 5 == 0 || f % 7 == 3 || f == 44) continue;
+      const TrackedFrame b = some.track(frames[f], f, f / 60.0);
+      ++compared;
+      valid += a.valid;
+      ASSERT_EQ(a.valid, b.valid) << "frame " << f << ": " << a.detail << " / " << b.detail;
+      ASSERT_EQ(a.backbone, b.backbone) << "frame " << f;
+      ASSERT_EQ(a.curvature, b.curvature) << "frame " << f;
+    }
+    EXPECT_GT(compared, 50);
+    EXPECT_EQ(valid, compared) << "learned background: " << learned;
+  }
+}
+
 TEST(BodyTracker, ASuddenHeadTailFlipIsFlagged) {
   Scene s;
   ASSERT_TRUE(s.frame(0.0).valid);

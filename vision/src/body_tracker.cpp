@@ -133,7 +133,15 @@ const char* describe(TrackFailure f) {
 BodyTracker::BodyTracker(const CameraCalibration& calibration, const TrackerOptions& options)
     : calibration_(calibration),
       options_(options),
-      metres_per_pixel_(calibration.metres_per_pixel()) {}
+      metres_per_pixel_(calibration.metres_per_pixel()) {
+  length_px_ = options_.body_length / metres_per_pixel_;
+  double mean_hw = 0;
+  for (int i = 0; i <= 100; ++i) mean_hw += half_width_fraction(i / 100.0) / 101.0;
+  expected_area_px_ = 2 * mean_hw * options_.max_half_width * options_.body_length /
+                      (metres_per_pixel_ * metres_per_pixel_);
+  const double marker_radius_px = options_.marker_radius / metres_per_pixel_;
+  marker_area_px_ = 3.0 * CV_PI * marker_radius_px * marker_radius_px + 20;
+}
 
 void BodyTracker::set_background(const cv::Mat& gray) {
   gray.copyTo(background_);
@@ -167,215 +175,267 @@ cv::Mat BodyTracker::estimate_background(const cv::Mat& gray) const {
   return bg;
 }
 
+// The body found in one frame: its pixels and the marker's, inside a box of the frame.
+struct BodyTracker::Silhouette {
+  cv::Mat region;    // 255 on the body, inside `roi` of the search window
+  cv::Rect roi;      // in search-window coordinates
+  cv::Point offset;  // roi's top-left corner in the frame
+  cv::Rect box;      // the body's bounding box in the frame
+};
+
 TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   TrackedFrame out;
   out.frame = index;
   out.t = t;
-  auto fail = [&](TrackFailure f, std::string detail) {
+  cv::Mat gray;
+  Silhouette body;
+  std::vector<cv::Point> contour;
+  std::vector<cv::Point2f> mid;
+  if (!to_gray(input, gray, out) || !segment(gray, body, out) || !outline(body, contour, out) ||
+      !midline(contour, mid, out) || !orient(body, mid, out) || !measure(mid, out)) {
     out.valid = false;
-    out.failure = f;
-    out.detail = std::move(detail);
     return out;
-  };
+  }
+  out.valid = true;
+  out.failure = TrackFailure::kNone;
+  last_head_px_ = mid.back();
+  last_box_ = body.box;
+  return out;
+}
+
+namespace {
+bool reject(TrackedFrame& out, TrackFailure failure, std::string detail) {
+  out.failure = failure;
+  out.detail = std::move(detail);
+  return false;
+}
+}  // namespace
+
+bool BodyTracker::to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out) const {
   if (input.empty() || input.cols != calibration_.image_width ||
       input.rows != calibration_.image_height) {
-    return fail(TrackFailure::kBadFrame, "frame is empty or not " +
-                                             std::to_string(calibration_.image_width) + "x" +
-                                             std::to_string(calibration_.image_height));
+    return reject(out, TrackFailure::kBadFrame,
+                  "frame is empty or not " + std::to_string(calibration_.image_width) + "x" +
+                      std::to_string(calibration_.image_height));
   }
-  cv::Mat gray;
   if (input.type() == CV_8UC1) {
     gray = input;
   } else if (input.type() == CV_8UC3) {
     cv::cvtColor(input, gray, cv::COLOR_BGR2GRAY);
   } else {
-    return fail(TrackFailure::kBadFrame, "frame is not 8-bit grey or BGR");
+    return reject(out, TrackFailure::kBadFrame, "frame is not 8-bit grey or BGR");
   }
+  return true;
+}
+
+// Background difference, then the one body-sized, mostly dark region. The threshold comes from
+// the whole frame, never from the search window: a tracker that skipped frames (a live node that
+// fell behind, or one started late) must find the same silhouette as one that saw them all.
+bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out) {
   const cv::Mat bg = background_.empty() ? estimate_background(gray) : background_;
-  const double length_px = options_.body_length / metres_per_pixel_;
-  double mean_hw = 0;
-  for (int i = 0; i <= 100; ++i) mean_hw += half_width_fraction(i / 100.0) / 101.0;
-  const double expected_area = 2 * mean_hw * options_.max_half_width * options_.body_length /
-                               (metres_per_pixel_ * metres_per_pixel_);
-  const double marker_radius_px = options_.marker_radius / metres_per_pixel_;
-  const double marker_area_px = 3.0 * CV_PI * marker_radius_px * marker_radius_px + 20;
+  // Body: darker than the background (or brighter, by polarity). Marker: the opposite sign.
+  cv::subtract(options_.dark_body ? bg : gray, options_.dark_body ? gray : bg, body_diff_);
+  cv::subtract(options_.dark_body ? gray : bg, options_.dark_body ? bg : gray, marker_diff_);
+  const double otsu =
+      cv::threshold(body_diff_, dark_mask_, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  const double level = std::max(otsu, options_.min_contrast);
+  // Search near the last body first: most of the cost is per pixel, and the robot moves far
+  // less than a third of its length between frames. The whole frame if lost.
   const cv::Rect full(0, 0, gray.cols, gray.rows);
-  // Search near the last body first (a third of a body length around it): most of the cost is
-  // per pixel, and the robot moves far less than that between frames. The whole frame if lost.
   cv::Rect window = full;
   if (last_box_.area() > 0) {
-    const int grow = static_cast<int>(length_px / 3);
+    const int grow = static_cast<int>(length_px_ * options_.search_margin);
     window = cv::Rect(last_box_.x - grow, last_box_.y - grow, last_box_.width + 2 * grow,
                       last_box_.height + 2 * grow) &
              full;
   }
   std::vector<int> candidates;
-  int largest = 0;
-  cv::Mat& body_mask = body_mask_;
-  cv::Mat& marker_mask = marker_mask_;
-  cv::Mat& labels = labels_;
-  cv::Mat& stats = stats_;
-  for (;;) {
-    const cv::Mat g = gray(window), b = bg(window);
-    // Body: darker than the background (or brighter, by polarity). Marker: the opposite sign.
-    if (options_.dark_body) {
-      cv::subtract(b, g, body_diff_);
-      cv::subtract(g, b, marker_diff_);
-    } else {
-      cv::subtract(g, b, body_diff_);
-      cv::subtract(b, g, marker_diff_);
-    }
-    const double otsu =
-        cv::threshold(body_diff_, body_mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-    const double level = std::max(otsu, options_.min_contrast);
-    cv::threshold(body_diff_, body_mask, level, 255, cv::THRESH_BINARY);
-    // The marker is less contrasted against the background than the body (it is bright on a
-    // light tank), so it gets a lower bar, still above the noise.
-    cv::threshold(marker_diff_, marker_mask, std::max(options_.min_contrast, 0.4 * level), 255,
-                  cv::THRESH_BINARY);
-    // The marker belongs to the body's silhouette (it may cut it in two otherwise); a bright
-    // spot on its own is refused below because a body is mostly dark. Its antialiased rim is
-    // neither dark nor bright, so it is grown by two pixels first.
-    body_mask.copyTo(dark_mask_);
-    // Bright regions larger than a marker (reflections, glare) never join the silhouette.
-    {
-      cv::Mat bright_labels, bright_stats, bright_centroids;
-      const int nb = cv::connectedComponentsWithStats(marker_mask, bright_labels, bright_stats,
-                                                      bright_centroids, 8, CV_32S);
-      for (int i = 1; i < nb; ++i) {
-        if (bright_stats.at<int>(i, cv::CC_STAT_AREA) > marker_area_px) {
-          marker_mask.setTo(0, bright_labels == i);
-        }
-      }
-    }
-    cv::dilate(marker_mask, marker_grown_, cv::Mat(), cv::Point(-1, -1), 2);
-    body_mask |= marker_grown_;
-    const int n = cv::connectedComponentsWithStats(body_mask, labels, stats, centroids_, 8, CV_32S);
-    candidates.clear();
-    largest = 0;
-    for (int i = 1; i < n; ++i) {
-      const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-      largest = std::max(largest, area);
-      if (area < 0.4 * expected_area || area > 2.5 * expected_area) continue;
-      const cv::Rect r(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-      const int dark = cv::countNonZero((labels(r) == i) & dark_mask_(r));
-      if (dark >= 0.6 * area) candidates.push_back(i);
-    }
-    if (candidates.size() == 1 || window == full) break;
+  int largest = body_candidates(window, level, candidates);
+  // A body that touches the window's edge inside the frame is cut by it (the robot was moved).
+  auto cut_by_window = [&](int id) {
+    const int x = stats_.at<int>(id, cv::CC_STAT_LEFT), y = stats_.at<int>(id, cv::CC_STAT_TOP);
+    const int x1 = x + stats_.at<int>(id, cv::CC_STAT_WIDTH);
+    const int y1 = y + stats_.at<int>(id, cv::CC_STAT_HEIGHT);
+    return (x == 0 && window.x > 0) || (y == 0 && window.y > 0) ||
+           (x1 == window.width && window.br().x < full.width) ||
+           (y1 == window.height && window.br().y < full.height);
+  };
+  if (window != full && (candidates.size() != 1 || cut_by_window(candidates[0]))) {
     window = full;
+    largest = body_candidates(window, level, candidates);
   }
   last_box_ = cv::Rect();
   if (candidates.empty()) {
-    return fail(TrackFailure::kNoBody, "largest dark region " + std::to_string(largest) +
-                                           " px, expected about " +
-                                           std::to_string(static_cast<int>(expected_area)) + " px");
+    return reject(out, TrackFailure::kNoBody,
+                  "largest dark region " + std::to_string(largest) + " px, expected about " +
+                      std::to_string(static_cast<int>(expected_area_px_)) + " px");
   }
   if (candidates.size() > 1) {
-    return fail(TrackFailure::kSeveralBodies,
-                std::to_string(candidates.size()) + " body-sized regions");
+    return reject(out, TrackFailure::kSeveralBodies,
+                  std::to_string(candidates.size()) + " body-sized regions");
   }
   const int id = candidates[0];
-  const cv::Rect box(stats.at<int>(id, cv::CC_STAT_LEFT), stats.at<int>(id, cv::CC_STAT_TOP),
-                     stats.at<int>(id, cv::CC_STAT_WIDTH), stats.at<int>(id, cv::CC_STAT_HEIGHT));
-  const cv::Rect roi =
-      (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, window.width, window.height);
-  cv::Mat region = (labels(roi) == id);
-  const cv::Point offset = roi.tl() + window.tl();  // roi is inside the search window
+  const cv::Rect box(stats_.at<int>(id, cv::CC_STAT_LEFT), stats_.at<int>(id, cv::CC_STAT_TOP),
+                     stats_.at<int>(id, cv::CC_STAT_WIDTH), stats_.at<int>(id, cv::CC_STAT_HEIGHT));
+  body.roi = (box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, window.width, window.height);
+  body.region = (labels_(body.roi) == id);
+  body.offset = body.roi.tl() + window.tl();
+  body.box = box + window.tl();
+  return true;
+}
 
-  // Holes: the marker (bright, small) is filled; anything larger is the body touching itself.
+// Thresholds the window at `level`, labels it, and lists the body-sized, mostly dark regions;
+// returns the largest region's area for the failure message.
+int BodyTracker::body_candidates(const cv::Rect& window, double level,
+                                 std::vector<int>& candidates) {
+  cv::threshold(body_diff_(window), body_mask_, level, 255, cv::THRESH_BINARY);
+  // The marker is less contrasted against the background than the body (it is bright on a
+  // light tank), so it gets a lower bar, still above the noise.
+  cv::threshold(marker_diff_(window), marker_mask_,
+                std::max(options_.min_contrast, options_.marker_level_fraction * level), 255,
+                cv::THRESH_BINARY);
+  body_mask_.copyTo(dark_mask_);
+  // Bright regions larger than a marker (reflections, glare) never join the silhouette.
+  {
+    cv::Mat bright_labels, bright_stats, bright_centroids;
+    const int nb = cv::connectedComponentsWithStats(marker_mask_, bright_labels, bright_stats,
+                                                    bright_centroids, 8, CV_32S);
+    for (int i = 1; i < nb; ++i) {
+      if (bright_stats.at<int>(i, cv::CC_STAT_AREA) > marker_area_px_)
+        marker_mask_.setTo(0, bright_labels == i);
+    }
+  }
+  // The marker belongs to the body's silhouette (it may cut it in two otherwise); a bright spot
+  // on its own is refused below because a body is mostly dark. Its antialiased rim is neither
+  // dark nor bright, so it is grown by two pixels first.
+  cv::dilate(marker_mask_, marker_grown_, cv::Mat(), cv::Point(-1, -1), 2);
+  body_mask_ |= marker_grown_;
+  const int n =
+      cv::connectedComponentsWithStats(body_mask_, labels_, stats_, centroids_, 8, CV_32S);
+  candidates.clear();
+  int largest = 0;
+  for (int i = 1; i < n; ++i) {
+    const int area = stats_.at<int>(i, cv::CC_STAT_AREA);
+    largest = std::max(largest, area);
+    if (area < options_.min_area_fraction * expected_area_px_ ||
+        area > options_.max_area_fraction * expected_area_px_)
+      continue;
+    const cv::Rect r(stats_.at<int>(i, cv::CC_STAT_LEFT), stats_.at<int>(i, cv::CC_STAT_TOP),
+                     stats_.at<int>(i, cv::CC_STAT_WIDTH), stats_.at<int>(i, cv::CC_STAT_HEIGHT));
+    const int dark = cv::countNonZero((labels_(r) == i) & dark_mask_(r));
+    if (dark >= options_.min_dark_fraction * area) candidates.push_back(i);
+  }
+  return largest;
+}
+
+// The silhouette's outer contour in frame pixels. Holes: the marker (bright, small) is filled;
+// anything larger is the body touching itself.
+bool BodyTracker::outline(const Silhouette& body, std::vector<cv::Point>& contour,
+                          TrackedFrame& out) {
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Vec4i> hierarchy;
-  cv::findContours(region, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  cv::findContours(body.region, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
   int outer = -1;
   double outer_area = 0;
   for (std::size_t i = 0; i < contours.size(); ++i) {
-    if (hierarchy[i][3] < 0) {
-      const double a = cv::contourArea(contours[i]);
-      if (a > outer_area) {
-        outer_area = a;
-        outer = static_cast<int>(i);
-      }
+    const double a = hierarchy[i][3] < 0 ? cv::contourArea(contours[i]) : 0;
+    if (a > outer_area) {
+      outer_area = a;
+      outer = static_cast<int>(i);
     }
   }
-  if (outer < 0 || contours[outer].size() < 20) return fail(TrackFailure::kNoBody, "no outline");
+  if (outer < 0 || contours[outer].size() < 20)
+    return reject(out, TrackFailure::kNoBody, "no outline");
   for (std::size_t i = 0; i < contours.size(); ++i) {
-    if (hierarchy[i][3] == outer && cv::contourArea(contours[i]) > marker_area_px) {
-      return fail(TrackFailure::kCoiled,
-                  "a hole of " + std::to_string(static_cast<int>(cv::contourArea(contours[i]))) +
-                      " px in the silhouette");
+    const double a = hierarchy[i][3] == outer ? cv::contourArea(contours[i]) : 0;
+    if (a > marker_area_px_) {
+      return reject(out, TrackFailure::kCoiled,
+                    "a hole of " + std::to_string(static_cast<int>(a)) + " px in the silhouette");
     }
   }
-  for (auto& p : contours[outer]) p += offset;
+  contour = std::move(contours[outer]);
+  for (auto& p : contour) p += body.offset;
+  return true;
+}
 
-  // Ends: the two sharpest turns of the smoothed outline, at least a third of it apart.
-  const std::vector<cv::Point2f> c = smooth_closed(contours[outer], 1.5);
+// The two-sided midline between the outline's two ends (its two sharpest turns, well apart):
+// both sides resampled alike, averaged, then re-paired by projection.
+bool BodyTracker::midline(const std::vector<cv::Point>& contour, std::vector<cv::Point2f>& mid,
+                          TrackedFrame& out) const {
+  const std::vector<cv::Point2f> c = smooth_closed(contour, 1.5);
   const int m = static_cast<int>(c.size());
   const double width_px = 2 * options_.max_half_width / metres_per_pixel_;
   const int span = std::max(3, static_cast<int>(std::lround(width_px * 0.8)));
   const std::vector<double> turn = turning(c, span);
   const int tip1 = static_cast<int>(std::max_element(turn.begin(), turn.end()) - turn.begin());
+  const int apart = static_cast<int>(options_.min_tip_separation * m);
   int tip2 = -1;
   double best = -1;
   for (int i = 0; i < m; ++i) {
     const int d = std::abs(i - tip1);
-    if (std::min(d, m - d) < m / 3) continue;
-    if (turn[i] > best) {
+    if (std::min(d, m - d) >= apart && turn[i] > best) {
       best = turn[i];
       tip2 = i;
     }
   }
-  if (tip2 < 0) return fail(TrackFailure::kNoBody, "outline has no two ends");
-
-  // Two-sided midline: both sides from tip1 to tip2 resampled alike, averaged point by point.
+  if (tip2 < 0) return reject(out, TrackFailure::kNoBody, "outline has no two ends");
   const int k = std::max(40, options_.points * 2);
   std::vector<cv::Point2d> side_a = resample_by_arclength(arc(c, tip1, tip2), k);
   std::vector<cv::Point2d> side_b = resample_by_arclength(arc(c, tip2, tip1), k);
   std::reverse(side_b.begin(), side_b.end());
-  std::vector<cv::Point2f> mid(k);
+  mid.resize(k);
   for (int i = 0; i < k; ++i)
     mid[i] = cv::Point2f(0.5f * static_cast<float>(side_a[i].x + side_b[i].x),
                          0.5f * static_cast<float>(side_a[i].y + side_b[i].y));
   pair_by_projection(mid, side_a, side_b);
   const float tip_distance = static_cast<float>(cv::norm(mid.front() - mid.back()));
-  if (tip_distance < 0.25 * length_px) {
-    return fail(TrackFailure::kCoiled,
-                "ends " + std::to_string(static_cast<int>(tip_distance)) + " px apart");
+  if (tip_distance < options_.min_tip_distance * length_px_) {
+    return reject(out, TrackFailure::kCoiled,
+                  "ends " + std::to_string(static_cast<int>(tip_distance)) + " px apart");
   }
+  return true;
+}
 
-  // Tail to head: the marker if seen on the body, else the end nearest the last head.
-  cv::Mat marker_here = marker_mask(roi).clone();
+// Tail to head: the marker if seen on the body, else the end nearest the last head.
+bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out) {
+  cv::Mat marker_here = marker_mask_(body.roi).clone();
   cv::Mat grown;
-  cv::dilate(region, grown, cv::Mat(), cv::Point(-1, -1), 2);
+  cv::dilate(body.region, grown, cv::Mat(), cv::Point(-1, -1), 2);
   marker_here &= grown;
   const cv::Moments mm = cv::moments(marker_here, true);
   bool reversed = false;
-  bool from_marker = false;
-  if (mm.m00 >= 4) {
-    const cv::Point2f marker(static_cast<float>(mm.m10 / mm.m00) + static_cast<float>(offset.x),
-                             static_cast<float>(mm.m01 / mm.m00) + static_cast<float>(offset.y));
+  const bool from_marker = mm.m00 >= 4;
+  if (from_marker) {
+    const cv::Point2f marker(
+        static_cast<float>(mm.m10 / mm.m00) + static_cast<float>(body.offset.x),
+        static_cast<float>(mm.m01 / mm.m00) + static_cast<float>(body.offset.y));
     reversed = cv::norm(marker - mid.front()) < cv::norm(marker - mid.back());
-    from_marker = true;
   }
   if (last_head_px_) {
     const cv::Point2f& h = *last_head_px_;
     const bool continuity_reversed = cv::norm(h - mid.front()) < cv::norm(h - mid.back());
-    const bool ends_moved_little =
-        std::min(cv::norm(h - mid.front()), cv::norm(h - mid.back())) < 0.25 * length_px;
+    const bool ends_moved_little = std::min(cv::norm(h - mid.front()), cv::norm(h - mid.back())) <
+                                   options_.continuity_radius * length_px_;
     if (from_marker && continuity_reversed != reversed && ends_moved_little) {
       // A marker that disagrees for one or two frames is a reflection or a misread; one that
       // keeps disagreeing is right (the robot was turned round or put back by hand).
       if (++marker_disagreements_ < kMarkerFramesToOverrule)
-        return fail(TrackFailure::kFlip, "marker at the end that was the tail in the last frame");
+        return reject(out, TrackFailure::kFlip,
+                      "marker at the end that was the tail in the last frame");
     }
     marker_disagreements_ = 0;
     if (!from_marker) reversed = continuity_reversed;
   } else if (!from_marker) {
-    return fail(TrackFailure::kHeadUnknown, "no head marker seen yet");
+    return reject(out, TrackFailure::kHeadUnknown, "no head marker seen yet");
   }
   if (reversed) std::reverse(mid.begin(), mid.end());
+  out.head_from_marker = from_marker;
+  return true;
+}
 
-  // Into the tank plane, evenly resampled, curvature.
+// Into the tank plane: the length check, the backbone evenly resampled, its curvature and frame,
+// and the residual of the raw midline about a smoothed copy of itself (pixels).
+bool BodyTracker::measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out) const {
   const std::vector<cv::Point2d> tank = calibration_.pixels_to_tank(mid);
   out.length = curve_length(tank);
   const double rel = std::abs(out.length - options_.body_length) / options_.body_length;
@@ -383,14 +443,14 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "length %.4f m, known %.4f m (%.0f %% off)", out.length,
                   options_.body_length, 100 * rel);
-    return fail(TrackFailure::kLength, buf);
+    return reject(out, TrackFailure::kLength, buf);
   }
   out.backbone = resample_by_arclength(tank, options_.points);
   out.curvature =
       signed_curvature(out.backbone, options_.curvature_smoothing,
                        static_cast<int>(std::lround(options_.untrusted_tips * options_.points)));
   out.body = body_frame(out.backbone);
-  // Residual: the raw midline about a smoothed copy of itself, in pixels.
+  const int k = static_cast<int>(mid.size());
   std::vector<double> xs(k), ys(k);
   for (int i = 0; i < k; ++i) {
     xs[i] = mid[i].x;
@@ -402,12 +462,7 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
     r2 += (xs[i] - sx[i]) * (xs[i] - sx[i]) + (ys[i] - sy[i]) * (ys[i] - sy[i]);
   out.residual_px = std::sqrt(r2 / k);
   out.midline_px = mid;
-  out.head_from_marker = from_marker;
-  out.valid = true;
-  out.failure = TrackFailure::kNone;
-  last_head_px_ = mid.back();
-  last_box_ = box + window.tl();
-  return out;
+  return true;
 }
 
 }  // namespace swimbench::vision

@@ -25,6 +25,15 @@ struct TrackerOptions {
   double curvature_smoothing = 1.5;  // Gaussian sigma on the tangent angle, in backbone points
   double untrusted_tips = 0.04;  // fraction of the points at each tip whose angle is extrapolated
   double min_contrast = 25;      // grey levels: differences below are never the body
+  // Tuning with a physical reading; the defaults suit a slender body seen from above.
+  double search_margin = 1.0 / 3;       // body lengths around the last body searched first
+  double min_area_fraction = 0.4;       // of the expected silhouette area (a body partly hidden)
+  double max_area_fraction = 2.5;       // of the expected area (the body plus a shadow or marker)
+  double min_dark_fraction = 0.6;       // of a candidate's pixels: a body is mostly dark
+  double marker_level_fraction = 0.4;   // of the body's threshold: the marker is less contrasted
+  double min_tip_separation = 1.0 / 3;  // of the outline between the two ends
+  double min_tip_distance = 0.25;       // body lengths between the ends (closer: coiled)
+  double continuity_radius = 0.25;      // body lengths an end may move between frames
 };
 
 enum class TrackFailure {
@@ -66,12 +75,23 @@ class BodyTracker {
   TrackedFrame track(const cv::Mat& frame, long index, double t);
 
  private:
+  struct Silhouette;
   cv::Mat estimate_background(const cv::Mat& gray) const;
+  // The stages of one frame, in order; each returns false with the reason in `out`.
+  bool to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out) const;
+  bool segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out);
+  int body_candidates(const cv::Rect& window, double level, std::vector<int>& candidates);
+  bool outline(const Silhouette& body, std::vector<cv::Point>& contour, TrackedFrame& out);
+  bool midline(const std::vector<cv::Point>& contour, std::vector<cv::Point2f>& mid,
+               TrackedFrame& out) const;
+  bool orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out);
+  bool measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out) const;
 
   CameraCalibration calibration_;
   TrackerOptions options_;
   cv::Mat background_;
   double metres_per_pixel_;
+  double length_px_, expected_area_px_, marker_area_px_;  // from the options, in pixels
   std::optional<cv::Point2f> last_head_px_;
   static constexpr int kMarkerFramesToOverrule = 3;
   int marker_disagreements_ = 0;  // consecutive frames the marker contradicted continuity
