@@ -1,5 +1,5 @@
-# The bench: for now the command line over the model; trials, nodes and the simulated plant
-# come with their issues (see README.md in this folder).
+# The bench: the simulated plant, trials and experiments, the LCM nodes and the command line
+# (the rooms and their arrows: README.md in this folder).
 find_package(Threads REQUIRED)
 add_library(swimbench_cli STATIC
   src/cli/calibrate_command.cpp

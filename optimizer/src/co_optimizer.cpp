@@ -398,6 +398,7 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   eo.direction = options.direction;
   eo.time_samples = options.time_samples;
   eo.tolerance = options.tolerance;
+  eo.check_body_shapes = options.clearance > 0.0;
   r.evaluation = evaluate(model, r.file.make_gait(), eo);
   if (options.clearance > 0.0) {
     SelfCollisionOptions co;

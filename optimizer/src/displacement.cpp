@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "gait_sweep.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
@@ -150,7 +151,16 @@ DisplacementIntegration exact_displacement(const SwimmerModel& model, const Gait
       h = std::max(proposed, h * factor);  // a step clipped at a knot says little about the next
     else
       h *= factor;
-    if (h < 1e-12) throw std::runtime_error("SE(2) integration step size underflow");
+    if (h < 1e-12 || !y.allFinite()) {
+      throw EvaluationRefused(
+          "the SE(2) integration cannot follow this gait (step size collapsed at t = " +
+          std::to_string(t) + "): the body velocity changes faster than any step resolves");
+    }
+    if (out.steps + out.rejected_steps >= kMaxIntegrationSteps) {
+      throw EvaluationRefused("the SE(2) integration needs more than " +
+                              std::to_string(kMaxIntegrationSteps) +
+                              " steps (work limit), at t = " + std::to_string(t));
+    }
   }
   out.displacement = SE2(y.x(), y.y(), y.z());
   out.evaluations = xi.calls;

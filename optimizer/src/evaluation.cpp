@@ -1,8 +1,11 @@
 #include "swimbench/optimizer/evaluation.hpp"
 
-#include "gait_sweep.hpp"
-
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "gait_sweep.hpp"
 
 namespace swimbench::optimizer {
 
@@ -30,7 +33,31 @@ double component(const SE2& g, Direction d) {
   return g.x();
 }
 
+void require_body_shapes(const SwimmerModel& model, const Gait& gait) {
+  for (const double t : gait.breakpoints()) {
+    const Eigen::VectorXd b = gait.shape(t);
+    if (!b.allFinite())
+      throw EvaluationRefused("the gait's shape at t = " + std::to_string(t) + " is not finite");
+    const BodyShape shape = model.shape(b);
+    double lo = 0, hi = 0;
+    for (std::size_t i = 0; i < shape.theta_before.size(); ++i) {
+      lo = std::min({lo, shape.theta_before[i], shape.theta_after[i]});
+      hi = std::max({hi, shape.theta_before[i], shape.theta_after[i]});
+    }
+    const double turn = hi - lo;
+    if (!(turn <= kMaxBodyTurn)) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "at t = %.4g the gait bends the body's tangent through %.3g rad, more than two "
+                    "full turns (%.3g rad): no body takes that shape",
+                    t, turn, kMaxBodyTurn);
+      throw EvaluationRefused(buf);
+    }
+  }
+}
+
 Evaluation evaluate(const SwimmerModel& model, const Gait& gait, const EvaluationOptions& options) {
+  if (options.check_body_shapes) require_body_shapes(model, gait);
   Evaluation e;
   const auto integration = exact_displacement(model, gait, options.tolerance);
   e.displacement = integration.displacement;

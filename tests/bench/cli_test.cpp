@@ -72,6 +72,45 @@ TEST(Cli, MalformedFilesExitWithStatusTwoAndNameTheField) {
   EXPECT_GE(count, 15);
 }
 
+// Gait files a reader accepts but no body can swim: refused with the reason, promptly (before,
+// the first ran for minutes and the second ended in an integration failure with status 1).
+TEST(Cli, GaitsTheModelCannotIntegrateAreRefusedWithStatusTwo) {
+  for (const char* file : {"amplitude_1e6.json", "amplitude_1e300.json"}) {
+    const auto r =
+        run("evaluate " + std::string(SWIMBENCH_TEST_DATA) + "/refused/" + file + " --json");
+    EXPECT_EQ(r.status, 2) << file << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << file << ": " << r.out;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("refused: "), std::string::npos) << r.err;
+  }
+}
+
+// The exit-status rule for every command the binary lists: --help exits 0 and lists the
+// command's options; an unknown option exits 2 with the message on stderr and nothing on stdout
+// (a script reading stdout must never take an error for a result).
+TEST(Cli, EveryCommandAnswersHelpAndRefusesAnUnknownOption) {
+  const auto top = run("--help");
+  ASSERT_EQ(top.status, 0) << top.err;
+  std::istringstream lines(top.out.substr(top.out.find("Subcommands:")));
+  std::string line;
+  std::getline(lines, line);
+  int commands = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string name;
+    if (!(words >> name)) continue;
+    ++commands;
+    const auto help = run(name + " --help");
+    EXPECT_EQ(help.status, 0) << name << ": " << help.err;
+    EXPECT_NE(help.out.find("--help"), std::string::npos) << name;
+    const auto bad = run(name + " --no-such-option");
+    EXPECT_EQ(bad.status, 2) << name;
+    EXPECT_TRUE(bad.out.empty()) << name << ": " << bad.out;
+    EXPECT_FALSE(bad.err.empty()) << name;  // CLI11 names a missing argument first, if any
+  }
+  EXPECT_GE(commands, 18);
+}
+
 TEST(Cli, BadArgumentsAndMissingFilesExitWithStatusTwo) {
   EXPECT_EQ(run("evaluate /nonexistent/gait.json").status, 2);
   EXPECT_EQ(run("evaluate " + kExamples + "/serpenoid_low_re_a4.json --segments 1").status, 2);

@@ -44,4 +44,32 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] || { echo "FAIL: report of a missing experiment exited $rc, expected 2"; exit 1; }
+
+# An archived experiment: a copy under a path with spaces, quotes and a '#', mounted read-only in
+# a mount namespace of its own. `report` refuses to write into it (2, and says --out), reports it
+# elsewhere with --out (screenshot included, the path passed to Chromium as it is) and leaves the
+# store byte for byte as it was.
+archive="$dir/archive 'of' \"runs\" #1"
+mkdir -p "$archive"
+cp -r "$dir/demo" "$archive/exp"
+rm -rf "$archive/exp/figures" "$archive/exp/report.html"
+before=$(md5sum < "$archive/exp/trials.sqlite")
+unshare -m bash -s "$swimbench" "$archive" <<'SH' || { echo "FAIL: the read-only archive"; exit 1; }
+set -euo pipefail
+swimbench=$1 archive=$2
+mount --bind "$archive/exp" "$archive/exp"
+mount -o remount,ro,bind "$archive/exp"
+set +e
+"$swimbench" report "$archive/exp" > /dev/null 2> "$archive/refused.err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "report into a read-only experiment exited $rc, expected 2"; exit 1; }
+grep -q -- "--out" "$archive/refused.err" || { echo "no hint at --out:"; cat "$archive/refused.err"; exit 1; }
+"$swimbench" report "$archive/exp" --out "$archive/page 'x'" --screenshot "$archive/page 'x'/shot \"1\".png"
+[ -s "$archive/page 'x'/report.html" ] && [ -s "$archive/page 'x'/shot \"1\".png" ]
+SH
+[ "$(md5sum < "$archive/exp/trials.sqlite")" = "$before" ] || { echo "FAIL: the store changed"; exit 1; }
+n=$(grep -o 'src="data:image/png;base64,' "$archive/page 'x'/report.html" | wc -l)
+[ "$n" -eq 4 ] || { echo "FAIL: $n embedded figures in the archive's report, expected 4"; exit 1; }
+echo "read-only archive reported elsewhere, its store unchanged"
 echo PASS

@@ -102,6 +102,7 @@ TEST(ElasticPlant, BadKeysAreRefusedByName) {
       {"viscosity: 97", "viscosity: -1", "fluid.viscosity"},
       {"dead_time: 0.012", "dead_time: 0.2", "actuators.dead_time"},  // the watchdog is 150 ms
       {"hysteresis: 0.03", "hysteresis: [0.03]", "actuators.hysteresis"},
+      {"fd: false", "fd: nope", "controller.fd"},
       {"shapes: serpenoid", "shapes: serpenoid\n  footprints: [[0, 0.5], [0.5, 1]]",
        "actuators.footprints"},
   };
@@ -129,6 +130,36 @@ TEST(ElasticPlant, BadKeysAreRefusedByName) {
     ADD_FAILURE() << "accepted a footprint past the head";
   } catch (const PlantConfigError& e) {
     EXPECT_EQ(e.key(), "actuators.footprints[1][1]") << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+// The lab's actuate file is read with the same care as the plant's: a mistyped value names its
+// key (before, a flag that was not a boolean ended in the catch-all with status 1).
+TEST(ElasticPlant, TheLabsActuateFileNamesAMistypedKey) {
+  std::stringstream text;
+  text << std::ifstream(example_path("elastic-plant-actuate.yaml")).rdbuf();
+  const struct {
+    const char *from, *to, *key;
+  } cases[] = {
+      {"fd: false", "fd: yes please", "controller.fd"},
+      {"fd: false", "fd: [false]", "controller.fd"},
+      {"node_id: 1", "node_id: one", "controller.node_id"},
+      {"count: 2", "count: 2.5e9", "actuators.count"},
+  };
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("sb-actuate-config-" + std::to_string(::getpid()) + ".yaml");
+  for (const auto& c : cases) {
+    const std::string changed = std::regex_replace(text.str(), std::regex(c.from), c.to,
+                                                   std::regex_constants::format_first_only);
+    ASSERT_NE(changed, text.str()) << c.from;
+    std::ofstream(path) << changed;
+    try {
+      read_actuate_config(path.string());
+      ADD_FAILURE() << "accepted " << c.to;
+    } catch (const PlantConfigError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+    }
   }
   std::filesystem::remove(path);
 }

@@ -6,6 +6,7 @@ swimbench_test(optimizer_unit_tests unit
   swimmer_model_test.cpp
   derivative_test.cpp
   gait_file_test.cpp
+  evaluation_refusal_test.cpp
 )
 swimbench_test(optimizer_physics_tests integration
   anchor_values_test.cpp
@@ -19,3 +20,12 @@ swimbench_test(optimizer_physics_tests integration
 swimbench_test(optimizer_gradient_tests integration gradient_test.cpp)
 # Whole searches, seconds each: `ctest -LE slow` skips them for a quick local run.
 swimbench_test(optimizer_search_tests slow co_optimizer_test.cpp)
+
+# libFuzzer: gait file -> reader -> evaluation, 20 s (clang, its own ASan + UBSan: once, in the
+# non-sanitizer build). A longer run: tests/optimizer/fuzz/run_fuzzers.sh SRC 600 DIR.
+if(NOT SWIMBENCH_SANITIZE)
+  add_test(NAME optimizer_fuzz
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR} 20
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  set_tests_properties(optimizer_fuzz PROPERTIES LABELS slow TIMEOUT 600)
+endif()

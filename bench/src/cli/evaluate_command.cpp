@@ -52,7 +52,14 @@ void add_evaluate_command(CLI::App& app, int& status) {
     options.tolerance = args->tolerance;
     options.direction = parse_direction(args->direction);
     const SwimmerModel model(file.modes, file.fluid, args->segments);
-    const Evaluation e = evaluate(model, file.make_gait(), options);
+    Evaluation e;
+    try {
+      e = evaluate(model, file.make_gait(), options);
+    } catch (const EvaluationRefused& refused) {
+      std::cerr << "swimbench evaluate: " << args->file << ": refused: " << refused.what() << "\n";
+      status = 2;
+      return;
+    }
     if (args->json) {
       std::cout << evaluation_json(e, file.fluid, options).dump() << "\n";
     } else {

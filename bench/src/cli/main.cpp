@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/optimizer/evaluation.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;  // bad arguments are bad input, as for files (formats.md)
+  } catch (const swimbench::optimizer::EvaluationRefused& e) {
+    std::cerr << "swimbench: refused: " << e.what() << "\n";
+    return 2;  // an input the model will not integrate is bad input
   } catch (const std::exception& e) {
     std::cerr << "swimbench: " << e.what() << "\n";
     return 1;

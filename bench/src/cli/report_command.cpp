@@ -1,8 +1,16 @@
 // `swimbench report DIR [--screenshot FILE]`: one self-contained HTML page for an experiment
 // (figures embedded as PNG data, also written to DIR/figures/), read from the trial store and
 // the summary alone, so it can be made again at any time, also of a stopped experiment.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,12 +20,51 @@
 #include "../figures/experiment_figures.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/bench/trial/objective.hpp"
 #include "swimbench/bench/trial/trial_details.hpp"
 #include "swimbench/bench/trial/trial_store.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
 
+extern char** environ;
+
 namespace swimbench::bench {
 namespace {
+
+// Runs a program found on PATH with its output discarded; its exit status, or -1 if it could not
+// start or did not exit normally.
+int run_quietly(const std::vector<std::string>& args) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A file: URL for an absolute path, with the bytes a URL cannot carry as they are escaped.
+std::string file_url(const std::filesystem::path& p) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string url = "file://";
+  for (const unsigned char c : p.string()) {
+    if (std::isalnum(c) || std::strchr("/-._~", c) != nullptr) {
+      url += static_cast<char>(c);
+    } else {
+      url += '%';
+      url += hex[c >> 4];
+      url += hex[c & 15];
+    }
+  }
+  return url;
+}
 
 namespace fs = std::filesystem;
 namespace opt = swimbench::optimizer;
@@ -113,13 +160,14 @@ std::string spread(const json& d) {
          std::to_string(v.size()) + ")";
 }
 
-int make_report(const fs::path& dir, const std::string& screenshot, std::ostream& out) {
+int make_report(const fs::path& dir, const fs::path& to, const std::string& screenshot,
+                std::ostream& out) {
   const fs::path store_path = dir / "trials.sqlite";
   if (!fs::exists(store_path)) {
     std::cerr << "swimbench report: " << dir.string() << ": no trial store (trials.sqlite)\n";
     return 2;
   }
-  const TrialStore store(store_path.string());
+  const TrialStore store = TrialStore::read_only(store_path.string());
   const std::vector<StoredTrial> trials = store.trials();
   if (trials.empty()) {
     std::cerr << "swimbench report: " << dir.string() << ": the experiment has no trial yet\n";
@@ -130,7 +178,7 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
     summary = json::parse(read_all(dir / "summary.json"), nullptr, false);
   if (summary.is_discarded()) summary = json::object();
   std::vector<TrialView> views;
-  double sign = 0.0, plant_optimum = std::nan("");
+  double plant_optimum = std::nan("");
   const TrialView* open_loop = nullptr;
   const TrialView* best = nullptr;
   const TrialView* grade = nullptr;
@@ -140,6 +188,11 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
     if (v.details.is_discarded()) v.details = json::object();
     views.push_back(std::move(v));
   }
+  // The best as the experiment's summary picks it: on the floored efficiency.
+  const double floor = summary.value("min_displacement", json(0.0)).is_number()
+                           ? summary["min_displacement"].get<double>()
+                           : 0.0;
+  BestTrial ranking;
   for (const auto& v : views) {
     const StoredTrial& t = *v.trial;
     if (!t.valid) continue;
@@ -148,18 +201,24 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
       plant_optimum = t.efficiency;
       continue;
     }
-    if (sign == 0.0) sign = t.efficiency < 0 ? -1.0 : 1.0;
     if (t.kind == "open-loop") open_loop = &v;
-    if (!best || sign * t.efficiency > sign * best->trial->efficiency) best = &v;
+    if (ranking.offer(t.efficiency, floored_efficiency(t.efficiency, t.displacement, floor)))
+      best = &v;
   }
-  if (sign == 0.0) sign = 1.0;
+  const double sign = ranking.sign();
 
-  fs::create_directories(dir / "figures");
+  std::error_code ec;
+  fs::create_directories(to / "figures", ec);
+  if (ec || ::access((to / "figures").c_str(), W_OK) != 0) {
+    std::cerr << "swimbench report: cannot write into " << to.string()
+              << " (read-only?); --out DIR writes the report elsewhere\n";
+    return 2;
+  }
   std::vector<std::pair<std::string, std::string>> figures;  // file, caption
-  learning_curve((dir / "figures/learning_curve.png").string(), trials, sign, plant_optimum);
+  learning_curve((to / "figures/learning_curve.png").string(), trials, sign, plant_optimum);
   figures.push_back({"learning_curve.png",
                      "Learning curve: the best measured efficiency so far against the trial."});
-  measured_against_predicted((dir / "figures/measured_vs_predicted.png").string(), trials);
+  measured_against_predicted((to / "figures/measured_vs_predicted.png").string(), trials);
   figures.push_back({"measured_vs_predicted.png",
                      "Measured efficiency against what the host's model predicted for the same "
                      "command (its believed actuator shapes, unit gains, no lag, its fluid)."});
@@ -177,7 +236,7 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
                             std::to_string(open_loop ? open_loop->trial->index + 1 : 0) + ")");
   add_fields(best, "best (trial " + std::to_string(best ? best->trial->index + 1 : 0) + ")");
   if (!panels.empty()) {
-    field_panels((dir / "figures/curvature_fields.png").string(), panels);
+    field_panels((to / "figures/curvature_fields.png").string(), panels);
     figures.push_back({"curvature_fields.png",
                        "Curvature fields over one cycle (s from tail, bottom, to head, top): "
                        "what the host commanded and the camera's phase-averaged measurement."});
@@ -201,7 +260,7 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
   add_trace(open_loop, "open loop");
   add_trace(best, "best");
   add_trace(grade, "plant optimum");
-  trajectories((dir / "figures/trajectory.png").string(), tank, traces);
+  trajectories((to / "figures/trajectory.png").string(), tank, traces);
   figures.push_back(
       {"trajectory.png", "The swimmer's tracked trajectory over the measured cycles."});
 
@@ -238,7 +297,7 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
   h << "</table>\n";
   for (const auto& [file, caption] : figures) {
     h << "<figure><img alt=\"" << file << "\" src=\"data:image/png;base64,"
-      << base64(read_all(dir / "figures" / file)) << "\"><figcaption>" << escape(caption)
+      << base64(read_all(to / "figures" / file)) << "\"><figcaption>" << escape(caption)
       << "</figcaption></figure>\n";
   }
   h << "<h2>Trials</h2>\n<table><tr><th>trial</th><th>kind</th><th>valid</th><th>reason</th>"
@@ -258,9 +317,9 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
        "cost of the measured curvature field with the model's reduced metric. Truth: the "
        "simulated plant's own displacement over the same cycles (simulation only).</p>\n"
        "</body></html>\n";
-  const fs::path page = dir / "report.html";
+  const fs::path page = to / "report.html";
   {
-    const fs::path tmp = dir / "report.html.tmp";
+    const fs::path tmp = to / "report.html.tmp";
     std::ofstream f(tmp);
     f << h.str();
     f.close();
@@ -270,16 +329,20 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
     }
     fs::rename(tmp, page);
   }
-  out << "report: " << fs::absolute(page).string() << " (figures in " << (dir / "figures").string()
+  out << "report: " << fs::absolute(page).string() << " (figures in " << (to / "figures").string()
       << ")\n";
   if (!screenshot.empty()) {
-    // Debian's Chromium, headless: what an operator's browser shows, without a display.
-    const std::string cmd =
-        "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
-        "--window-size=1200,3400 --screenshot='" +
-        fs::absolute(screenshot).string() + "' 'file://" + fs::absolute(page).string() +
-        "' >/dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0 || !fs::exists(screenshot)) {
+    // Debian's Chromium, headless: what an operator's browser shows, without a display. Its
+    // arguments go as a vector, never through a shell, so any path works.
+    const std::vector<std::string> cmd = {"chromium",
+                                          "--headless",
+                                          "--no-sandbox",
+                                          "--disable-gpu",
+                                          "--hide-scrollbars",
+                                          "--window-size=1200,3400",
+                                          "--screenshot=" + fs::absolute(screenshot).string(),
+                                          file_url(fs::absolute(page))};
+    if (run_quietly(cmd) != 0 || !fs::exists(screenshot)) {
       std::cerr << "swimbench report: the headless browser could not take the screenshot "
                    "(is chromium installed?)\n";
       return 1;
@@ -292,9 +355,9 @@ int make_report(const fs::path& dir, const std::string& screenshot, std::ostream
 }  // namespace
 
 int write_experiment_report(const std::string& dir, const std::string& screenshot,
-                            std::ostream& out) {
+                            std::ostream& out, const std::string& to) {
   try {
-    return make_report(dir, screenshot, out);
+    return make_report(dir, to.empty() ? fs::path(dir) : fs::path(to), screenshot, out);
   } catch (const TrialStoreError& e) {
     std::cerr << "swimbench report: " << e.what() << "\n";
     return 2;
@@ -307,11 +370,15 @@ int write_experiment_report(const std::string& dir, const std::string& screensho
 void add_report_command(CLI::App& app, int& status) {
   auto dir = std::make_shared<std::string>();
   auto shot = std::make_shared<std::string>();
+  auto to = std::make_shared<std::string>();
   CLI::App* c = app.add_subcommand(
       "report", "Write an experiment's HTML report with its figures (DIR/report.html)");
   c->add_option("dir", *dir, "experiment directory (swimbench run --out)")->required();
   c->add_option("--screenshot", *shot, "also take a PNG screenshot of it in headless Chromium");
-  c->callback([dir, shot, &status] { status = write_experiment_report(*dir, *shot, std::cout); });
+  c->add_option("--out", *to,
+                "write report.html and figures/ here instead (for a read-only experiment)");
+  c->callback(
+      [dir, shot, to, &status] { status = write_experiment_report(*dir, *shot, std::cout, *to); });
 }
 
 }  // namespace swimbench::bench

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "plot_support.hpp"
+#include "swimbench/bench/trial/objective.hpp"
 
 namespace swimbench::bench {
 
@@ -109,8 +110,8 @@ void learning_curve(const std::string& path, const std::vector<StoredTrial>& tri
     dashed(img, ax.at(ax.x0, open_loop), ax.at(ax.x1, open_loop), kOpenLoop);
   if (std::isfinite(plant_optimum)) {
     dashed(img, ax.at(ax.x0, sign * plant_optimum), ax.at(ax.x1, sign * plant_optimum), kGrade);
-    dashed(img, ax.at(ax.x0, 0.95 * sign * plant_optimum),
-           ax.at(ax.x1, 0.95 * sign * plant_optimum), kGrid);
+    dashed(img, ax.at(ax.x0, kTargetOfPlantOptimum * sign * plant_optimum),
+           ax.at(ax.x1, kTargetOfPlantOptimum * sign * plant_optimum), kGrid);
   }
   text(img, "Learning curve: best so far (black) and every trial", {80, 24}, 0.55);
   auto keys = kKinds;

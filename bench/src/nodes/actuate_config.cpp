@@ -16,7 +16,7 @@ ActuateConfig read_actuate_config(const std::string& path) {
   if (ctl) r.only(ctl, "controller", {"node_id", "fd"});
   c.client.protocol.node_id =
       static_cast<std::uint8_t>(r.number(ctl["node_id"], "controller.node_id", 1, 1, 126));
-  if (ctl && ctl["fd"]) c.client.protocol.fd = ctl["fd"].as<bool>();
+  if (ctl) c.client.protocol.fd = r.flag(ctl["fd"], "controller.fd", c.client.protocol.fd);
   c.client.rate_hz = r.number(root["rate_hz"], "rate_hz", 200, 10, 2000);
   const YAML::Node act = root["actuators"];
   if (act) r.only(act, "actuators", {"count", "shapes", "amplitude", "gain", "footprints"});

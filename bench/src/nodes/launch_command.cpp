@@ -63,7 +63,11 @@ std::vector<Node> read_launch_file(const std::string& path) {
     if (!n["command"] || !n["command"].IsSequence() || n["command"].size() == 0) {
       throw std::runtime_error(at + ".command: expected a list [program, arguments...]");
     }
-    for (const auto& a : n["command"]) node.command.push_back(a.as<std::string>());
+    for (const auto& a : n["command"]) {
+      if (!a.IsScalar())
+        throw std::runtime_error(at + ".command: expected words, not lists or maps");
+      node.command.push_back(a.as<std::string>());
+    }
     try {
       if (n["restart"]) node.restart = n["restart"].as<bool>();
       if (n["delay"]) node.delay = n["delay"].as<double>();

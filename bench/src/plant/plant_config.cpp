@@ -141,13 +141,8 @@ void read_elastic_water(const YamlReader& r, const YAML::Node& fluid, PlantSetup
   w.tangential_quadratic = 0.5 * rho * M_PI * 2 * a *
                            r.number(fluid["tangential_drag_coefficient"],
                                     "fluid.tangential_drag_coefficient", 0.01, 0, 10);
-  if (fluid && fluid["trailing_edge"]) {
-    try {
-      w.trailing_edge = fluid["trailing_edge"].as<bool>();
-    } catch (const YAML::Exception&) {
-      throw PlantConfigError(r.file, "fluid.trailing_edge", "true or false");
-    }
-  }
+  if (fluid)
+    w.trailing_edge = r.flag(fluid["trailing_edge"], "fluid.trailing_edge", w.trailing_edge);
 }
 
 void read_fluid(const YamlReader& r, const YAML::Node& fluid, PlantSetup& s) {
@@ -261,13 +256,9 @@ PlantSetup read_plant_config(const std::string& path) {
   s.plant.controller.protocol.node_id =
       static_cast<std::uint8_t>(r.number(ctl["node_id"], "controller.node_id", 1, 1, 126));
   s.plant.controller.protocol.channels = static_cast<std::uint8_t>(count);
-  if (ctl && ctl["fd"]) {
-    try {
-      s.plant.controller.protocol.fd = ctl["fd"].as<bool>();
-    } catch (const YAML::Exception&) {
-      throw PlantConfigError(path, "controller.fd", "true or false");
-    }
-  }
+  if (ctl)
+    s.plant.controller.protocol.fd =
+        r.flag(ctl["fd"], "controller.fd", s.plant.controller.protocol.fd);
   s.plant.controller.watchdog_timeout_us = static_cast<std::uint32_t>(
       1000 * r.number(ctl["watchdog_ms"], "controller.watchdog_ms", 150, 10, 5000));
 

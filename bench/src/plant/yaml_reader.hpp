@@ -52,6 +52,14 @@ struct YamlReader {
     }
     return v;
   }
+  bool flag(const YAML::Node& n, const std::string& key, bool fallback) const {
+    if (!n) return fallback;
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw PlantConfigError(file, key, "true or false");
+    }
+  }
   std::string text(const YAML::Node& n, const std::string& key, const std::string& fallback,
                    const std::set<std::string>& allowed) const {
     if (!n) return fallback;

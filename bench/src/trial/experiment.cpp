@@ -135,11 +135,9 @@ class TrialRunner {
       ++ran_;
     }
     if (counts && t.valid) {
-      if (sign_ == 0.0) sign_ = t.efficiency < 0 ? -1.0 : 1.0;
       if (i == 0) set_floor(t.displacement);
-      if (best_index_ < 0 || sign_ * score(t) > sign_ * best_score_) {
+      if (ranking_.offer(t.efficiency, score(t))) {
         best_ = t.efficiency;
-        best_score_ = score(t);
         best_index_ = i;
         best_command_ = command;
         best_kind_ = kind;
@@ -187,8 +185,8 @@ class TrialRunner {
   const std::string& stop_reason() const { return estop_; }
   int best_index() const { return best_index_; }
   double best() const { return best_; }
-  double best_score() const { return best_score_; }
-  double sign() const { return sign_ == 0.0 ? 1.0 : sign_; }
+  double best_score() const { return ranking_.score(); }
+  double sign() const { return ranking_.sign(); }
   const std::string& best_command_kind() const { return best_kind_; }
   const opt::GaitFile& best_command() const { return best_command_; }
 
@@ -202,11 +200,12 @@ class TrialRunner {
   std::vector<StoredTrial> done_;
   std::chrono::steady_clock::time_point t0_;
   int next_ = 0, ran_ = 0, best_index_ = -1;
-  double sign_ = 0.0, best_ = 0.0;
+  BestTrial ranking_;
+  double best_ = 0.0;
   opt::GaitFile best_command_;
   std::string best_kind_, estop_;
   std::optional<vision::CameraCalibration> tracking_;  // the lab's calibration; none: exact
-  double floor_ = 0.0, best_score_ = 0.0;
+  double floor_ = 0.0;
 
   // From the configuration, or from the open-loop trial's displacement (energy only).
   void set_floor(double open_loop_displacement) {
@@ -646,28 +645,28 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
   s.stopped = runner.stopped();
   s.stop_reason = runner.stop_reason();
   const std::vector<StoredTrial> all = store.trials();
-  double sign = 0.0, best = 0.0, best_score = 0.0;
-  bool have = false;
+  BestTrial ranking;
+  double best = 0.0;
   for (const auto& t : all) {
     if (t.kind == "plant-optimum") continue;
     ++s.trials;
     if (!t.valid) continue;
     ++s.valid_trials;
     if (t.kind == "open-loop") s.open_loop_efficiency = runner.score(t);
-    if (sign == 0.0) sign = t.efficiency < 0 ? -1.0 : 1.0;
-    if (!have || sign * runner.score(t) > sign * best_score) {
+    if (ranking.offer(t.efficiency, runner.score(t))) {
       best = t.efficiency;
-      best_score = runner.score(t);
-      have = true;
       s.best_trial = t.index + 1;
     }
     // Counted on the floored efficiency: a stroke below the floor reaches no target.
-    if (s.trials_to_95_percent < 0 && plant_best && best_score / *plant_best >= 0.95)
-      s.trials_to_95_percent = s.trials;
-    if (s.trials_to_target < 0 && s.open_loop_efficiency && plant_best &&
-        best_score / *s.open_loop_efficiency >= 1.15 && best_score / *plant_best >= 0.95)
+    const double best_score = ranking.score();
+    const bool near_optimum = plant_best && best_score / *plant_best >= kTargetOfPlantOptimum;
+    if (s.trials_to_95_percent < 0 && near_optimum) s.trials_to_95_percent = s.trials;
+    if (s.trials_to_target < 0 && s.open_loop_efficiency && near_optimum &&
+        best_score / *s.open_loop_efficiency >= kTargetOverOpenLoop)
       s.trials_to_target = s.trials;
   }
+  const bool have = ranking.have();
+  const double best_score = ranking.score();
   // The summary's efficiencies are floored (floored_efficiency): the measured ones for every trial
   // that swam at least the floor; the store keeps each trial's measured one.
   if (have) s.best_efficiency = best_score;

@@ -55,6 +55,46 @@ TrialStore::TrialStore(const std::string& path) : path_(path) {
   }
 }
 
+TrialStore TrialStore::read_only(const std::string& path) {
+  return TrialStore(path, ReadOnly{});
+}
+
+namespace {
+// A file: URI for SQLite, with the characters a URI path cannot carry escaped.
+std::string sqlite_uri(const std::string& path, const char* query) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string uri = "file:";
+  for (const unsigned char c : path) {
+    if (c == '%' || c == '?' || c == '#' || c < 0x21 || c > 0x7e) {
+      uri += '%';
+      uri += hex[c >> 4];
+      uri += hex[c & 15];
+    } else {
+      uri += static_cast<char>(c);
+    }
+  }
+  return uri + query;
+}
+}  // namespace
+
+// Read-only first as SQLite usually does it (it sees a live writer's latest commit); a store in
+// WAL mode inside a directory nobody may write needs `immutable`, which a finished experiment is.
+TrialStore::TrialStore(const std::string& path, ReadOnly) : path_(path) {
+  for (const char* query : {"?mode=ro", "?immutable=1"}) {
+    const int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+    if (sqlite3_open_v2(sqlite_uri(path, query).c_str(), &db_, flags, nullptr) == SQLITE_OK &&
+        sqlite3_exec(db_, "SELECT count(*) FROM trials", nullptr, nullptr, nullptr) == SQLITE_OK) {
+      sqlite3_busy_timeout(db_, 2000);
+      return;
+    }
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    if (std::string(query) == "?immutable=1")
+      throw TrialStoreError(path + ": cannot open the trial store for reading (" + why + ")");
+  }
+}
+
 TrialStore::~TrialStore() {
   sqlite3_close(db_);
 }

@@ -20,8 +20,9 @@ void add_run_command(CLI::App& app, int& status);
 void add_report_command(CLI::App& app, int& status);
 void add_demo_command(CLI::App& app, int& status);
 void add_estop_command(CLI::App& app, int& status);
-// DIR/report.html (and a headless-Chromium screenshot when `screenshot` is a path).
+// DIR/report.html, or TO/report.html when `to` is given (and a headless-Chromium screenshot when
+// `screenshot` is a path). The experiment itself is only read.
 int write_experiment_report(const std::string& dir, const std::string& screenshot,
-                            std::ostream& out);
+                            std::ostream& out, const std::string& to = "");
 
 }  // namespace swimbench::bench

@@ -1,6 +1,7 @@
 #pragma once
 // One-cycle performance of a design and gait: exact displacement (integrated on SE(2)), the
 // paper's total-Lie-bracket estimate, the cost S of conventions.md and the efficiency.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,23 @@ enum class Direction { X, Y, Theta };
 std::string to_string(Direction d);
 double component(const SE2& g, Direction d);
 
+// An input the model will not integrate: a body shape no robot takes, or more work than the
+// stated limit. Commands report it as bad input (exit 2) with this reason.
+class EvaluationRefused : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// The work limit of one SE(2) integration, in Dormand-Prince steps (accepted and rejected). A gait
+// a robot can swim needs a few hundred at the default tolerance, a few thousand at 1e-14.
+constexpr int kMaxIntegrationSteps = 200000;
+
+// A body whose tangent angle spans more than two full turns at some knot of the gait has coiled
+// through itself. Refuses such a gait (and one whose shape is not finite) before any
+// integration, naming the time and the turn.
+constexpr double kMaxBodyTurn = 4 * 3.14159265358979323846;
+void require_body_shapes(const SwimmerModel& model, const Gait& gait);
+
 struct EvaluationOptions {
   int time_samples = 100;   // cost and the line integral of the Lie-bracket estimate
   double tolerance = 1e-8;  // relative and absolute error per step of the SE(2) integration
@@ -22,6 +40,9 @@ struct EvaluationOptions {
   int bracket_time_samples = 25;
   int radial_points = 3;
   Direction direction = Direction::X;
+  // require_body_shapes first. Off only where the caller asked for coiled bodies itself (a
+  // search with the self-collision constraint switched off reports what it found).
+  bool check_body_shapes = true;
 };
 
 struct DisplacementIntegration {

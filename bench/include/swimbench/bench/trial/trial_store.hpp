@@ -35,6 +35,9 @@ struct StoredTrial {
 class TrialStore {
  public:
   explicit TrialStore(const std::string& path);  // creates or opens; TrialStoreError if not
+  // A finished experiment's store for reading only: it works on a read-only copy (an archive, a
+  // read-only mount) and never changes the file.
+  static TrialStore read_only(const std::string& path);
   ~TrialStore();
   TrialStore(const TrialStore&) = delete;
   TrialStore& operator=(const TrialStore&) = delete;
@@ -47,6 +50,8 @@ class TrialStore {
   int next_index() const;
 
  private:
+  struct ReadOnly {};
+  TrialStore(const std::string& path, ReadOnly);
   void exec(const char* sql);
   sqlite3* db_ = nullptr;
   std::string path_;
