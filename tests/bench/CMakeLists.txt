@@ -66,6 +66,9 @@ if(NOT SWIMBENCH_SANITIZE)
   add_test(NAME demo_multiprocess
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_multiprocess_test.sh $<TARGET_FILE:swimbench>)
   set_tests_properties(demo_multiprocess PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
+  add_test(NAME rig_lost
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_lost_test.sh $<TARGET_FILE:swimbench>)
+  set_tests_properties(rig_lost PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
   add_test(NAME demo_report
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.sh $<TARGET_FILE:swimbench>)
   set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)

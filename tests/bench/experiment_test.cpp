@@ -125,6 +125,45 @@ TEST(Experiment, AnEstopStopsTheExperimentAndResumeFinishesIt) {
   EXPECT_THROW(run_experiment(cfg, tmp.path / "run", false), ExperimentError);
 }
 
+// The robot gone (its board never boots, as after a power cut or a killed plant): two trials in
+// a row cannot start, and the experiment stops there, recorded, failed and resumable, instead of
+// spending its budget; once the robot is back, --resume finishes with no trial lost or repeated.
+TEST(Experiment, ARigThatStaysUnreadyStopsTheExperimentAndResumeFinishesIt) {
+  TempDir tmp;
+  const std::string cfg = write_config(tmp.path, 6, false);
+  ExperimentHooks hooks;
+  hooks.faults = [](int index) {
+    SimulatedFaults f;
+    f.robot_unpowered = index >= 2;
+    return f;
+  };
+  const ExperimentSummary a = run_experiment(cfg, tmp.path / "run", false, hooks);
+  EXPECT_TRUE(a.stopped);
+  EXPECT_TRUE(a.rig_lost);
+  EXPECT_EQ(a.trials, 4);
+  EXPECT_NE(a.stop_reason.find("not ready for 2 trials in a row"), std::string::npos)
+      << a.stop_reason;
+  EXPECT_NE(a.stop_reason.find("never streamed"), std::string::npos) << a.stop_reason;
+  const json summary = json::parse(std::ifstream(tmp.path / "run/summary.json"));
+  EXPECT_TRUE(summary["rig_lost"].get<bool>());
+  {
+    const TrialStore store((tmp.path / "run/trials.sqlite").string());
+    const auto trials = store.trials();
+    ASSERT_EQ(trials.size(), 4u);
+    EXPECT_TRUE(trials[0].valid && trials[1].valid);
+    EXPECT_FALSE(trials[2].valid || trials[3].valid);
+  }
+  const ExperimentSummary b = run_experiment(cfg, tmp.path / "run", true);
+  EXPECT_FALSE(b.stopped);
+  EXPECT_FALSE(b.rig_lost);
+  EXPECT_EQ(b.trials, 6);
+  EXPECT_EQ(b.valid_trials, 4);
+  const TrialStore store((tmp.path / "run/trials.sqlite").string());
+  const auto trials = store.trials();
+  ASSERT_EQ(trials.size(), 6u);
+  for (std::size_t i = 0; i < trials.size(); ++i) EXPECT_EQ(trials[i].index, static_cast<int>(i));
+}
+
 // One commander at a time: while the directory is locked (here by this process, as a second
 // `run` would find it), run and resume are refused, naming the holder, and nothing is written.
 TEST(Experiment, ALockedExperimentIsRefusedWithItsHoldersPid) {

@@ -151,7 +151,9 @@ int run_and_summarise(const RunRequest& q, std::ostream& os) {
   os << (out / "summary.json").string() << "\n";
   if (s.stopped) {
     os << "stopped: " << s.stop_reason << "; `--resume` continues the experiment\n";
-    return 3;
+    if (!s.rig_lost) return 3;
+    std::cerr << "swimbench run: stopped: " << s.stop_reason << "\n";
+    return 1;
   }
   return 0;
 }

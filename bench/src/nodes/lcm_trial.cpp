@@ -107,9 +107,12 @@ class LcmRig : public TrialRig {
     const std::uint64_t wait_until = drv::monotonic_now_us() + 5000000;
     while (!(s_.status && s_.status->client_state == "streaming" &&
              drv::monotonic_now_us() - s_.status_at < 200000)) {
-      if (drv::monotonic_now_us() > wait_until)
+      if (drv::monotonic_now_us() > wait_until) {
+        // A status that says streaming but is old is a node that went silent.
+        const bool silent = !s_.status || s_.status->client_state == "streaming";
         return "the actuate node is not streaming to the robot (" +
-               (s_.status ? s_.status->client_state : std::string("no ACTUATOR_STATUS")) + ")";
+               (silent ? std::string("no recent ACTUATOR_STATUS") : s_.status->client_state) + ")";
+      }
       s_.pump(20);
     }
     start_rt_ = drv::realtime_now_us();

@@ -100,6 +100,7 @@ class TrialRunner {
               : run_simulated_trial(plant_, spec, fluid_, faults, SimulatedCamera::Rendered,
                                     &host_shapes_, tracking_ ? &*tracking_ : nullptr);
       t.finished_s = now_s();
+      note_readiness(r);
       const bool energy = cfg_.objective == Objective::Energy;
       t.valid = r.valid && (!energy || std::isfinite(r.energy_efficiency));
       t.reason = r.valid && !t.valid ? "no actuator power reported: the energy objective needs it"
@@ -181,6 +182,18 @@ class TrialRunner {
     const json d = json::parse(done_[static_cast<std::size_t>(next_)].details, nullptr, false);
     return d.is_discarded() ? json::object() : d;
   }
+  // Two trials in a row that could not start: the robot or a node is gone, and more trials
+  // would only fill the store with the same refusal. The experiment stops, resumable.
+  static constexpr int kTrialsToGiveUp = 2;
+  void note_readiness(const TrialResult& r) {
+    unready_in_a_row_ = r.not_started ? unready_in_a_row_ + 1 : 0;
+    if (unready_in_a_row_ < kTrialsToGiveUp || !estop_.empty()) return;
+    rig_lost_ = true;
+    estop_ = "the rig was not ready for " + std::to_string(unready_in_a_row_) +
+             " trials in a row (" + r.reason +
+             "): bring the robot and its nodes back, then --resume";
+  }
+  bool rig_lost() const { return rig_lost_; }
   bool stopped() const { return !estop_.empty(); }
   const std::string& stop_reason() const { return estop_; }
   int best_index() const { return best_index_; }
@@ -199,7 +212,8 @@ class TrialRunner {
   const ExperimentHooks& hooks_;
   std::vector<StoredTrial> done_;
   std::chrono::steady_clock::time_point t0_;
-  int next_ = 0, ran_ = 0, best_index_ = -1;
+  int next_ = 0, ran_ = 0, best_index_ = -1, unready_in_a_row_ = 0;
+  bool rig_lost_ = false;
   BestTrial ranking_;
   double best_ = 0.0;
   opt::GaitFile best_command_;
@@ -644,6 +658,7 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
   ExperimentSummary s;
   s.stopped = runner.stopped();
   s.stop_reason = runner.stop_reason();
+  s.rig_lost = runner.rig_lost();
   const std::vector<StoredTrial> all = store.trials();
   BestTrial ranking;
   double best = 0.0;
@@ -698,7 +713,8 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
                   {"trials_to_target", s.trials_to_target},
                   {"trials_to_95_percent_of_plant_optimum", s.trials_to_95_percent},
                   {"stopped", s.stopped},
-                  {"stop_reason", s.stop_reason}};
+                  {"stop_reason", s.stop_reason},
+                  {"rig_lost", s.rig_lost}};
   if (s.open_loop_efficiency && s.best_efficiency)
     summary["improvement_over_open_loop"] = *s.best_efficiency / *s.open_loop_efficiency;
   if (plant_best && s.best_efficiency) {

@@ -69,7 +69,7 @@ class SimulatedRig : public TrialRig {
   }
 
   std::string prepare() override {
-    plant_.boot(now_);
+    if (!faults_.robot_unpowered) plant_.boot(now_);
     client_.enable(now_);
     while (start_ == kNotStarted) {
       if (now_ > 5000000)  // the controller must be streaming within 5 s

@@ -149,7 +149,8 @@ TrialResult run_trial(TrialRig& rig, const TrialSpec& spec, const TrialHost& hos
                       const optimizer::FluidModel& model_fluid) {
   TrialResult r;
   r.reason = rig.prepare();
-  if (!r.reason.empty()) return r;
+  r.not_started = !r.reason.empty();
+  if (r.not_started) return r;
   Sequence seq(rig, spec, host);
   while (seq.step(r)) {
   }

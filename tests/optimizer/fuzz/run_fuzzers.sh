@@ -11,8 +11,13 @@ if ! command -v clang++ >/dev/null; then
   echo "fuzzers cannot run: clang++ missing (package clang)"; exit 1
 fi
 mkdir -p "$out"
+# ccache keyed on paths relative to the sources, so that a fresh clone elsewhere hits the cache
+# of an earlier one (the objects are the fuzzers' own; their debug paths matter little).
 launcher=()
-command -v ccache >/dev/null && launcher=(ccache)
+if command -v ccache >/dev/null; then
+  launcher=(ccache)
+  export CCACHE_BASEDIR="$src" CCACHE_NOHASHDIR=1
+fi
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -I"$src/optimizer/include" -isystem /usr/include/eigen3)
 # What the reader and the evaluation need, and no more (the search and its gradients are not

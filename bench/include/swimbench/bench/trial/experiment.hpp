@@ -82,8 +82,11 @@ struct ExperimentSummary {
   // the two trials' per-cycle displacement) is a failed grade: the optimum was not one.
   std::optional<double> grade_tolerance;
   bool grade_failed = false;
-  bool stopped = false;  // by an e-stop: --resume continues
+  bool stopped = false;  // by an e-stop, or the rig lost (below): --resume continues
   std::string stop_reason;
+  // Stopped because the rig stayed unready (the robot or a node gone) for kTrialsToGiveUp trials
+  // in a row, rather than spending the budget on trials that cannot start: a failure (status 1).
+  bool rig_lost = false;
 };
 
 class ExperimentError : public std::runtime_error {

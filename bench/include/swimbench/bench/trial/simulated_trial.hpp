@@ -45,6 +45,7 @@ TrialSpec trial_spec(const optimizer::GaitFile& command, double period_s, int me
 struct SimulatedFaults {
   double bus_cut_at_s = -1;      // no host frame reaches the robot from then on
   double camera_dark_at_s = -1;  // the camera sees an empty tank from then on
+  bool robot_unpowered = false;  // the robot's board never boots: no controller answers
 };
 
 struct TrialResult {
@@ -61,6 +62,8 @@ struct TrialResult {
   // The tracked centre over the measured cycles: (t from the start of measuring, x, y), metres.
   std::vector<std::array<double, 3>> trajectory;
   bool aborted = false;  // by the safety supervisor (the reason says why)
+  // The rig was not ready (no robot streaming, a node missing): the trial never started.
+  bool not_started = false;
   // The actuators' positive work per measured cycle (J), from the power the robot reports (NaN
   // where it reports none), and the energy objective: displacement per joule (L / J).
   double energy_per_cycle = std::nan("");
