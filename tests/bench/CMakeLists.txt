@@ -44,10 +44,14 @@ swimbench_test(simulated_trial_tests integration simulated_trial_test.cpp)
 target_link_libraries(simulated_trial_tests PRIVATE swimbench_trial)
 swimbench_test(trial_store_tests integration trial_store_test.cpp)
 target_link_libraries(trial_store_tests PRIVATE swimbench_trial)
-add_test(NAME run_kill_resume
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_test.sh $<TARGET_FILE:swimbench>
-                 ${PROJECT_SOURCE_DIR}/examples)
-set_tests_properties(run_kill_resume PROPERTIES LABELS integration TIMEOUT 900)
+# Dozens of whole experiments: in the release pass only (under the sanitizers it alone took five
+# minutes; the experiment's code paths run there through the Experiment tests).
+if(NOT SWIMBENCH_SANITIZE)
+  add_test(NAME run_kill_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_test.sh $<TARGET_FILE:swimbench>
+                   ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(run_kill_resume PROPERTIES LABELS integration TIMEOUT 900)
+endif()
 swimbench_test(actuator_identification_tests integration actuator_identification_test.cpp)
 target_link_libraries(actuator_identification_tests PRIVATE swimbench_trial)
 swimbench_test(frequency_response_tests integration frequency_response_test.cpp)

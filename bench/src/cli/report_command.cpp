@@ -1,6 +1,7 @@
-// `swimbench report DIR [--screenshot FILE]`: one self-contained HTML page for an experiment
-// (figures embedded as PNG data, also written to DIR/figures/), read from the trial store and
-// the summary alone, so it can be made again at any time, also of a stopped experiment.
+// `swimbench report DIR [--out TO] [--screenshot FILE]`: one self-contained HTML page for an
+// experiment (figures embedded as PNG data, also written to DIR/figures/ or TO/figures/), read
+// from the trial store and the summary alone, so it can be made again at any time, also of a
+// stopped or read-only experiment.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -176,7 +177,7 @@ int make_report(const fs::path& dir, const fs::path& to, const std::string& scre
   json summary = json::object();
   if (fs::exists(dir / "summary.json"))
     summary = json::parse(read_all(dir / "summary.json"), nullptr, false);
-  if (summary.is_discarded()) summary = json::object();
+  if (!summary.is_object()) summary = json::object();  // unreadable or not a summary
   std::vector<TrialView> views;
   double plant_optimum = std::nan("");
   const TrialView* open_loop = nullptr;
