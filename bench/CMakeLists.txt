@@ -27,13 +27,14 @@ add_library(swimbench_cli STATIC
   src/cli/estop_command.cpp
   src/cli/lcm_estop.cpp
 )
+add_library(swimbench::cli ALIAS swimbench_cli)
 target_include_directories(swimbench_cli PUBLIC include)
 target_compile_definitions(swimbench_cli PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                                  SWIMBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision swimbench_plant
-                                           swimbench_trial
+target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision swimbench::plant
+                                           swimbench::trial
                                            PkgConfig::YAML_CPP
-                                           swimbench_lcmtypes CLI11::CLI11 Threads::Threads
+                                           swimbench::lcmtypes CLI11::CLI11 Threads::Threads
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
 
 # LCM message types: C++11 headers and Python modules generated from the same .lcm files.
@@ -52,6 +53,7 @@ add_custom_command(
   COMMENT "lcm-gen: C++ and Python message types")
 add_custom_target(swimbench_lcm_generate DEPENDS ${SWIMBENCH_LCM_HEADERS})
 add_library(swimbench_lcmtypes INTERFACE)
+add_library(swimbench::lcmtypes ALIAS swimbench_lcmtypes)
 add_dependencies(swimbench_lcmtypes swimbench_lcm_generate)
 target_include_directories(swimbench_lcmtypes SYSTEM INTERFACE ${SWIMBENCH_LCM_OUT})
 target_link_libraries(swimbench_lcmtypes INTERFACE PkgConfig::LCM)
@@ -64,9 +66,9 @@ set(SWIMBENCH_LCM_PYTHON ${SWIMBENCH_LCM_OUT}/python PARENT_SCOPE)
 add_library(swimbench_plant STATIC
   src/plant/actuator_dynamics.cpp
   src/plant/plant_config.cpp
-  src/nodes/actuate_config.cpp
+  src/plant/actuate_config.cpp
   src/plant/simulated_plant.cpp
-  src/nodes/actuator_map.cpp
+  src/plant/actuator_map.cpp
   src/plant/swimming_body.cpp
   src/plant/plant_body.cpp
   src/plant/rod_kinematics.cpp
@@ -74,6 +76,7 @@ add_library(swimbench_plant STATIC
   src/plant/elastic_body_step.cpp
   src/plant/elastic_body_shape.cpp
 )
+add_library(swimbench::plant ALIAS swimbench_plant)
 target_include_directories(swimbench_plant PUBLIC include)
 target_link_libraries(swimbench_plant PUBLIC swimbench::optimizer swimbench::drivers swimbench::vision
                                       PRIVATE PkgConfig::YAML_CPP
@@ -85,13 +88,14 @@ add_library(swimbench_trial STATIC src/trial/simulated_trial.cpp src/trial/trial
                                    src/trial/frequency_response.cpp src/trial/response_planner.cpp
                                    src/trial/gait_refiner.cpp src/trial/bayes_refiner.cpp src/trial/experiment.cpp
                                    src/trial/trial_measurement.cpp)
+add_library(swimbench::trial ALIAS swimbench_trial)
 target_include_directories(swimbench_trial PUBLIC include)
 target_compile_definitions(swimbench_trial PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swimbench_trial PUBLIC swimbench_plant PkgConfig::NLOPT
+target_link_libraries(swimbench_trial PUBLIC swimbench::plant PkgConfig::NLOPT
                                       PRIVATE PkgConfig::SQLITE3 PkgConfig::YAML_CPP
                                               nlohmann_json::nlohmann_json swimbench_flags)
 
 add_executable(swimbench src/cli/main.cpp)
 target_compile_definitions(swimbench PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swimbench PRIVATE swimbench_cli swimbench_flags)
+target_link_libraries(swimbench PRIVATE swimbench::cli swimbench_flags)
 set_target_properties(swimbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -6,12 +6,12 @@
 # the final fraction, whether the grade held, and the wall time. Each plant's camera is first
 # calibrated the tank's way (`calibrate views`, then `calibrate intrinsics` and `calibrate tank`),
 # and the lab's model of the robot is the plant's -actuate.yaml, never the plant file.
-#   [REFINER=bayes|bobyqa] scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
+#   [REFINER=bobyqa|bayes] scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
 trials=${2:-20}
-refiner=${REFINER:-bayes}  # the experiment's default
+refiner=${REFINER:-bobyqa}  # the experiment's default
 shift $(( $# > 2 ? 2 : $# ))
 plants=("$@")
 [ ${#plants[@]} -gt 0 ] || plants=(elastic-plant elastic-plant-high-re elastic-four-segments elastic-tapered

@@ -259,62 +259,113 @@ CanFrame ActuatorProtocol::encode_estop(std::uint8_t node, std::uint8_t counter)
   return f;
 }
 
+namespace {
+
+DecodedFrame decode_nmt(const CanFrame& f) {
+  if (f.fd || f.remote() || f.len != 2) return with_error(FrameKind::kNmt, DecodeError::kLength);
+  if (!known_nmt(f.data[0]) || f.data[1] > 127)
+    return with_error(FrameKind::kNmt, DecodeError::kRange);
+  DecodedFrame d;
+  d.kind = FrameKind::kNmt;
+  d.nmt = static_cast<NmtCommand>(f.data[0]);
+  d.target_node = f.data[1];
+  return d;
+}
+
+DecodedFrame decode_estop(const CanFrame& f) {
+  if (f.fd || f.remote() || f.len != 4) return with_error(FrameKind::kEstop, DecodeError::kLength);
+  if (f.data[0] != kEstopMagic) return with_error(FrameKind::kEstop, DecodeError::kFormat);
+  if (f.data[3] != frame_crc(f.id, f.data.data(), 3))
+    return with_error(FrameKind::kEstop, DecodeError::kChecksum);
+  DecodedFrame d;
+  d.kind = FrameKind::kEstop;
+  d.target_node = f.data[1];
+  d.counter = f.data[2];
+  return d;
+}
+
+DecodedFrame decode_emcy(const CanFrame& f) {
+  if (f.fd || f.remote() || f.len != 8) return with_error(FrameKind::kEmcy, DecodeError::kLength);
+  DecodedFrame d;
+  d.kind = FrameKind::kEmcy;
+  d.emcy.code = get_u16(&f.data[0]);
+  d.emcy.error_register = f.data[2];
+  d.emcy.channel = f.data[3];
+  d.emcy.reason = f.data[4] <= 7 ? static_cast<VentReason>(f.data[4]) : VentReason::kNone;
+  d.emcy.detail = get_u16(&f.data[5]);
+  return d;
+}
+
+// The node's heartbeat (state and, optionally, its vent reason) or the host's (state only).
+DecodedFrame decode_heartbeat(const CanFrame& f, bool node) {
+  const FrameKind kind = node ? FrameKind::kNodeHeartbeat : FrameKind::kHostHeartbeat;
+  if (f.fd || f.remote() || f.len < 1 || f.len > (node ? 2 : 1))
+    return with_error(kind, DecodeError::kLength);
+  if (!known_state(f.data[0])) return with_error(kind, DecodeError::kRange);
+  DecodedFrame d;
+  d.kind = kind;
+  d.state = static_cast<NodeState>(f.data[0]);
+  if (node && f.len == 2) {
+    if (f.data[1] > 7) return with_error(kind, DecodeError::kRange);
+    d.reason = static_cast<VentReason>(f.data[1]);
+  }
+  return d;
+}
+
+// A CAN FD block: every channel in one frame, the channel states packed in bytes 34..37.
+DecodedFrame decode_fd_block(const CanFrame& f, FrameKind kind, const ProtocolConfig& config) {
+  const bool is_command = kind == FrameKind::kCommand, is_status = kind == FrameKind::kStatus;
+  if (f.len != kFdPayloadLength) return with_error(kind, DecodeError::kLength);
+  if (is_command &&
+      f.data[kFdPayloadLength - 1] != frame_crc(f.id, f.data.data(), kFdPayloadLength - 1))
+    return with_error(kind, DecodeError::kChecksum);
+  if (f.data[1] != config.channels) return with_error(kind, DecodeError::kRange);
+  DecodedFrame d;
+  d.kind = kind;
+  d.block.counter = f.data[0];
+  d.block.first_channel = 0;
+  d.block.count = config.channels;
+  std::uint32_t bits = 0;
+  for (unsigned b = 0; b < 4; ++b) bits |= static_cast<std::uint32_t>(f.data[34 + b]) << (8 * b);
+  for (unsigned c = 0; c < config.channels; ++c) {
+    d.block.raw[c] = get_i16(&f.data[2 + 2 * c]);
+    if (is_status) d.block.state[c] = static_cast<ChannelState>((bits >> (2 * c)) & 3U);
+  }
+  return d;
+}
+
+// A classic block: up to three channels of group data[0] >> 4, their states in byte 7.
+DecodedFrame decode_classic_block(const CanFrame& f, FrameKind kind, const ProtocolConfig& config) {
+  const bool is_command = kind == FrameKind::kCommand, is_status = kind == FrameKind::kStatus;
+  if (f.len != 8) return with_error(kind, DecodeError::kLength);
+  if (is_command && f.data[7] != frame_crc(f.id, f.data.data(), 7))
+    return with_error(kind, DecodeError::kChecksum);
+  const unsigned group = f.data[0] >> 4;
+  if (group >= frames_per_tick(config)) return with_error(kind, DecodeError::kRange);
+  DecodedFrame d;
+  d.kind = kind;
+  d.block.counter = f.data[0] & 0xF;
+  d.block.first_channel = static_cast<std::uint8_t>(group * kChannelsPerClassicFrame);
+  const unsigned left = config.channels - d.block.first_channel;
+  d.block.count = static_cast<std::uint8_t>(left < kChannelsPerClassicFrame ? left : 3);
+  for (unsigned k = 0; k < d.block.count; ++k) {
+    d.block.raw[k] = get_i16(&f.data[1 + 2 * k]);
+    if (is_status) d.block.state[k] = static_cast<ChannelState>((f.data[7] >> (2 * k)) & 3U);
+  }
+  return d;
+}
+
+}  // namespace
+
 DecodedFrame ActuatorProtocol::decode(const CanFrame& f) const {
   if (f.extended() || f.error()) return {};
   const std::uint32_t id = f.arbitration_id();
   const std::uint8_t n = config_.node_id;
-  if (id == kNmtId) {
-    if (f.fd || f.remote() || f.len != 2) return with_error(FrameKind::kNmt, DecodeError::kLength);
-    if (!known_nmt(f.data[0]) || f.data[1] > 127) {
-      return with_error(FrameKind::kNmt, DecodeError::kRange);
-    }
-    DecodedFrame d;
-    d.kind = FrameKind::kNmt;
-    d.nmt = static_cast<NmtCommand>(f.data[0]);
-    d.target_node = f.data[1];
-    return d;
-  }
-  if (id == kEstopId) {
-    if (f.fd || f.remote() || f.len != 4) {
-      return with_error(FrameKind::kEstop, DecodeError::kLength);
-    }
-    if (f.data[0] != kEstopMagic) return with_error(FrameKind::kEstop, DecodeError::kFormat);
-    if (f.data[3] != frame_crc(f.id, f.data.data(), 3)) {
-      return with_error(FrameKind::kEstop, DecodeError::kChecksum);
-    }
-    DecodedFrame d;
-    d.kind = FrameKind::kEstop;
-    d.target_node = f.data[1];
-    d.counter = f.data[2];
-    return d;
-  }
-  if (id == kEmcyBase + n) {
-    if (f.fd || f.remote() || f.len != 8) return with_error(FrameKind::kEmcy, DecodeError::kLength);
-    DecodedFrame d;
-    d.kind = FrameKind::kEmcy;
-    d.emcy.code = get_u16(&f.data[0]);
-    d.emcy.error_register = f.data[2];
-    d.emcy.channel = f.data[3];
-    d.emcy.reason = f.data[4] <= 7 ? static_cast<VentReason>(f.data[4]) : VentReason::kNone;
-    d.emcy.detail = get_u16(&f.data[5]);
-    return d;
-  }
-  if (id == kHeartbeatBase + n || id == kHeartbeatBase + config_.host_id) {
-    const bool node = id == kHeartbeatBase + n;
-    const FrameKind kind = node ? FrameKind::kNodeHeartbeat : FrameKind::kHostHeartbeat;
-    if (f.fd || f.remote() || f.len < 1 || f.len > (node ? 2 : 1)) {
-      return with_error(kind, DecodeError::kLength);
-    }
-    if (!known_state(f.data[0])) return with_error(kind, DecodeError::kRange);
-    DecodedFrame d;
-    d.kind = kind;
-    d.state = static_cast<NodeState>(f.data[0]);
-    if (node && f.len == 2) {
-      if (f.data[1] > 7) return with_error(kind, DecodeError::kRange);
-      d.reason = static_cast<VentReason>(f.data[1]);
-    }
-    return d;
-  }
+  if (id == kNmtId) return decode_nmt(f);
+  if (id == kEstopId) return decode_estop(f);
+  if (id == kEmcyBase + n) return decode_emcy(f);
+  if (id == kHeartbeatBase + n || id == kHeartbeatBase + config_.host_id)
+    return decode_heartbeat(f, id == kHeartbeatBase + n);
   const bool is_command = id == kCommandBase + n || id == kCommandFdBase + n;
   const bool is_power = id == kPowerBase + n || id == kPowerFdBase + n;
   const bool is_status = id == kStatusBase + n || id == kStatusFdBase + n;
@@ -322,44 +373,9 @@ DecodedFrame ActuatorProtocol::decode(const CanFrame& f) const {
   const FrameKind kind =
       is_command ? FrameKind::kCommand : (is_power ? FrameKind::kPower : FrameKind::kStatus);
   const bool fd_id = id == kCommandFdBase + n || id == kStatusFdBase + n || id == kPowerFdBase + n;
-  if (f.remote() || fd_id != f.fd || fd_id != config_.fd) {
+  if (f.remote() || fd_id != f.fd || fd_id != config_.fd)
     return with_error(kind, DecodeError::kFormat);
-  }
-  DecodedFrame d;
-  d.kind = kind;
-  if (f.fd) {
-    if (f.len != kFdPayloadLength) return with_error(kind, DecodeError::kLength);
-    if (is_command &&
-        f.data[kFdPayloadLength - 1] != frame_crc(f.id, f.data.data(), kFdPayloadLength - 1)) {
-      return with_error(kind, DecodeError::kChecksum);
-    }
-    if (f.data[1] != config_.channels) return with_error(kind, DecodeError::kRange);
-    d.block.counter = f.data[0];
-    d.block.first_channel = 0;
-    d.block.count = config_.channels;
-    std::uint32_t bits = 0;
-    for (unsigned b = 0; b < 4; ++b) bits |= static_cast<std::uint32_t>(f.data[34 + b]) << (8 * b);
-    for (unsigned c = 0; c < config_.channels; ++c) {
-      d.block.raw[c] = get_i16(&f.data[2 + 2 * c]);
-      if (is_status) d.block.state[c] = static_cast<ChannelState>((bits >> (2 * c)) & 3U);
-    }
-    return d;
-  }
-  if (f.len != 8) return with_error(kind, DecodeError::kLength);
-  if (is_command && f.data[7] != frame_crc(f.id, f.data.data(), 7)) {
-    return with_error(kind, DecodeError::kChecksum);
-  }
-  const unsigned group = f.data[0] >> 4;
-  if (group >= frames_per_tick(config_)) return with_error(kind, DecodeError::kRange);
-  d.block.counter = f.data[0] & 0xF;
-  d.block.first_channel = static_cast<std::uint8_t>(group * kChannelsPerClassicFrame);
-  const unsigned left = config_.channels - d.block.first_channel;
-  d.block.count = static_cast<std::uint8_t>(left < kChannelsPerClassicFrame ? left : 3);
-  for (unsigned k = 0; k < d.block.count; ++k) {
-    d.block.raw[k] = get_i16(&f.data[1 + 2 * k]);
-    if (is_status) d.block.state[k] = static_cast<ChannelState>((f.data[7] >> (2 * k)) & 3U);
-  }
-  return d;
+  return f.fd ? decode_fd_block(f, kind, config_) : decode_classic_block(f, kind, config_);
 }
 
 }  // namespace swimbench::drivers

@@ -43,6 +43,18 @@ double LatenessStats::percentile(double p) const {
   return v[k];
 }
 
+void LatenessStats::record(std::uint64_t late_us) {
+  if (lateness_us.size() < kMaxTicks)
+    lateness_us.push_back(static_cast<std::uint32_t>(std::min<std::uint64_t>(late_us, UINT32_MAX)));
+}
+
+std::string LatenessStats::summary() const {
+  return std::to_string(lateness_us.size()) + " ticks, p50 " +
+         std::to_string(static_cast<long>(percentile(50))) + " us, p99 " +
+         std::to_string(static_cast<long>(percentile(99))) + " us, max " + std::to_string(max()) +
+         " us";
+}
+
 std::uint32_t LatenessStats::max() const {
   return lateness_us.empty() ? 0 : *std::max_element(lateness_us.begin(), lateness_us.end());
 }
@@ -94,7 +106,7 @@ void ActuatorLoop::run(const std::atomic<bool>& stop, std::uint64_t duration_us)
       if (before_tick) before_tick(now);
       client_.tick(now, sink);
       if (record_lateness && scheduled != 0) {
-        lateness_.lateness_us.push_back(static_cast<std::uint32_t>(now - scheduled));
+        lateness_.record(now - scheduled);
       }
     }
   }

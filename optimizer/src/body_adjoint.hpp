@@ -85,15 +85,13 @@ void pulled_back_metric(const BodyGeometry& geo, int rows, BodyState<T>& st) {
     }
 }
 
-// The body at shape b: kinematics (the trapezoidal backbone and its shape derivative), the row
-// block of every node side, H per block (the quadrature weights of every point the block takes
-// part in times that point's G; a mid point's G is the mean of two blocks and its weight is
-// shared), F = sum_q w_q G_q' mu G_q = sum over blocks of G' mu H, and the reported frame.
+// Kinematics at shape b: each node's tangent angles (both sides), the trapezoidal backbone and
+// its shape derivative.
 template <class T>
-void prepare_body(const BodyGeometry& geo, const T* b, int rows, BodyState<T>& st) {
+void body_kinematics(const BodyGeometry& geo, const T* b, BodyState<T>& st) {
   using std::cos;
   using std::sin;
-  const int m = geo.m, nodes = geo.nodes, d = 3 + m, blk = 3 * d;
+  const int m = geo.m, nodes = geo.nodes;
   const std::vector<bool>& jump = *geo.jump;
   for (auto* v : {&st.th_m, &st.th_p, &st.cos_m, &st.sin_m, &st.cos_p, &st.sin_p, &st.px, &st.py})
     v->resize(nodes);
@@ -125,8 +123,16 @@ void prepare_body(const BodyGeometry& geo, const T* b, int rows, BodyState<T>& s
       st.dpy[(n + 1) * m + i] = st.dpy[n * m + i] + half * (ca * ta + cb * tb);
     }
   }
-  // Blocks: node n's tail side at 2n, head side at 2n + 1 (filled at joints only; elsewhere the
-  // quadrature uses the tail-side block for both). [Ad_{g^-1}, shape part] of the node's frame.
+}
+
+// Blocks: node n's tail side at 2n, head side at 2n + 1 (filled at joints only; elsewhere the
+// quadrature uses the tail-side block for both). [Ad_{g^-1}, shape part] of the node's frame in
+// G; in H the quadrature weights of every point the block takes part in times that point's G
+// (a mid point's G is the mean of two blocks and its weight is shared).
+template <class T>
+void quadrature_blocks(const BodyGeometry& geo, BodyState<T>& st) {
+  const int m = geo.m, nodes = geo.nodes, d = 3 + m, blk = 3 * d;
+  const std::vector<bool>& jump = *geo.jump;
   st.g.resize(static_cast<std::size_t>(2 * nodes * blk));
   st.h.assign(st.g.size(), T(0.0));
   auto block = [&](int n, bool after, T* g) {
@@ -162,12 +168,15 @@ void prepare_body(const BodyGeometry& geo, const T* b, int rows, BodyState<T>& s
       }
     }
   }
-  st.f.assign(static_cast<std::size_t>(d * d), T(0.0));
-  with_size(d, [&](auto size) { pulled_back_metric<T, size()>(geo, rows, st); });
-  // Reported frame: centroid and mean tangent angle (trapezoid), the centroid's shape rate.
+}
+
+// Reported frame: centroid and mean tangent angle (trapezoid), the centroid's shape rate.
+template <class T>
+void reported_frame(const BodyGeometry& geo, BodyState<T>& st) {
+  const int m = geo.m;
   st.cx = st.cy = st.mean_theta = 0.0;
   st.rate.assign(2 * m, T(0.0));
-  for (int n = 0; n + 1 < nodes; ++n) {
+  for (int n = 0; n + 1 < geo.nodes; ++n) {
     const double half = geo.h[n] / 2.0;
     st.cx += half * (st.px[n] + st.px[n + 1]);
     st.cy += half * (st.py[n] + st.py[n + 1]);
@@ -177,6 +186,18 @@ void prepare_body(const BodyGeometry& geo, const T* b, int rows, BodyState<T>& s
       st.rate[2 * i + 1] += half * (st.dpy[n * m + i] + st.dpy[(n + 1) * m + i]);
     }
   }
+}
+
+// The body at shape b: kinematics, the row block of every node side and its quadrature weights,
+// F = sum_q w_q G_q' mu G_q = sum over blocks of G' mu H, and the reported frame.
+template <class T>
+void prepare_body(const BodyGeometry& geo, const T* b, int rows, BodyState<T>& st) {
+  const int d = 3 + geo.m;
+  body_kinematics(geo, b, st);
+  quadrature_blocks(geo, st);
+  st.f.assign(static_cast<std::size_t>(d * d), T(0.0));
+  with_size(d, [&](auto size) { pulled_back_metric<T, size()>(geo, rows, st); });
+  reported_frame(geo, st);
 }
 
 // Per block, Gamma = mu H S with S = P Q', then the block's own change read backwards: turning

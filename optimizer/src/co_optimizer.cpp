@@ -304,6 +304,65 @@ std::string termination(nlopt::result r) {
   }
 }
 
+nlopt::opt make_optimizer(nlopt::algorithm alg, int n, const OptimizeOptions& options) {
+  nlopt::opt opt(alg, static_cast<unsigned>(n));
+  if (alg == nlopt::AUGLAG) {
+    nlopt::opt local(nlopt::LD_LBFGS, static_cast<unsigned>(n));
+    local.set_xtol_rel(options.xtol_rel);
+    local.set_ftol_rel(options.ftol_rel);
+    opt.set_local_optimizer(local);
+  }
+  return opt;
+}
+
+// |gait value| <= bound on every knot (the modes' control points stay free); x starts inside.
+void bound_the_gait(nlopt::opt& opt, const DesignVariables& vars, double bound,
+                    Eigen::VectorXd& x) {
+  const auto n = static_cast<std::size_t>(vars.size());
+  std::vector<double> lo(n, -HUGE_VAL), hi(n, HUGE_VAL);
+  for (std::size_t i = 0; i < vars.start().gait.size(); ++i)
+    for (std::size_t k = 0; k < vars.start().gait[i].size(); ++k) {
+      const auto j = static_cast<std::size_t>(vars.gait_offset(static_cast<int>(i))) + k;
+      lo[j] = -bound;
+      hi[j] = bound;
+      x(static_cast<Eigen::Index>(j)) = std::clamp(x(static_cast<Eigen::Index>(j)), lo[j], hi[j]);
+    }
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+}
+
+std::string gradient_description(const std::string& gradient, Regime re) {
+  if (gradient == "lie-bracket")
+    return "lie-bracket (displacement from the Lie-bracket estimate; cost as exact)";
+  if (gradient != "exact") return "central differences on a frozen integration schedule";
+  return re == Regime::Low
+             ? "exact (SE(2) variation of the displacement, derivative of the cost; adjoint of "
+               "the body quadrature)"
+             : "exact (SE(2) variation of the displacement, derivative of the cost with the "
+               "metric's second derivatives along bdot and M^-1 F by dual numbers; adjoint of "
+               "the body quadrature)";
+}
+
+// The optimum's file, its evaluation as `evaluate` gives it, and its self-clearance.
+OptimizationResult result_at(const DesignVariables& vars, const OptimizeOptions& options,
+                             const Eigen::VectorXd& best) {
+  OptimizationResult r;
+  r.file = vars.to_file(best);
+  const SwimmerModel model(r.file.modes, r.file.fluid, options.segments);
+  EvaluationOptions eo;
+  eo.direction = options.direction;
+  eo.time_samples = options.time_samples;
+  eo.tolerance = options.tolerance;
+  eo.check_body_shapes = options.clearance > 0.0;
+  r.evaluation = evaluate(model, r.file.make_gait(), eo);
+  SelfCollisionOptions co;
+  if (options.clearance > 0.0) co.clearance = options.clearance;
+  r.min_distance = self_collision(model, r.file.make_gait(), co).min_distance;
+  r.algorithm = options.algorithm;
+  r.gradient = gradient_description(options.gradient, r.file.fluid.re);
+  return r;
+}
+
 }  // namespace
 
 void check_algorithm(const std::string& name) {
@@ -321,30 +380,12 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   }
   const nlopt::algorithm alg = algorithm_of(options.algorithm);
   const bool equality_ok = alg == nlopt::LD_SLSQP || alg == nlopt::AUGLAG;
-  nlopt::opt opt(alg, static_cast<unsigned>(n));
-  if (alg == nlopt::AUGLAG) {
-    nlopt::opt local(nlopt::LD_LBFGS, static_cast<unsigned>(n));
-    local.set_xtol_rel(options.xtol_rel);
-    local.set_ftol_rel(options.ftol_rel);
-    opt.set_local_optimizer(local);
-  }
+  nlopt::opt opt = make_optimizer(alg, n, options);
   Context ctx;
   ctx.problem = &problem;
   ctx.start = start;
   opt.set_max_objective(objective, &ctx);
-  if (options.gait_bound > 0.0) {
-    std::vector<double> lo(static_cast<std::size_t>(n), -HUGE_VAL),
-        hi(static_cast<std::size_t>(n), HUGE_VAL);
-    for (std::size_t i = 0; i < vars.start().gait.size(); ++i)
-      for (std::size_t k = 0; k < vars.start().gait[i].size(); ++k) {
-        const auto j = static_cast<std::size_t>(vars.gait_offset(static_cast<int>(i))) + k;
-        lo[j] = -options.gait_bound;
-        hi[j] = options.gait_bound;
-        x(static_cast<Eigen::Index>(j)) = std::clamp(x(static_cast<Eigen::Index>(j)), lo[j], hi[j]);
-      }
-    opt.set_lower_bounds(lo);
-    opt.set_upper_bounds(hi);
-  }
+  if (options.gait_bound > 0.0) bound_the_gait(opt, vars, options.gait_bound, x);
   if (options.clearance > 0.0)
     opt.add_inequality_constraint(collision_constraint, &ctx, 0.1 * Context::kFeasible);
 
@@ -391,37 +432,11 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   if (ctx.best_x.size() != n) term += "; no feasible point found, the last iterate is returned";
   for (const auto& s : scales) to_unit_scale(best, s);  // back on RMS 1 exactly
 
-  OptimizationResult r;
-  r.file = vars.to_file(best);
-  const SwimmerModel model(r.file.modes, r.file.fluid, options.segments);
-  EvaluationOptions eo;
-  eo.direction = options.direction;
-  eo.time_samples = options.time_samples;
-  eo.tolerance = options.tolerance;
-  eo.check_body_shapes = options.clearance > 0.0;
-  r.evaluation = evaluate(model, r.file.make_gait(), eo);
-  if (options.clearance > 0.0) {
-    SelfCollisionOptions co;
-    co.clearance = options.clearance;
-    r.min_distance = self_collision(model, r.file.make_gait(), co).min_distance;
-  } else {
-    r.min_distance = self_collision(model, r.file.make_gait()).min_distance;
-  }
+  OptimizationResult r = result_at(vars, options, best);
   r.iterations = ctx.iteration;
   r.evaluations = problem.evaluations();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.algorithm = options.algorithm;
   r.termination = term;
-  r.gradient = options.gradient == "lie-bracket"
-                   ? "lie-bracket (displacement from the Lie-bracket estimate; cost as exact)"
-               : options.gradient == "exact"
-                   ? (r.file.fluid.re == Regime::Low
-                          ? "exact (SE(2) variation of the displacement, derivative of the cost; "
-                            "adjoint of the body quadrature)"
-                          : "exact (SE(2) variation of the displacement, derivative of the cost "
-                            "with the metric's second derivatives along bdot and M^-1 F by dual "
-                            "numbers; adjoint of the body quadrature)")
-                   : "central differences on a frozen integration schedule";
   return r;
 }
 

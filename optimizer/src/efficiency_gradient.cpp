@@ -136,45 +136,83 @@ void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& mode
   out.cost_gradient = outer * grad;
 }
 
-}  // namespace
-
-PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd& x,
-                             const GradientOptions& o) {
-  const GaitFile f = vars.to_file(x);
-  const SwimmerModel model(f.modes, f.fluid, o.segments);
-  const Gait gait = f.make_gait();
-  const int m = model.mode_count(), n = vars.size();
-  const auto points = mode_points(vars);
+// d(cost)/dx at low Re: the cost is the mean of sqrt(bd' M bd) over the time samples.
+void low_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& model, const Gait& gait,
+                          const GradientOptions& o, GaitBasis& basis, const ModeProfiles& profiles,
+                          PartsGradient& out) {
+  const int m = model.mode_count();
   const auto dirs = shape_directions(model);
+  const auto& points = profiles.points;
   auto ws = model.make_workspace();
-  GaitBasis basis;
-  PartsGradient out;
-  out.displacement_gradient = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n);
-  out.cost_gradient = Eigen::RowVectorXd::Zero(n);
+  Eigen::VectorXd b(m), bd(m);
+  ModePointSums cost_sums(profiles, m);
+  double mean = 0.0;
+  for (int q = 0; q < o.time_samples; ++q) {
+    const double t = static_cast<double>(q) / o.time_samples;
+    gait.sample(t, b.data(), bd.data());
+    LocalQuantities at;
+    // Sensitivity of bd' dM bd.
+    const ShapeSensitivity sens = model.metric_sensitivity(b.data(), bd, bd, ws, &at);
+    const Eigen::MatrixXd& mm = at.metric;
+    const double power = std::max(0.0, bd.dot(mm * bd));  // as gait_cost
+    mean += std::sqrt(power) / o.time_samples;
+    if (!(power > 0.0)) continue;
+    const double scale = 1.0 / (2.0 * std::sqrt(power) * o.time_samples);
+    const Eigen::VectorXd mb = mm * bd;
+    for (int i = 0; i < m; ++i) {
+      const double dp = sens.dot(dirs[i]);
+      const int rows = static_cast<int>(vars.start().gait[static_cast<std::size_t>(i)].size());
+      for (int j = 0; j < rows; ++j) {
+        const auto bj = basis.at(rows, j, t);
+        out.cost_gradient(vars.gait_offset(i) + j) +=
+            scale * (dp * bj.value + 2.0 * mb(i) * bj.rate);
+      }
+    }
+    cost_sums.add(sens, b.data(), scale);
+  }
+  for (std::size_t k = 0; k < points.size(); ++k)
+    out.cost_gradient(points[k].index) += cost_sums.value(k);
+  out.cost = mean;
+}
 
-  // Displacement: poses at Gauss points of every knot interval.
-  std::vector<double> gx, gw, times, weights;
-  detail::gauss_legendre(o.gauss_points, gx, gw);
+// The Gauss points of every knot interval of the gait (times and weights over one cycle).
+void gauss_times(const Gait& gait, int gauss_points, std::vector<double>& times,
+                 std::vector<double>& weights) {
+  std::vector<double> gx, gw;
+  detail::gauss_legendre(gauss_points, gx, gw);
   const auto knots = gait.breakpoints();
   for (std::size_t k = 0; k + 1 < knots.size(); ++k)
-    for (int q = 0; q < o.gauss_points; ++q) {
+    for (int q = 0; q < gauss_points; ++q) {
       times.push_back(knots[k] + gx[q] * (knots[k + 1] - knots[k]));
       weights.push_back(gw[q] * (knots[k + 1] - knots[k]));
     }
+}
+
+// The displacement over one cycle and (o.displacement_gradient) its gradient: the end pose's
+// change is the sum over the Gauss points of lambda_r . (dA bd), lambda_r carried to the end.
+void displacement_gradient(const DesignVariables& vars, const SwimmerModel& model, const Gait& gait,
+                           const GradientOptions& o, GaitBasis& basis, const ModeProfiles& profiles,
+                           PartsGradient& out) {
+  const int m = model.mode_count();
+  const auto dirs = shape_directions(model);
+  const auto& points = profiles.points;
+  auto ws = model.make_workspace();
+  std::vector<double> times, weights;
+  gauss_times(gait, o.gauss_points, times, weights);
   std::vector<SE2> poses;
   const auto integration = exact_displacement(model, gait, o.tolerance, times, poses);
   out.displacement = integration.displacement;
   out.step_times = integration.step_times;
+  if (!o.displacement_gradient) return;
   const SE2 g1 = out.displacement, g1_inv = g1.inverse();
   Eigen::Matrix3d to_coordinates =
       Eigen::Matrix3d::Identity();  // body-frame change -> (x, y, theta)
   to_coordinates.topLeftCorner<2, 2>() << std::cos(g1.theta()), -std::sin(g1.theta()),
       std::sin(g1.theta()), std::cos(g1.theta());
   Eigen::VectorXd b(m), bd(m);
-  const ModeProfiles profiles(model, points);
   std::vector<ModePointSums> displacement_sums(3, ModePointSums(profiles, m));
   std::vector<Eigen::Vector3d> lambda(3);
-  for (std::size_t q = 0; o.displacement_gradient && q < times.size(); ++q) {
+  for (std::size_t q = 0; q < times.size(); ++q) {
     const double t = times[q];
     gait.sample(t, b.data(), bd.data());
     // Row r of the end pose's change is lambda_r . (dA bd) with lambda_r row r of w.
@@ -185,7 +223,7 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
     for (int r = 0; r < 3; ++r) {
       for (int i = 0; i < m; ++i) {
         const double u = sens[r].dot(dirs[i]), rate = lambda[r].dot(at.connection.col(i));
-        const int rows = static_cast<int>(f.gait[i].size());
+        const int rows = static_cast<int>(vars.start().gait[static_cast<std::size_t>(i)].size());
         for (int j = 0; j < rows; ++j) {
           const auto bj = basis.at(rows, j, t);
           out.displacement_gradient(r, vars.gait_offset(i) + j) += u * bj.value + rate * bj.rate;
@@ -194,44 +232,30 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
       displacement_sums[r].add(sens[r], b.data(), 1.0);
     }
   }
-  if (o.displacement_gradient)
-    for (int r = 0; r < 3; ++r)
-      for (std::size_t k = 0; k < points.size(); ++k)
-        out.displacement_gradient(r, points[k].index) += displacement_sums[r].value(k);
-
-  // Cost.
-  if (f.fluid.re == Regime::Low) {
-    ModePointSums cost_sums(profiles, m);
-    double mean = 0.0;
-    for (int q = 0; q < o.time_samples; ++q) {
-      const double t = static_cast<double>(q) / o.time_samples;
-      gait.sample(t, b.data(), bd.data());
-      LocalQuantities at;
-      // Sensitivity of bd' dM bd.
-      const ShapeSensitivity sens = model.metric_sensitivity(b.data(), bd, bd, ws, &at);
-      const Eigen::MatrixXd& mm = at.metric;
-      const double power = std::max(0.0, bd.dot(mm * bd));  // as gait_cost
-      mean += std::sqrt(power) / o.time_samples;
-      if (!(power > 0.0)) continue;
-      const double scale = 1.0 / (2.0 * std::sqrt(power) * o.time_samples);
-      const Eigen::VectorXd mb = mm * bd;
-      for (int i = 0; i < m; ++i) {
-        const double dp = sens.dot(dirs[i]);
-        const int rows = static_cast<int>(f.gait[i].size());
-        for (int j = 0; j < rows; ++j) {
-          const auto bj = basis.at(rows, j, t);
-          out.cost_gradient(vars.gait_offset(i) + j) +=
-              scale * (dp * bj.value + 2.0 * mb(i) * bj.rate);
-        }
-      }
-      cost_sums.add(sens, b.data(), scale);
-    }
+  for (int r = 0; r < 3; ++r)
     for (std::size_t k = 0; k < points.size(); ++k)
-      out.cost_gradient(points[k].index) += cost_sums.value(k);
-    out.cost = mean;
-  } else {
+      out.displacement_gradient(r, points[k].index) += displacement_sums[r].value(k);
+}
+
+}  // namespace
+
+PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd& x,
+                             const GradientOptions& o) {
+  const GaitFile f = vars.to_file(x);
+  const SwimmerModel model(f.modes, f.fluid, o.segments);
+  const Gait gait = f.make_gait();
+  const int n = vars.size();
+  GaitBasis basis;
+  PartsGradient out;
+  out.displacement_gradient = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n);
+  out.cost_gradient = Eigen::RowVectorXd::Zero(n);
+  const std::vector<ModePoint> points = mode_points(vars);  // the profiles refer to them
+  const ModeProfiles profiles(model, points);
+  displacement_gradient(vars, model, gait, o, basis, profiles, out);
+  if (f.fluid.re == Regime::Low)
+    low_re_cost_gradient(vars, model, gait, o, basis, profiles, out);
+  else
     high_re_cost_gradient(vars, model, gait, o, basis, profiles, out);
-  }
   return out;
 }
 

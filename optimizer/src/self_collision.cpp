@@ -70,6 +70,45 @@ SelfCollision self_collision(const SwimmerModel& model, const Gait& gait,
   return {min_d, smooth_max(gaps, o.sharpness, nullptr)};
 }
 
+namespace {
+
+// Gap = clearance - |p_a - p_b|, weighted by the smooth maximum's weights w (from w[q] on, q
+// advanced past this shape's pairs): back to the body points, then to the nodes they lie between.
+void gap_adjoint_at_nodes(const SelfCollisionOptions& o, const BodyPoints& pts,
+                          const std::vector<double>& w, std::size_t& q,
+                          std::vector<Eigen::Vector2d>& node_bar) {
+  std::fill(node_bar.begin(), node_bar.end(), Eigen::Vector2d::Zero());
+  for_far_pairs(o, [&](int a, int b) {
+    const Eigen::Vector2d diff = pts.p[a] - pts.p[b];
+    const double d = diff.norm();
+    const double wq = w[q++];
+    if (wq < 1e-300 || d <= 0.0) return;
+    const Eigen::Vector2d ga = -wq * diff / d;  // d gap / d p_a; d gap / d p_b = -ga
+    node_bar[pts.seg[a]] += (1.0 - pts.u[a]) * ga;
+    node_bar[pts.seg[a] + 1] += pts.u[a] * ga;
+    node_bar[pts.seg[b]] -= (1.0 - pts.u[b]) * ga;
+    node_bar[pts.seg[b] + 1] -= pts.u[b] * ga;
+  });
+}
+
+// p_{n+1} = p_n + h_n / 2 ((cos, sin) theta_after(n) + (cos, sin) theta_before(n + 1)), p_0 = 0:
+// theta_after(n) and theta_before(n + 1) move every node from n + 1 to the head.
+void angle_adjoints(const BodyShape& shape, const std::vector<Eigen::Vector2d>& node_bar,
+                    std::vector<double>& th_m_bar, std::vector<double>& th_p_bar) {
+  std::fill(th_m_bar.begin(), th_m_bar.end(), 0.0);
+  std::fill(th_p_bar.begin(), th_p_bar.end(), 0.0);
+  Eigen::Vector2d suffix = Eigen::Vector2d::Zero();
+  for (int n = static_cast<int>(node_bar.size()) - 2; n >= 0; --n) {
+    suffix += node_bar[n + 1];
+    const double half = 0.5 * (shape.s[n + 1] - shape.s[n]);
+    const double ta = shape.theta_after[n], tb = shape.theta_before[n + 1];
+    th_p_bar[n] += half * (-std::sin(ta) * suffix.x() + std::cos(ta) * suffix.y());
+    th_m_bar[n + 1] += half * (-std::sin(tb) * suffix.x() + std::cos(tb) * suffix.y());
+  }
+}
+
+}  // namespace
+
 SelfCollisionGradient self_collision_gradient(const DesignVariables& vars, const Eigen::VectorXd& x,
                                               int segments, const SelfCollisionOptions& o) {
   const GaitFile f = vars.to_file(x);
@@ -105,31 +144,8 @@ SelfCollisionGradient self_collision_gradient(const DesignVariables& vars, const
     const double t = static_cast<double>(j) / o.time_samples;
     const BodyShape& shape = shapes[j];
     const BodyPoints& pts = points[j];
-    // Gap = clearance - |p_a - p_b|: back to the body points, then to the nodes they lie between.
-    std::fill(node_bar.begin(), node_bar.end(), Eigen::Vector2d::Zero());
-    for_far_pairs(o, [&](int a, int b) {
-      const Eigen::Vector2d diff = pts.p[a] - pts.p[b];
-      const double d = diff.norm();
-      const double wq = w[q++];
-      if (wq < 1e-300 || d <= 0.0) return;
-      const Eigen::Vector2d ga = -wq * diff / d;  // d gap / d p_a; d gap / d p_b = -ga
-      node_bar[pts.seg[a]] += (1.0 - pts.u[a]) * ga;
-      node_bar[pts.seg[a] + 1] += pts.u[a] * ga;
-      node_bar[pts.seg[b]] -= (1.0 - pts.u[b]) * ga;
-      node_bar[pts.seg[b] + 1] -= pts.u[b] * ga;
-    });
-    // p_{n+1} = p_n + h_n / 2 ((cos, sin) theta_after(n) + (cos, sin) theta_before(n + 1)), p_0 =
-    // 0: theta_after(n) and theta_before(n + 1) move every node from n + 1 to the head.
-    std::fill(th_m_bar.begin(), th_m_bar.end(), 0.0);
-    std::fill(th_p_bar.begin(), th_p_bar.end(), 0.0);
-    Eigen::Vector2d suffix = Eigen::Vector2d::Zero();
-    for (int n = nodes - 2; n >= 0; --n) {
-      suffix += node_bar[n + 1];
-      const double half = 0.5 * (shape.s[n + 1] - shape.s[n]);
-      const double ta = shape.theta_after[n], tb = shape.theta_before[n + 1];
-      th_p_bar[n] += half * (-std::sin(ta) * suffix.x() + std::cos(ta) * suffix.y());
-      th_m_bar[n + 1] += half * (-std::sin(tb) * suffix.x() + std::cos(tb) * suffix.y());
-    }
+    gap_adjoint_at_nodes(o, pts, w, q, node_bar);
+    angle_adjoints(shape, node_bar, th_m_bar, th_p_bar);
     auto along = [&](const ShapeDirection& dir) {
       double g = 0.0;
       for (int n = 0; n < nodes; ++n)

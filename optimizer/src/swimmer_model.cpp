@@ -419,6 +419,43 @@ void SwimmerModel::evaluate(const double* b, Need need, LocalQuantities& out, Wo
   finish(need, centre, out, ws);
 }
 
+namespace {
+
+// Rank-3 update of the upper triangle of f (D x D, column-major; only the first kRows rows) with
+// w * G^T mu G for G = [r0; r1; r2], the rows of g.
+template <int D, int kRows, bool kRotational>
+inline void accumulate_outer(double* f, const double* g, double w, const double* mu) {
+  const double* r0 = g;
+  const double* r1 = g + D;
+  const double* r2 = g + 2 * D;
+  for (int c = 0; c < D; ++c) {
+    const double x0 = w * mu[0] * r0[c], x1 = w * mu[1] * r1[c],
+                 x2 = kRotational ? w * mu[2] * r2[c] : 0.0;
+    const int top = c < kRows ? c : kRows - 1;
+    for (int a = 0; a <= top; ++a)
+      f[c * D + a] += x0 * r0[a] + x1 * r1[a] + (kRotational ? x2 * r2[a] : 0.0);
+  }
+}
+
+// The three rows (x, y, theta in the body frame) of a node's velocity map G at tangent angle
+// (c, s) = (cos, sin) theta, position (px, py), shape derivative P of the position and tr of
+// the angle.
+template <int M>
+inline void build_node_rows(double c, double s, double px, double py, const double* P,
+                            const double* tr, double* g) {
+  constexpr int D = 3 + M;
+  g[0] = c, g[D] = -s, g[2 * D] = 0.0;
+  g[1] = s, g[D + 1] = c, g[2 * D + 1] = 0.0;
+  g[2] = s * px - c * py, g[D + 2] = c * px + s * py, g[2 * D + 2] = 1.0;
+  for (int i = 0; i < M; ++i) {
+    g[3 + i] = c * P[2 * i] + s * P[2 * i + 1];
+    g[D + 3 + i] = -s * P[2 * i] + c * P[2 * i + 1];
+    g[2 * D + 3 + i] = tr[i];
+  }
+}
+
+}  // namespace
+
 template <int M, bool kRotational, bool kAllRows>
 void SwimmerModel::fused_quadrature(const double* b, Workspace& ws, CentreSums& centre) const {
   constexpr int D = 3 + M;
@@ -427,31 +464,14 @@ void SwimmerModel::fused_quadrature(const double* b, Workspace& ws, CentreSums& 
   double f[D * D] = {};
   double bb[M];
   for (int i = 0; i < M; ++i) bb[i] = b[i];
-
-  // Rank-3 update of the upper triangle with w * G^T mu G for G = [r0; r1; r2].
+  const double mu[3] = {mu0, mu1, mu2};
   auto accumulate = [&](const double* g, double w) {
-    const double* r0 = g;
-    const double* r1 = g + D;
-    const double* r2 = g + 2 * D;
-    for (int c = 0; c < D; ++c) {
-      const double x0 = w * mu0 * r0[c], x1 = w * mu1 * r1[c],
-                   x2 = kRotational ? w * mu2 * r2[c] : 0.0;
-      const int top = c < kRows ? c : kRows - 1;
-      for (int a = 0; a <= top; ++a)
-        f[c * D + a] += x0 * r0[a] + x1 * r1[a] + (kRotational ? x2 * r2[a] : 0.0);
-    }
+    accumulate_outer<D, kRows, kRotational>(f, g, w, mu);
   };
   double px = 0.0, py = 0.0, P[2 * M] = {};
   double cx = 0.0, cy = 0.0, mt = 0.0, dc[2 * M] = {};
   auto build = [&](double c, double s, const double* tr, double* g) {
-    g[0] = c, g[D] = -s, g[2 * D] = 0.0;
-    g[1] = s, g[D + 1] = c, g[2 * D + 1] = 0.0;
-    g[2] = s * px - c * py, g[D + 2] = c * px + s * py, g[2 * D + 2] = 1.0;
-    for (int i = 0; i < M; ++i) {
-      g[3 + i] = c * P[2 * i] + s * P[2 * i + 1];
-      g[D + 3 + i] = -s * P[2 * i] + c * P[2 * i + 1];
-      g[2 * D + 3 + i] = tr[i];
-    }
+    build_node_rows<M>(c, s, px, py, P, tr, g);
   };
   double gprev[3 * D], gcur[3 * D], gmid[3 * D];
   double cprev = 1.0, sprev = 0.0, thprev = 0.0;

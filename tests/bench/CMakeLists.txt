@@ -1,4 +1,4 @@
-set(SWIMBENCH_TEST_LIBS swimbench_cli)
+set(SWIMBENCH_TEST_LIBS swimbench::cli)
 swimbench_test(cli_tests integration cli_test.cpp)
 add_dependencies(cli_tests swimbench)
 swimbench_test(can_cli_tests integration can_cli_test.cpp)
@@ -7,9 +7,9 @@ swimbench_test(vision_cli_tests integration vision_cli_test.cpp)
 add_dependencies(vision_cli_tests swimbench)
 target_link_libraries(vision_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 swimbench_test(plant_tests integration plant_test.cpp)
-target_link_libraries(plant_tests PRIVATE swimbench_plant)
+target_link_libraries(plant_tests PRIVATE swimbench::plant)
 swimbench_test(lcm_types_tests unit lcm_types_test.cpp)
-target_link_libraries(lcm_types_tests PRIVATE swimbench_lcmtypes)
+target_link_libraries(lcm_types_tests PRIVATE swimbench::lcmtypes)
 # The plant node with LCM in a private network namespace (needs root for unshare -n).
 add_test(NAME plant_node_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plant_node_test.sh $<TARGET_FILE:swimbench>
@@ -28,12 +28,12 @@ add_test(NAME actuate_plant_lcm
                  ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(actuate_plant_lcm PROPERTIES LABELS integration TIMEOUT 90 RUN_SERIAL TRUE)
 swimbench_test(actuator_map_tests unit actuator_map_test.cpp)
-target_link_libraries(actuator_map_tests PRIVATE swimbench_lcmtypes)
+target_link_libraries(actuator_map_tests PRIVATE swimbench::lcmtypes)
 swimbench_test(launch_tests integration launch_test.cpp)
 add_dependencies(launch_tests swimbench)
 swimbench_test(lcm_log_tests integration lcm_log_test.cpp)
 add_dependencies(lcm_log_tests swimbench)
-target_link_libraries(lcm_log_tests PRIVATE swimbench_lcmtypes nlohmann_json::nlohmann_json)
+target_link_libraries(lcm_log_tests PRIVATE swimbench::lcmtypes nlohmann_json::nlohmann_json)
 add_test(NAME track_node_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/track_node_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples/plant.yaml ${PROJECT_SOURCE_DIR}/examples/actuate.yaml
@@ -41,9 +41,9 @@ add_test(NAME track_node_lcm
                  ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(track_node_lcm PROPERTIES LABELS integration TIMEOUT 90 RUN_SERIAL TRUE)
 swimbench_test(simulated_trial_tests integration simulated_trial_test.cpp)
-target_link_libraries(simulated_trial_tests PRIVATE swimbench_trial)
+target_link_libraries(simulated_trial_tests PRIVATE swimbench::trial)
 swimbench_test(trial_store_tests integration trial_store_test.cpp)
-target_link_libraries(trial_store_tests PRIVATE swimbench_trial)
+target_link_libraries(trial_store_tests PRIVATE swimbench::trial)
 # Dozens of whole experiments: in the release pass only (under the sanitizers it alone took five
 # minutes; the experiment's code paths run there through the Experiment tests).
 if(NOT SWIMBENCH_SANITIZE)
@@ -53,11 +53,11 @@ if(NOT SWIMBENCH_SANITIZE)
   set_tests_properties(run_kill_resume PROPERTIES LABELS integration TIMEOUT 900)
 endif()
 swimbench_test(actuator_identification_tests integration actuator_identification_test.cpp)
-target_link_libraries(actuator_identification_tests PRIVATE swimbench_trial)
+target_link_libraries(actuator_identification_tests PRIVATE swimbench::trial)
 swimbench_test(frequency_response_tests integration frequency_response_test.cpp)
-target_link_libraries(frequency_response_tests PRIVATE swimbench_trial)
+target_link_libraries(frequency_response_tests PRIVATE swimbench::trial)
 swimbench_test(experiment_tests integration experiment_test.cpp)
-target_link_libraries(experiment_tests PRIVATE swimbench_trial nlohmann_json::nlohmann_json)
+target_link_libraries(experiment_tests PRIVATE swimbench::trial nlohmann_json::nlohmann_json)
 add_test(NAME estop_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estop_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
@@ -78,11 +78,11 @@ if(NOT SWIMBENCH_SANITIZE)
   set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)
 endif()
 swimbench_test(gait_refiner_tests unit gait_refiner_test.cpp)
-target_link_libraries(gait_refiner_tests PRIVATE swimbench_trial)
+target_link_libraries(gait_refiner_tests PRIVATE swimbench::trial)
 swimbench_test(elastic_body_tests unit elastic_body_test.cpp)
-target_link_libraries(elastic_body_tests PRIVATE swimbench_plant)
+target_link_libraries(elastic_body_tests PRIVATE swimbench::plant)
 swimbench_test(elastic_plant_tests integration elastic_plant_test.cpp)
-target_link_libraries(elastic_plant_tests PRIVATE swimbench_trial)
+target_link_libraries(elastic_plant_tests PRIVATE swimbench::trial)
 # Not in sanitizer builds: its grading search is hundreds of simulated trials; the same code
 # runs there in experiment_tests and PlantGrader (simulated_trial_tests).
 if(NOT SWIMBENCH_SANITIZE)

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "../../bench/src/nodes/gait_plan_message.hpp"
-#include "swimbench/bench/nodes/actuator_map.hpp"
+#include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 
 namespace swimbench::bench {

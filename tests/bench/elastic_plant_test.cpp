@@ -10,7 +10,7 @@
 #include <regex>
 #include <sstream>
 
-#include "swimbench/bench/nodes/actuate_config.hpp"
+#include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/bench/plant/simulated_plant.hpp"
 

@@ -63,9 +63,9 @@ TEST(Experiment, ClosesTheGapToTheMismatchedPlantWithinAFewTrials) {
   const TrialStore store((tmp.path / "run/trials.sqlite").string());
   const auto trials = store.trials();
   ASSERT_EQ(trials.size(), 8u);
-  EXPECT_EQ(trials[0].kind, "open-loop");
-  for (int i = 1; i <= 4; ++i) EXPECT_EQ(trials[i].kind, "identify");  // one per actuator
-  EXPECT_EQ(trials[5].kind, "model-refit");
+  EXPECT_EQ(trials[0].kind, TrialKind::kOpenLoop);
+  for (int i = 1; i <= 4; ++i) EXPECT_EQ(trials[i].kind, TrialKind::kIdentify);  // one per actuator
+  EXPECT_EQ(trials[5].kind, TrialKind::kModelRefit);
   EXPECT_FALSE(trials[7].valid);
   EXPECT_NE(trials[7].reason.find("tracking lost"), std::string::npos) << trials[7].reason;
   EXPECT_TRUE(std::isnan(trials[7].efficiency));

@@ -195,7 +195,24 @@ TEST(ResponsePlanner, ModelledWorkOfAnInstantActuatorIsItsHandDerivedValue) {
   Eigen::MatrixXd u(kSamples, 1);
   for (int k = 0; k < kSamples; ++k) u(k, 0) = a * std::cos(2 * M_PI * k / kSamples);
   EXPECT_NEAR(modelled_work(m, u), a * a * ww, 0.01 * a * a * ww);
-  EXPECT_NEAR(fit_energy_scale({{2.0, 4.0}, {1.0, 2.0}, {std::nan(""), 7.0}}), 2.0, 1e-12);
+  EXPECT_NEAR(fit_scale({{2.0, 4.0}, {1.0, 2.0}, {std::nan(""), 7.0}}), 2.0, 1e-12);
+}
+
+// The scale of modelled to measured (work to joules, displacement to displacement): least squares
+// through zero, its misfit, and no scale when the model has the sign wrong or nothing is known.
+TEST(ResponsePlanner, ScalesTheModelToWhatTheTrialsMeasured) {
+  // Backward swimmers the model overpredicts by two: the scale is 0.5, whatever the sign.
+  const std::vector<std::pair<double, double>> back = {{-0.02, -0.01}, {-0.04, -0.02}};
+  EXPECT_NEAR(fit_scale(back), 0.5, 1e-12);
+  EXPECT_NEAR(relative_fit_residual(back, 0.5), 0.0, 1e-12);
+  // By hand: pairs (1, 1) and (1, 3) give scale 2 and misfit sqrt((1 + 1) / (1 + 9)).
+  const std::vector<std::pair<double, double>> spread = {{1.0, 1.0}, {1.0, 3.0}};
+  EXPECT_NEAR(fit_scale(spread), 2.0, 1e-12);
+  EXPECT_NEAR(relative_fit_residual(spread, 2.0), std::sqrt(0.2), 1e-12);
+  EXPECT_EQ(fit_scale({{0.01, -0.01}, {0.02, -0.03}}), 1.0);  // the sign wrong
+  EXPECT_EQ(fit_scale({}), 1.0);
+  EXPECT_EQ(fit_scale({{std::nan(""), 1.0}, {0.0, 2.0}}), 1.0);
+  EXPECT_EQ(relative_fit_residual({}, 1.0), 0.0);
 }
 
 // A robot whose actuators bend exactly as the paper's two-mode optimum's modes, instantly: the

@@ -134,5 +134,54 @@ TEST(GaitRefiner, TheSubspaceScalesAndShiftsTheGait) {
   EXPECT_THROW(gait_at(f, {1.0, 1.0}), std::invalid_argument);
 }
 
+// Three variables sin(2 pi t), as a robot of three actuators.
+optimizer::GaitFile three_variable_gait() {
+  optimizer::GaitFile f = two_variable_gait();
+  f.modes.push_back(optimizer::ShapeMode::spline({1, 0, 1, 0}));
+  f.gait.assign(3, std::vector<double>(10));
+  for (auto& row : f.gait)
+    for (int k = 0; k < 10; ++k) row[static_cast<std::size_t>(k)] = std::sin(2 * M_PI * k / 10.0);
+  return f;
+}
+
+TEST(GaitRefiner, EveryLaterVariableHasItsOwnPhase) {
+  // A robot of three actuators tunes each later one's phase: 2m - 1 numbers.
+  const optimizer::GaitFile f = three_variable_gait();
+  EXPECT_EQ(open_loop_point(f), (std::vector<double>{1, 1, 1, 0, 0}));
+  const auto [lo, hi] = refine_bounds(3);
+  EXPECT_EQ(lo, (std::vector<double>{0.5, 0.5, 0.5, -0.15, -0.15}));
+  EXPECT_EQ(hi, (std::vector<double>{1.5, 1.5, 1.5, 0.15, 0.15}));
+  const optimizer::GaitFile g = gait_at(f, {1.0, 2.0, 1.0, 0.1, -0.2});
+  for (int k = 0; k < 10; ++k) {
+    const double t = k / 10.0;
+    EXPECT_NEAR(g.gait[0][static_cast<std::size_t>(k)], std::sin(2 * M_PI * t), 1e-12);
+    EXPECT_NEAR(g.gait[1][static_cast<std::size_t>(k)], 2 * std::sin(2 * M_PI * (t - 0.1)), 2e-2);
+    EXPECT_NEAR(g.gait[2][static_cast<std::size_t>(k)], std::sin(2 * M_PI * (t + 0.2)), 1e-2);
+  }
+}
+
+// Both searches over five numbers (three scales, two phases): a bowl with its top inside the
+// bounds, every point asked for of the subspace's size and within its bounds.
+TEST(GaitRefiner, BothSearchesClimbInTheSubspaceOfThreeVariables) {
+  const std::vector<double> top = {1.1, 0.9, 1.2, 0.05, -0.04};
+  const auto [lo, hi] = refine_bounds(3);
+  auto bowl5 = [&](const std::vector<double>& p) {
+    EXPECT_EQ(p.size(), 5u);
+    double d = 0.0;
+    for (std::size_t i = 0; i < 5; ++i) {
+      EXPECT_GE(p[i], lo[i] - 1e-12);
+      EXPECT_LE(p[i], hi[i] + 1e-12);
+      d += (i < 3 ? 1.0 : 4.0) * std::pow(p[i] - top[i], 2);
+    }
+    return RefineStep{true, 0.25 - d};
+  };
+  const double start = bowl5(open_loop_point(three_variable_gait())).efficiency;
+  const RefineResult a = refine_gait(three_variable_gait(), 60, bowl5);
+  EXPECT_GT(a.best_efficiency, start);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(a.best[i], top[i], i < 3 ? 0.05 : 0.03) << i;
+  const RefineResult b = refine_gait_bayes(three_variable_gait(), 20, bowl5);
+  EXPECT_GT(b.best_efficiency, start);
+}
+
 }  // namespace
 }  // namespace swimbench::bench

@@ -32,7 +32,7 @@ fs::path scratch(const std::string& name) {
 StoredTrial trial(int i) {
   StoredTrial t;
   t.index = i;
-  t.kind = i % 3 == 0 ? "identify" : "refine";
+  t.kind = i % 3 == 0 ? TrialKind::kIdentify : TrialKind::kRefine;
   for (int k = 0; k < 20; ++k) t.parameters.push_back(i + 0.1 * k);
   t.started_s = 1.8e9 + i;
   t.finished_s = 1.8e9 + i + 0.5;

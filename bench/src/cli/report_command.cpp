@@ -161,68 +161,63 @@ std::string spread(const json& d) {
          std::to_string(v.size()) + ")";
 }
 
-int make_report(const fs::path& dir, const fs::path& to, const std::string& screenshot,
-                std::ostream& out) {
-  const fs::path store_path = dir / "trials.sqlite";
-  if (!fs::exists(store_path)) {
-    std::cerr << "swimbench report: " << dir.string() << ": no trial store (trials.sqlite)\n";
-    return 2;
-  }
-  const TrialStore store = TrialStore::read_only(store_path.string());
-  const std::vector<StoredTrial> trials = store.trials();
-  if (trials.empty()) {
-    std::cerr << "swimbench report: " << dir.string() << ": the experiment has no trial yet\n";
-    return 2;
-  }
+// What the report shows, read from the experiment directory alone.
+struct ReportData {
+  std::vector<StoredTrial> trials;
+  std::vector<TrialView> views;  // one per trial, pointing into `trials`
   json summary = json::object();
-  if (fs::exists(dir / "summary.json"))
-    summary = json::parse(read_all(dir / "summary.json"), nullptr, false);
-  if (!summary.is_object()) summary = json::object();  // unreadable or not a summary
-  std::vector<TrialView> views;
-  double plant_optimum = std::nan("");
+  std::string version, config;
   const TrialView* open_loop = nullptr;
   const TrialView* best = nullptr;
   const TrialView* grade = nullptr;
-  views.reserve(trials.size());
-  for (const auto& t : trials) {
+  double plant_optimum = std::nan("");
+  double sign = 1.0;
+};
+
+// The trials and summary of DIR into `d` (which must not move after: its views point into it),
+// and the open-loop, best and grading trials as the summary picks them; an error line otherwise.
+std::string read_report_data(const fs::path& dir, ReportData& d) {
+  const fs::path store_path = dir / "trials.sqlite";
+  if (!fs::exists(store_path)) return dir.string() + ": no trial store (trials.sqlite)";
+  const TrialStore store = TrialStore::read_only(store_path.string());
+  d.trials = store.trials();
+  if (d.trials.empty()) return dir.string() + ": the experiment has no trial yet";
+  d.version = store.meta("version").value_or("?");
+  d.config = store.meta("config").value_or("?");
+  if (fs::exists(dir / "summary.json"))
+    d.summary = json::parse(read_all(dir / "summary.json"), nullptr, false);
+  if (!d.summary.is_object()) d.summary = json::object();  // unreadable or not a summary
+  d.views.reserve(d.trials.size());
+  for (const auto& t : d.trials) {
     TrialView v{&t, json::parse(t.details, nullptr, false)};
     if (v.details.is_discarded()) v.details = json::object();
-    views.push_back(std::move(v));
+    d.views.push_back(std::move(v));
   }
   // The best as the experiment's summary picks it: on the floored efficiency.
-  const double floor = summary.value("min_displacement", json(0.0)).is_number()
-                           ? summary["min_displacement"].get<double>()
+  const double floor = d.summary.value("min_displacement", json(0.0)).is_number()
+                           ? d.summary["min_displacement"].get<double>()
                            : 0.0;
   BestTrial ranking;
-  for (const auto& v : views) {
+  for (const auto& v : d.views) {
     const StoredTrial& t = *v.trial;
     if (!t.valid) continue;
-    if (t.kind == "plant-optimum") {
-      grade = &v;
-      plant_optimum = t.efficiency;
+    if (t.kind == TrialKind::kPlantOptimum) {
+      d.grade = &v;
+      d.plant_optimum = t.efficiency;
       continue;
     }
-    if (t.kind == "open-loop") open_loop = &v;
+    if (t.kind == TrialKind::kOpenLoop) d.open_loop = &v;
     if (ranking.offer(t.efficiency, floored_efficiency(t.efficiency, t.displacement, floor)))
-      best = &v;
+      d.best = &v;
   }
-  const double sign = ranking.sign();
+  d.sign = ranking.sign();
+  return {};
+}
 
-  std::error_code ec;
-  fs::create_directories(to / "figures", ec);
-  if (ec || ::access((to / "figures").c_str(), W_OK) != 0) {
-    std::cerr << "swimbench report: cannot write into " << to.string()
-              << " (read-only?); --out DIR writes the report elsewhere\n";
-    return 2;
-  }
-  std::vector<std::pair<std::string, std::string>> figures;  // file, caption
-  learning_curve((to / "figures/learning_curve.png").string(), trials, sign, plant_optimum);
-  figures.push_back({"learning_curve.png",
-                     "Learning curve: the best measured efficiency so far against the trial."});
-  measured_against_predicted((to / "figures/measured_vs_predicted.png").string(), trials);
-  figures.push_back({"measured_vs_predicted.png",
-                     "Measured efficiency against what the host's model predicted for the same "
-                     "command (its believed actuator shapes, unit gains, no lag, its fluid)."});
+using Figures = std::vector<std::pair<std::string, std::string>>;  // file, caption
+
+// The commanded and measured curvature fields of the open-loop and best trials, when known.
+void add_field_figure(const ReportData& d, const fs::path& to, Figures& figures) {
   std::vector<FieldPanel> panels;
   auto add_fields = [&](const TrialView* v, const std::string& name) {
     if (!v || !v->details.contains("command")) return;
@@ -233,15 +228,19 @@ int make_report(const fs::path& dir, const fs::path& to, const std::string& scre
     panels.push_back({name + ": commanded", commanded_field(command, bins, points)});
     panels.push_back({name + ": measured", measured});
   };
-  add_fields(open_loop, "open loop (trial " +
-                            std::to_string(open_loop ? open_loop->trial->index + 1 : 0) + ")");
-  add_fields(best, "best (trial " + std::to_string(best ? best->trial->index + 1 : 0) + ")");
-  if (!panels.empty()) {
-    field_panels((to / "figures/curvature_fields.png").string(), panels);
-    figures.push_back({"curvature_fields.png",
-                       "Curvature fields over one cycle (s from tail, bottom, to head, top): "
-                       "what the host commanded and the camera's phase-averaged measurement."});
-  }
+  auto number = [](const TrialView* v) { return std::to_string(v ? v->trial->index + 1 : 0); };
+  add_fields(d.open_loop, "open loop (trial " + number(d.open_loop) + ")");
+  add_fields(d.best, "best (trial " + number(d.best) + ")");
+  if (panels.empty()) return;
+  field_panels((to / "figures/curvature_fields.png").string(), panels);
+  figures.push_back({"curvature_fields.png",
+                     "Curvature fields over one cycle (s from tail, bottom, to head, top): "
+                     "what the host commanded and the camera's phase-averaged measurement."});
+}
+
+// The tracked trajectories of the open-loop, best and grading trials in the tank.
+void add_trajectory_figure(const ReportData& d, const fs::path& dir, const fs::path& to,
+                           Figures& figures) {
   Tank tank;
   if (fs::exists(dir / "plant.yaml")) {
     try {
@@ -258,23 +257,29 @@ int make_report(const fs::path& dir, const fs::path& to, const std::string& scre
         tr.points.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
     traces.push_back(std::move(tr));
   };
-  add_trace(open_loop, "open loop");
-  add_trace(best, "best");
-  add_trace(grade, "plant optimum");
+  add_trace(d.open_loop, "open loop");
+  add_trace(d.best, "best");
+  add_trace(d.grade, "plant optimum");
   trajectories((to / "figures/trajectory.png").string(), tank, traces);
   figures.push_back(
       {"trajectory.png", "The swimmer's tracked trajectory over the measured cycles."});
+}
 
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-    << "<title>swimbench experiment " << escape(dir.filename().string()) << "</title><style>"
-    << "body{font-family:sans-serif;margin:2em;color:#222;max-width:1100px}"
-    << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
-    << "text-align:right}th{background:#eee}td.l{text-align:left}tr.invalid{color:#b00}"
-    << "figure{margin:1.5em 0}figcaption{font-size:90%;color:#555}</style></head><body>\n";
-  h << "<h1>swimbench experiment: " << escape(fs::absolute(dir).filename().string()) << "</h1>\n";
-  h << "<p>swimbench " << escape(store.meta("version").value_or("?")) << "; configuration "
-    << escape(store.meta("config").value_or("?")) << "</p>\n<h2>Summary</h2>\n<table>\n";
+Figures render_figures(const ReportData& d, const fs::path& dir, const fs::path& to) {
+  Figures figures;
+  learning_curve((to / "figures/learning_curve.png").string(), d.trials, d.sign, d.plant_optimum);
+  figures.push_back({"learning_curve.png",
+                     "Learning curve: the best measured efficiency so far against the trial."});
+  measured_against_predicted((to / "figures/measured_vs_predicted.png").string(), d.trials);
+  figures.push_back({"measured_vs_predicted.png",
+                     "Measured efficiency against what the host's model predicted for the same "
+                     "command (its believed actuator shapes, unit gains, no lag, its fluid)."});
+  add_field_figure(d, to, figures);
+  add_trajectory_figure(d, dir, to, figures);
+  return figures;
+}
+
+void summary_table(const json& summary, std::ostream& h) {
   auto srow = [&](const std::string& k, const std::string& v) {
     h << "<tr><td class=\"l\">" << k << "</td><td>" << v << "</td></tr>\n";
   };
@@ -282,6 +287,7 @@ int make_report(const fs::path& dir, const fs::path& to, const std::string& scre
     return summary.contains(key) && summary[key].is_number() ? num(summary[key].get<double>(), f)
                                                              : std::string("&ndash;");
   };
+  h << "<table>\n";
   srow("trials (valid)", sval("trials", "%.0f") + " (" + sval("valid_trials", "%.0f") + ")");
   srow("open-loop model optimum, measured", sval("open_loop_efficiency"));
   srow("best measured", sval("best_efficiency") + " (trial " + sval("best_trial", "%.0f") + ")");
@@ -296,60 +302,105 @@ int make_report(const fs::path& dir, const fs::path& to, const std::string& scre
   if (summary.value("stopped", false))
     srow("stopped", escape(summary.value("stop_reason", "")) + " (--resume continues)");
   h << "</table>\n";
-  for (const auto& [file, caption] : figures) {
-    h << "<figure><img alt=\"" << file << "\" src=\"data:image/png;base64,"
-      << base64(read_all(to / "figures" / file)) << "\"><figcaption>" << escape(caption)
-      << "</figcaption></figure>\n";
-  }
+}
+
+void trial_table(const std::vector<TrialView>& views, std::ostream& h) {
   h << "<h2>Trials</h2>\n<table><tr><th>trial</th><th>kind</th><th>valid</th><th>reason</th>"
     << "<th>displacement (L/cycle)</th><th>truth (L/cycle)</th><th>cost</th>"
     << "<th>efficiency</th><th>spread over cycles</th><th>predicted</th><th>seconds</th></tr>\n";
   for (const auto& v : views) {
     const StoredTrial& t = *v.trial;
     h << "<tr" << (t.valid ? "" : " class=\"invalid\"") << "><td>" << t.index + 1
-      << "</td><td class=\"l\">" << escape(t.kind) << "</td><td>" << (t.valid ? "yes" : "no")
-      << "</td><td class=\"l\">" << escape(t.reason) << "</td><td>" << num(t.displacement)
-      << "</td><td>" << num(t.truth_displacement) << "</td><td>" << num(t.cost) << "</td><td>"
-      << num(t.efficiency) << "</td><td>" << spread(v.details) << "</td><td>"
-      << num(t.predicted_efficiency) << "</td><td>" << num(t.finished_s - t.started_s, "%.1f")
-      << "</td></tr>\n";
+      << "</td><td class=\"l\">" << escape(describe(t.kind)) << "</td><td>"
+      << (t.valid ? "yes" : "no") << "</td><td class=\"l\">" << escape(t.reason) << "</td><td>"
+      << num(t.displacement) << "</td><td>" << num(t.truth_displacement) << "</td><td>"
+      << num(t.cost) << "</td><td>" << num(t.efficiency) << "</td><td>" << spread(v.details)
+      << "</td><td>" << num(t.predicted_efficiency) << "</td><td>"
+      << num(t.finished_s - t.started_s, "%.1f") << "</td></tr>\n";
   }
-  h << "</table>\n<p>Efficiency: displacement per cycle (tracked, body lengths, forward) over the "
+  h << "</table>\n";
+}
+
+// The page: summary, the figures embedded as PNG data, the trial table.
+std::string render_html(const ReportData& d, const Figures& figures, const fs::path& dir,
+                        const fs::path& to) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+    << "<title>swimbench experiment " << escape(dir.filename().string()) << "</title><style>"
+    << "body{font-family:sans-serif;margin:2em;color:#222;max-width:1100px}"
+    << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
+    << "text-align:right}th{background:#eee}td.l{text-align:left}tr.invalid{color:#b00}"
+    << "figure{margin:1.5em 0}figcaption{font-size:90%;color:#555}</style></head><body>\n";
+  h << "<h1>swimbench experiment: " << escape(fs::absolute(dir).filename().string()) << "</h1>\n";
+  h << "<p>swimbench " << escape(d.version) << "; configuration " << escape(d.config)
+    << "</p>\n<h2>Summary</h2>\n";
+  summary_table(d.summary, h);
+  for (const auto& [file, caption] : figures) {
+    h << "<figure><img alt=\"" << file << "\" src=\"data:image/png;base64,"
+      << base64(read_all(to / "figures" / file)) << "\"><figcaption>" << escape(caption)
+      << "</figcaption></figure>\n";
+  }
+  trial_table(d.views, h);
+  h << "<p>Efficiency: displacement per cycle (tracked, body lengths, forward) over the "
        "cost of the measured curvature field with the model's reduced metric. Truth: the "
        "simulated plant's own displacement over the same cycles (simulation only).</p>\n"
        "</body></html>\n";
-  const fs::path page = to / "report.html";
-  {
-    const fs::path tmp = to / "report.html.tmp";
-    std::ofstream f(tmp);
-    f << h.str();
-    f.close();
-    if (!f) {
-      std::cerr << "swimbench report: cannot write " << tmp.string() << "\n";
-      return 1;
-    }
-    fs::rename(tmp, page);
+  return h.str();
+}
+
+// Written beside, then renamed over: a reader never sees half a page.
+bool write_atomically(const fs::path& page, const std::string& text) {
+  const fs::path tmp = page.string() + ".tmp";
+  std::ofstream f(tmp);
+  f << text;
+  f.close();
+  if (!f) {
+    std::cerr << "swimbench report: cannot write " << tmp.string() << "\n";
+    return false;
   }
+  fs::rename(tmp, page);
+  return true;
+}
+
+// Debian's Chromium, headless: what an operator's browser shows, without a display. Its
+// arguments go as a vector, never through a shell, so any path works.
+bool take_screenshot(const fs::path& page, const std::string& screenshot) {
+  const std::vector<std::string> cmd = {"chromium",
+                                        "--headless",
+                                        "--no-sandbox",
+                                        "--disable-gpu",
+                                        "--hide-scrollbars",
+                                        "--window-size=1200,3400",
+                                        "--screenshot=" + fs::absolute(screenshot).string(),
+                                        file_url(fs::absolute(page))};
+  if (run_quietly(cmd) == 0 && fs::exists(screenshot)) return true;
+  std::cerr << "swimbench report: the headless browser could not take the screenshot "
+               "(is chromium installed?)\n";
+  return false;
+}
+
+int make_report(const fs::path& dir, const fs::path& to, const std::string& screenshot,
+                std::ostream& out) {
+  ReportData d;
+  if (const std::string error = read_report_data(dir, d); !error.empty()) {
+    std::cerr << "swimbench report: " << error << "\n";
+    return 2;
+  }
+  std::error_code ec;
+  fs::create_directories(to / "figures", ec);
+  if (ec || ::access((to / "figures").c_str(), W_OK) != 0) {
+    std::cerr << "swimbench report: cannot write into " << to.string()
+              << " (read-only?); --out DIR writes the report elsewhere\n";
+    return 2;
+  }
+  const Figures figures = render_figures(d, dir, to);
+  const fs::path page = to / "report.html";
+  if (!write_atomically(page, render_html(d, figures, dir, to))) return 1;
   out << "report: " << fs::absolute(page).string() << " (figures in " << (to / "figures").string()
       << ")\n";
-  if (!screenshot.empty()) {
-    // Debian's Chromium, headless: what an operator's browser shows, without a display. Its
-    // arguments go as a vector, never through a shell, so any path works.
-    const std::vector<std::string> cmd = {"chromium",
-                                          "--headless",
-                                          "--no-sandbox",
-                                          "--disable-gpu",
-                                          "--hide-scrollbars",
-                                          "--window-size=1200,3400",
-                                          "--screenshot=" + fs::absolute(screenshot).string(),
-                                          file_url(fs::absolute(page))};
-    if (run_quietly(cmd) != 0 || !fs::exists(screenshot)) {
-      std::cerr << "swimbench report: the headless browser could not take the screenshot "
-                   "(is chromium installed?)\n";
-      return 1;
-    }
-    out << "screenshot: " << fs::absolute(screenshot).string() << "\n";
-  }
+  if (screenshot.empty()) return 0;
+  if (!take_screenshot(page, screenshot)) return 1;
+  out << "screenshot: " << fs::absolute(screenshot).string() << "\n";
   return 0;
 }
 

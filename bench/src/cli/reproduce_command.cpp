@@ -65,6 +65,178 @@ json third_mode_report(const GaitFile& f) {
   return {{"curvature_share", share_num / total},
           {"cosine_with_modes_1_2", proj.norm() / k3.norm()}};
 }
+
+const GaitFile* find_row(const std::vector<Row>& rows, const std::string& re,
+                         const std::string& swimmer) {
+  for (const auto& r : rows)
+    if (r.re == re && r.swimmer == swimmer) return &r.result.file;
+  return nullptr;
+}
+
+// The paper's chain at each Re: circles for three-link and serpenoid, then each optimum seeds the
+// next. A nonzero status (and the rows so far) when an optimisation fails.
+int optimise_chain(const ReproduceArgs& a, const std::vector<std::string>& regimes,
+                   std::vector<Row>& rows) {
+  for (const auto& re : regimes) {
+    const FluidModel fluid{re == "high" ? Regime::High : Regime::Low, 2.0, 100.0};
+    std::map<std::string, GaitFile> best;
+    const std::vector<std::pair<std::string, std::string>> plan = {{"three-link", ""},
+                                                                   {"serpenoid", ""},
+                                                                   {"modes:2", "serpenoid"},
+                                                                   {"modes:3", "modes:2"},
+                                                                   {"flexible", "modes:2"}};
+    for (const auto& [swimmer, seed] : plan) {
+      OptimizeRequest req;
+      req.swimmer = swimmer;
+      req.fluid = fluid;
+      if (!seed.empty()) req.seed = best.at(seed);
+      req.options.segments = a.segments;
+      req.options.max_evaluations = a.max_evaluations;
+      // The paper has no high-Re flexible swimmer. Run to convergence it takes about 160
+      // iterations (half a minute here) for little: its cost counts the force along all ten
+      // unit modes, where a two-mode robot's structure carries the other eight for free. A
+      // small budget keeps it in the table without doubling the run.
+      if (re == "high" && swimmer == "flexible")
+        req.options.max_evaluations = std::min(a.max_evaluations, 12);
+      std::string name = re + "_" + swimmer;
+      for (auto& c : name)
+        if (c == ':') c = '_';
+      req.out = (fs::path(a.out) / (name + ".json")).string();
+      std::fprintf(stderr, "%-5s Re %-10s ... ", re.c_str(), swimmer.c_str());
+      std::ostringstream sink;
+      OptimizationResult r;
+      if (const int rc = run_optimize(req, sink, std::cerr, &r); rc != 0) return rc;
+      std::fprintf(stderr, "efficiency %.5f in %.1f s (%d evaluations)\n", r.evaluation.efficiency,
+                   r.seconds, r.evaluations);
+      best[swimmer] = r.file;
+      rows.push_back({swimmer, re, r, req.out});
+    }
+  }
+  return 0;
+}
+
+// The table, normalised by the best swimmer at each Re: printed, as JSON, and as bar panels.
+json efficiency_table(const std::vector<Row>& rows, const std::vector<std::string>& regimes,
+                      std::vector<std::vector<Bar>>& panels, std::vector<std::string>& titles) {
+  json table = json::array();
+  std::map<std::string, double> top;
+  for (const auto& r : rows) top[r.re] = std::max(top[r.re], r.result.evaluation.efficiency);
+  std::printf("\n%-6s %-11s %11s %11s %9s %9s  %s\n", "Re", "swimmer", "efficiency", "normalised",
+              "seconds", "evals", "termination");
+  for (const auto& re : regimes) {
+    panels.emplace_back();
+    titles.push_back(re + " Re: optimal efficiency");
+    for (const auto& r : rows) {
+      if (r.re != re) continue;
+      const double eta = r.result.evaluation.efficiency, norm = eta / top[re];
+      std::printf("%-6s %-11s %11.5f %11.4f %9.1f %9d  %s\n", re.c_str(), r.swimmer.c_str(), eta,
+                  norm, r.result.seconds, r.result.evaluations, r.result.termination.c_str());
+      table.push_back({{"re", re},
+                       {"swimmer", r.swimmer},
+                       {"efficiency", eta},
+                       {"normalised", norm},
+                       {"seconds", r.result.seconds},
+                       {"evaluations", r.result.evaluations},
+                       {"iterations", r.result.iterations},
+                       {"termination", r.result.termination},
+                       {"file", fs::path(r.file).filename().string()}});
+      panels.back().push_back({r.swimmer, norm, eta});
+    }
+  }
+  return table;
+}
+
+// The paper's two field comparisons: the low-Re two-mode against the flexible field, and the
+// high-Re third mode's share and orthogonality.
+void field_comparisons(const std::vector<Row>& rows, json& report) {
+  if (const GaitFile* two = find_row(rows, "low", "modes:2"),
+      *flex = find_row(rows, "low", "flexible");
+      two && flex) {
+    const double nmse =
+        normalised_mse(curvature_field(*two, 100, 100), curvature_field(*flex, 100, 100));
+    report["nmse_two_mode_vs_flexible_low_re"] = nmse;
+    std::printf(
+        "\nlow Re: NMSE between the two-mode and flexible curvature fields: %.2f %% (paper: "
+        "about 1.3 %%)\n",
+        100 * nmse);
+  }
+  if (const GaitFile* three = find_row(rows, "high", "modes:3")) {
+    report["third_mode_high_re"] = third_mode_report(*three);
+    std::printf(
+        "high Re: third mode carries %.2f %% of the curvature field; its cosine with the plane "
+        "of the first two is %.3f\n",
+        100 * report["third_mode_high_re"]["curvature_share"].get<double>(),
+        report["third_mode_high_re"]["cosine_with_modes_1_2"].get<double>());
+  }
+}
+
+void draw_figures(const ReproduceArgs& a, const std::vector<Row>& rows,
+                  const std::vector<std::string>& regimes,
+                  const std::vector<std::vector<Bar>>& panels,
+                  const std::vector<std::string>& titles) {
+  const fs::path dir(a.out);
+  efficiency_bars((dir / "fig5_efficiency.png").string(), titles, panels);
+  for (const auto& re : regimes) {
+    std::vector<GaitFile> files;
+    std::vector<std::string> names;
+    for (const auto& r : rows)
+      if (r.re == re) files.push_back(r.result.file), names.push_back(r.swimmer);
+    swimmer_snapshots((dir / ("fig7_snapshots_" + re + ".png")).string(), names, files, a.segments);
+  }
+  if (const GaitFile* two = find_row(rows, "low", "modes:2"),
+      *flex = find_row(rows, "low", "flexible");
+      two && flex)
+    curvature_fields((dir / "fig6_curvature_low.png").string(),
+                     {"low Re two-mode", "low Re flexible"}, {*two, *flex});
+  if (const GaitFile* two = find_row(rows, "high", "modes:2"),
+      *three = find_row(rows, "high", "modes:3");
+      two && three)
+    curvature_fields((dir / "fig6_curvature_high.png").string(),
+                     {"high Re two-mode", "high Re three-mode"}, {*two, *three});
+  const std::string re3 = regimes.back();
+  if (const GaitFile* two = find_row(rows, re3, "modes:2"))
+    connection_field_map((dir / "fig3_connection.png").string(), re3 + " Re two-mode optimum", *two,
+                         a.segments);
+}
+
+int reproduce(ReproduceArgs a) {
+  if (a.quick) {
+    a.segments = 40;
+    a.max_evaluations = 60;
+  }
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec || ::access(a.out.c_str(), W_OK) != 0) {
+    std::cerr << "swimbench reproduce: " << a.out << ": cannot create or write the folder\n";
+    return 2;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> regimes;
+  if (a.re != "high") regimes.push_back("low");
+  if (a.re != "low") regimes.push_back("high");
+  std::vector<Row> rows;
+  if (const int rc = optimise_chain(a, regimes, rows); rc != 0) return rc;
+  std::vector<std::vector<Bar>> panels;
+  std::vector<std::string> titles;
+  json report = {{"table", efficiency_table(rows, regimes, panels, titles)},
+                 {"segments", a.segments},
+                 {"max_evaluations", a.max_evaluations},
+                 {"gradient", rows.empty() ? "" : rows.front().result.gradient}};
+  field_comparisons(rows, report);
+  try {
+    draw_figures(a, rows, regimes, panels, titles);
+  } catch (const std::exception& e) {
+    std::cerr << "swimbench reproduce: " << e.what() << "\n";
+    return 1;
+  }
+  report["total_seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_json_file(fs::path(a.out) / "reproduce.json", report);
+  std::printf("total %.1f s; table, gait files and figures in %s\n",
+              report["total_seconds"].get<double>(), a.out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 void add_reproduce_command(CLI::App& app, int& status) {
@@ -78,155 +250,7 @@ void add_reproduce_command(CLI::App& app, int& status) {
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--quick", a->quick,
                 "coarse: 40 segments, 60 evaluations per optimisation (a smoke run)");
-  cmd->callback([a, &status] {
-    if (a->quick) {
-      a->segments = 40;
-      a->max_evaluations = 60;
-    }
-    std::error_code ec;
-    fs::create_directories(a->out, ec);
-    if (ec || ::access(a->out.c_str(), W_OK) != 0) {
-      std::cerr << "swimbench reproduce: " << a->out << ": cannot create or write the folder\n";
-      status = 2;
-      return;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<Row> rows;
-    std::vector<std::string> regimes;
-    if (a->re != "high") regimes.push_back("low");
-    if (a->re != "low") regimes.push_back("high");
-    for (const auto& re : regimes) {
-      const FluidModel fluid{re == "high" ? Regime::High : Regime::Low, 2.0, 100.0};
-      std::map<std::string, GaitFile> best;
-      // The paper's chain: circles for three-link and serpenoid, then each seeds the next.
-      const std::vector<std::pair<std::string, std::string>> plan = {{"three-link", ""},
-                                                                     {"serpenoid", ""},
-                                                                     {"modes:2", "serpenoid"},
-                                                                     {"modes:3", "modes:2"},
-                                                                     {"flexible", "modes:2"}};
-      for (const auto& [swimmer, seed] : plan) {
-        OptimizeRequest req;
-        req.swimmer = swimmer;
-        req.fluid = fluid;
-        if (!seed.empty()) req.seed = best.at(seed);
-        req.options.segments = a->segments;
-        req.options.max_evaluations = a->max_evaluations;
-        // The paper has no high-Re flexible swimmer. Run to convergence it takes about 160
-        // iterations (half a minute here) for little: its cost counts the force along all ten
-        // unit modes, where a two-mode robot's structure carries the other eight for free. A
-        // small budget keeps it in the table without doubling the run.
-        if (re == "high" && swimmer == "flexible")
-          req.options.max_evaluations = std::min(a->max_evaluations, 12);
-        std::string name = re + "_" + swimmer;
-        for (auto& c : name)
-          if (c == ':') c = '_';
-        req.out = (fs::path(a->out) / (name + ".json")).string();
-        std::fprintf(stderr, "%-5s Re %-10s ... ", re.c_str(), swimmer.c_str());
-        std::ostringstream sink;
-        OptimizationResult r;
-        const int rc = run_optimize(req, sink, std::cerr, &r);
-        if (rc != 0) {
-          status = rc;
-          return;
-        }
-        std::fprintf(stderr, "efficiency %.5f in %.1f s (%d evaluations)\n",
-                     r.evaluation.efficiency, r.seconds, r.evaluations);
-        best[swimmer] = r.file;
-        rows.push_back({swimmer, re, r, req.out});
-      }
-    }
-    // The table, normalised by the best swimmer at each Re.
-    json table = json::array();
-    std::map<std::string, double> top;
-    for (const auto& r : rows) top[r.re] = std::max(top[r.re], r.result.evaluation.efficiency);
-    std::printf("\n%-6s %-11s %11s %11s %9s %9s  %s\n", "Re", "swimmer", "efficiency", "normalised",
-                "seconds", "evals", "termination");
-    std::vector<std::vector<Bar>> panels;
-    std::vector<std::string> titles;
-    for (const auto& re : regimes) {
-      panels.emplace_back();
-      titles.push_back(re + " Re: optimal efficiency");
-      for (const auto& r : rows) {
-        if (r.re != re) continue;
-        const double eta = r.result.evaluation.efficiency, norm = eta / top[re];
-        std::printf("%-6s %-11s %11.5f %11.4f %9.1f %9d  %s\n", re.c_str(), r.swimmer.c_str(), eta,
-                    norm, r.result.seconds, r.result.evaluations, r.result.termination.c_str());
-        table.push_back({{"re", re},
-                         {"swimmer", r.swimmer},
-                         {"efficiency", eta},
-                         {"normalised", norm},
-                         {"seconds", r.result.seconds},
-                         {"evaluations", r.result.evaluations},
-                         {"iterations", r.result.iterations},
-                         {"termination", r.result.termination},
-                         {"file", fs::path(r.file).filename().string()}});
-        panels.back().push_back({r.swimmer, norm, eta});
-      }
-    }
-    json report = {{"table", table},
-                   {"segments", a->segments},
-                   {"max_evaluations", a->max_evaluations},
-                   {"gradient", rows.empty() ? "" : rows.front().result.gradient}};
-    auto find = [&](const std::string& re, const std::string& sw) -> const GaitFile* {
-      for (const auto& r : rows)
-        if (r.re == re && r.swimmer == sw) return &r.result.file;
-      return nullptr;
-    };
-    if (const GaitFile* two = find("low", "modes:2"), *flex = find("low", "flexible");
-        two && flex) {
-      const double nmse =
-          normalised_mse(curvature_field(*two, 100, 100), curvature_field(*flex, 100, 100));
-      report["nmse_two_mode_vs_flexible_low_re"] = nmse;
-      std::printf(
-          "\nlow Re: NMSE between the two-mode and flexible curvature fields: %.2f %% (paper: "
-          "about 1.3 %%)\n",
-          100 * nmse);
-    }
-    if (const GaitFile* three = find("high", "modes:3")) {
-      report["third_mode_high_re"] = third_mode_report(*three);
-      std::printf(
-          "high Re: third mode carries %.2f %% of the curvature field; its cosine with the plane "
-          "of the "
-          "first two is %.3f\n",
-          100 * report["third_mode_high_re"]["curvature_share"].get<double>(),
-          report["third_mode_high_re"]["cosine_with_modes_1_2"].get<double>());
-    }
-    // Figures.
-    try {
-      const fs::path dir(a->out);
-      efficiency_bars((dir / "fig5_efficiency.png").string(), titles, panels);
-      for (const auto& re : regimes) {
-        std::vector<GaitFile> files;
-        std::vector<std::string> names;
-        for (const auto& r : rows)
-          if (r.re == re) files.push_back(r.result.file), names.push_back(r.swimmer);
-        swimmer_snapshots((dir / ("fig7_snapshots_" + re + ".png")).string(), names, files,
-                          a->segments);
-      }
-      if (const GaitFile* two = find("low", "modes:2"), *flex = find("low", "flexible");
-          two && flex)
-        curvature_fields((dir / "fig6_curvature_low.png").string(),
-                         {"low Re two-mode", "low Re flexible"}, {*two, *flex});
-      if (const GaitFile* two = find("high", "modes:2"), *three = find("high", "modes:3");
-          two && three)
-        curvature_fields((dir / "fig6_curvature_high.png").string(),
-                         {"high Re two-mode", "high Re three-mode"}, {*two, *three});
-      const std::string re3 = regimes.back();
-      if (const GaitFile* two = find(re3, "modes:2"))
-        connection_field_map((dir / "fig3_connection.png").string(), re3 + " Re two-mode optimum",
-                             *two, a->segments);
-    } catch (const std::exception& e) {
-      std::cerr << "swimbench reproduce: " << e.what() << "\n";
-      status = 1;
-      return;
-    }
-    report["total_seconds"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_json_file(fs::path(a->out) / "reproduce.json", report);
-    std::printf("total %.1f s; table, gait files and figures in %s\n",
-                report["total_seconds"].get<double>(), a->out.c_str());
-    status = 0;
-  });
+  cmd->callback([a, &status] { status = reproduce(*a); });
 }
 
 }  // namespace swimbench::bench

@@ -67,153 +67,197 @@ cv::Mat annotate(const cv::Mat& image, const vis::TrackedFrame& f) {
   return out;
 }
 
-int run_track(TrackOptions o) {
-  const vis::CameraCalibration cal = vis::read_calibration(o.calib);
-  o.tracker.dark_body = !o.bright_body;
-  vis::BodyTracker tracker(cal, o.tracker);
-  if (!o.background.empty()) {
-    const cv::Mat bg = cv::imread(o.background, cv::IMREAD_GRAYSCALE);
-    if (bg.empty() || bg.cols != cal.image_width || bg.rows != cal.image_height) {
-      std::cerr << "swimbench track: " << o.background << ": not a " << cal.image_width << "x"
-                << cal.image_height << " image\n";
-      return 2;
+// One tracking run: the tracker, where the frames come from and where each tracked frame goes
+// (the JSON Lines, BODY_STATE, the annotated video or window), with its counts.
+class TrackSession {
+ public:
+  explicit TrackSession(TrackOptions o)
+      : o_(std::move(o)),
+        cal_(vis::read_calibration(o_.calib)),
+        tracker_(cal_, tracker_options()) {}
+
+  // Background, LCM, source and output; a nonzero exit status (and why on stderr) when one of
+  // them cannot be had.
+  int open() {
+    if (!o_.background.empty()) {
+      const cv::Mat bg = cv::imread(o_.background, cv::IMREAD_GRAYSCALE);
+      if (bg.empty() || bg.cols != cal_.image_width || bg.rows != cal_.image_height) {
+        std::cerr << "swimbench track: " << o_.background << ": not a " << cal_.image_width << "x"
+                  << cal_.image_height << " image\n";
+        return 2;
+      }
+      tracker_.set_background(bg);
     }
-    tracker.set_background(bg);
+    if (live_ || !o_.publish.empty()) {
+      lcm_ = std::make_unique<lcm::LCM>(o_.lcm_url);
+      if (!lcm_->good())
+        throw vis::FrameSourceError("LCM provider did not start (multicast route?)");
+    }
+    if (is_lcm_frame_source(o_.source)) {
+      if (live_) node::prepare_process();
+      source_ = open_lcm_frame_source(
+          o_.source, o_.lcm_url, o_.channel, [] { return node::stop_flag().load(); },
+          [this] { publish_status(); });
+    } else {
+      source_ = vis::open_frame_source(o_.source, o_.camera, o_.folder_fps);
+    }
+    if (o_.show && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
+      std::cerr << "swimbench track: --show needs a display (DISPLAY is not set); use --record "
+                   "FILE.mp4\n";
+      return 1;
+    }
+    if (!o_.out.empty()) {
+      file_.open(o_.out);
+      if (!file_) {
+        std::cerr << "swimbench track: cannot write " << o_.out << "\n";
+        return 1;
+      }
+    }
+    return 0;
   }
-  const bool live = o.source.rfind("lcm:", 0) == 0;
-  std::unique_ptr<lcm::LCM> lcm;
-  if (live || !o.publish.empty()) {
-    lcm = std::make_unique<lcm::LCM>(o.lcm_url);
-    if (!lcm->good()) throw vis::FrameSourceError("LCM provider did not start (multicast route?)");
+
+  void run() {
+    start_ = std::chrono::steady_clock::now();
+    while (auto frame = source_->next()) {
+      if (o_.max_frames > 0 && frame->index >= o_.max_frames) break;
+      if (static_cast<int>(learning_.size()) < o_.learn_background && !tracker_.has_background()) {
+        learn_from(*frame);
+        continue;
+      }
+      emit(*frame, tracker_.track(frame->image, frame->index, frame->t));
+      publish_status();
+    }
+    out().flush();
   }
-  long count = 0, valid = 0;
-  std::uint64_t next_status = 0;
-  std::unique_ptr<vis::FrameSource> source;
-  auto publish_status = [&] {
+
+  // The counts on stderr, and the displacement per cycle with --period; the exit status.
+  int report() const {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::cerr << "swimbench track: " << count_ << " frames from " << source_->describe() << ", "
+              << valid_ << " valid";
+    for (const auto& [why, n] : reasons_) std::cerr << ", " << n << " " << why;
+    if (source_->lost_frames() > 0) std::cerr << ", " << source_->lost_frames() << " unreadable";
+    std::cerr << " (" << static_cast<int>(static_cast<double>(count_) / std::max(seconds, 1e-9))
+              << " frames/s)\n";
+    if (o_.period > 0) {
+      const double t0 = window_.empty() ? 0.0 : window_.front().t;
+      const vis::CycleDisplacement d =
+          vis::displacement_per_cycle(window_, o_.period, t0, 3.0 / o_.folder_fps);
+      if (d.valid)
+        std::cerr << "displacement per cycle over " << d.cycles << " cycles (reported frame): x "
+                  << d.x << " m, y " << d.y << " m, theta " << d.theta << " rad\n";
+      else
+        std::cerr << "displacement per cycle: " << d.reason << "\n";
+    }
+    return count_ > 0 ? 0 : 1;
+  }
+
+ private:
+  TrackOptions o_;
+  vis::CameraCalibration cal_;
+  vis::BodyTracker tracker_;
+  const bool live_ = o_.source.rfind("lcm:", 0) == 0;
+  std::unique_ptr<lcm::LCM> lcm_;
+  std::unique_ptr<vis::FrameSource> source_;
+  std::ofstream file_;
+  cv::VideoWriter writer_;
+  std::vector<vis::Frame> learning_;
+  std::map<std::string, long> reasons_;
+  std::vector<vis::TrackedFrame> window_;  // kept only for --period
+  long count_ = 0, valid_ = 0;
+  std::uint64_t next_status_ = 0;
+  std::chrono::steady_clock::time_point start_;
+
+  vis::TrackerOptions tracker_options() const {
+    vis::TrackerOptions t = o_.tracker;
+    t.dark_body = !o_.bright_body;
+    return t;
+  }
+  std::ostream& out() { return o_.out.empty() ? std::cout : file_; }
+
+  void publish_status() {
     const std::uint64_t now = drivers::monotonic_now_us();
-    if (!live || now < next_status) return;
-    next_status = now + 1000000;
+    if (!live_ || now < next_status_) return;
+    next_status_ = now + 1000000;
     swimbench_lcm::node_status_t s;
     s.utime = static_cast<std::int64_t>(drivers::realtime_now_us());
     s.node = "track";
-    s.state = count == 0 ? "waiting for " + o.source.substr(4) : "running";
-    s.detail = std::to_string(valid) + " of " + std::to_string(count) + " frames valid";
-    s.messages_in = count;
-    s.messages_rejected = source ? source->lost_frames() : 0;
-    lcm->publish("NODE_STATUS", &s);
-  };
-  if (is_lcm_frame_source(o.source)) {
-    if (live) node::prepare_process();
-    source = open_lcm_frame_source(
-        o.source, o.lcm_url, o.channel, [] { return node::stop_flag().load(); }, publish_status);
-  } else {
-    source = vis::open_frame_source(o.source, o.camera, o.folder_fps);
+    s.state = count_ == 0 ? "waiting for " + o_.source.substr(4) : "running";
+    s.detail = std::to_string(valid_) + " of " + std::to_string(count_) + " frames valid";
+    s.messages_in = count_;
+    s.messages_rejected = source_ ? source_->lost_frames() : 0;
+    lcm_->publish("NODE_STATUS", &s);
   }
-  if (o.show && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
-    std::cerr
-        << "swimbench track: --show needs a display (DISPLAY is not set); use --record FILE.mp4\n";
-    return 1;
-  }
-  std::ofstream file;
-  if (!o.out.empty()) {
-    file.open(o.out);
-    if (!file) {
-      std::cerr << "swimbench track: cannot write " << o.out << "\n";
-      return 1;
+
+  // The first frames (robot out of view) teach the background; they are reported, not dropped.
+  void learn_from(const vis::Frame& frame) {
+    learning_.push_back(frame);
+    if (static_cast<int>(learning_.size()) != o_.learn_background) return;
+    std::vector<cv::Mat> imgs;
+    for (const auto& f : learning_) {
+      if (f.image.empty()) continue;
+      cv::Mat g;
+      if (f.image.channels() == 3)
+        cv::cvtColor(f.image, g, cv::COLOR_BGR2GRAY);
+      else
+        g = f.image;
+      imgs.push_back(g);
+    }
+    tracker_.learn_background(imgs);
+    for (const auto& f : learning_) {
+      vis::TrackedFrame t;
+      t.frame = f.index;
+      t.t = f.t;
+      t.failure = vis::TrackFailure::kNoBody;
+      t.detail = "used for the background model";
+      emit(f, t);
     }
   }
-  std::ostream& out = o.out.empty() ? std::cout : file;
-  cv::VideoWriter writer;
-  std::vector<vis::Frame> learning;
-  std::map<std::string, long> reasons;
-  std::vector<vis::TrackedFrame> window;  // kept only for --period
-  const auto start = std::chrono::steady_clock::now();
-  auto emit = [&](const vis::Frame& frame, const vis::TrackedFrame& t) {
-    out << vis::track_json_line(t) << '\n';
-    if (!o.publish.empty()) {
+
+  void emit(const vis::Frame& frame, const vis::TrackedFrame& t) {
+    out() << vis::track_json_line(t) << '\n';
+    if (!o_.publish.empty()) {
       // A source that does not know its capture time (a V4L2 camera, files) is stamped when the
       // frame is tracked: a trial over LCM puts BODY_STATE on its clock by this time.
       const auto m = body_state_message(
           t,
           frame.utime != 0 ? frame.utime : static_cast<std::int64_t>(drivers::realtime_now_us()));
-      lcm->publish(o.publish, &m);
+      lcm_->publish(o_.publish, &m);
     }
-    if (o.period > 0 && t.valid) window.push_back(t);
-    ++count;
+    if (o_.period > 0 && t.valid) window_.push_back(t);
+    ++count_;
     if (t.valid)
-      ++valid;
+      ++valid_;
     else
-      ++reasons[t.detail == "used for the background model" ? t.detail : vis::describe(t.failure)];
-    if (!o.record.empty() || o.show) {
-      cv::Mat shown = frame.image.empty()
-                          ? cv::Mat(cal.image_height, cal.image_width, CV_8UC3, cv::Scalar(0))
-                          : annotate(frame.image, t);
-      if (!o.record.empty()) {
-        if (!writer.isOpened()) {
-          writer.open(o.record, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), o.folder_fps,
-                      shown.size());
-          if (!writer.isOpened()) throw std::runtime_error("cannot write video " + o.record);
-        }
-        writer.write(shown);
-      }
-      if (o.show) {
-        cv::imshow("swimbench track", shown);
-        cv::waitKey(1);
-      }
-    }
-  };
-  while (auto frame = source->next()) {
-    if (o.max_frames > 0 && frame->index >= o.max_frames) break;
-    if (static_cast<int>(learning.size()) < o.learn_background && !tracker.has_background()) {
-      // The first frames (robot out of view) teach the background; they are reported, not dropped.
-      learning.push_back(*frame);
-      if (static_cast<int>(learning.size()) == o.learn_background) {
-        std::vector<cv::Mat> imgs;
-        for (const auto& f : learning) {
-          if (f.image.empty()) continue;
-          cv::Mat g;
-          if (f.image.channels() == 3)
-            cv::cvtColor(f.image, g, cv::COLOR_BGR2GRAY);
-          else
-            g = f.image;
-          imgs.push_back(g);
-        }
-        tracker.learn_background(imgs);
-        for (const auto& f : learning) {
-          vis::TrackedFrame t;
-          t.frame = f.index;
-          t.t = f.t;
-          t.failure = vis::TrackFailure::kNoBody;
-          t.detail = "used for the background model";
-          emit(f, t);
-        }
-      }
-      continue;
-    }
-    emit(*frame, tracker.track(frame->image, frame->index, frame->t));
-    publish_status();
+      ++reasons_[t.detail == "used for the background model" ? t.detail : vis::describe(t.failure)];
+    if (!o_.record.empty() || o_.show) show(frame, t);
   }
-  out.flush();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "swimbench track: " << count << " frames from " << source->describe() << ", "
-            << valid << " valid";
-  for (const auto& [why, n] : reasons) std::cerr << ", " << n << " " << why;
-  if (source->lost_frames() > 0) std::cerr << ", " << source->lost_frames() << " unreadable";
-  std::cerr << " (" << static_cast<int>(static_cast<double>(count) / std::max(seconds, 1e-9))
-            << " frames/s)\n";
-  if (o.period > 0) {
-    const double t0 = window.empty() ? 0.0 : window.front().t;
-    const vis::CycleDisplacement d =
-        vis::displacement_per_cycle(window, o.period, t0, 3.0 / o.folder_fps);
-    if (d.valid) {
-      std::cerr << "displacement per cycle over " << d.cycles << " cycles (reported frame): x "
-                << d.x << " m, y " << d.y << " m, theta " << d.theta << " rad\n";
-    } else {
-      std::cerr << "displacement per cycle: " << d.reason << "\n";
+
+  void show(const vis::Frame& frame, const vis::TrackedFrame& t) {
+    const cv::Mat shown = frame.image.empty()
+                              ? cv::Mat(cal_.image_height, cal_.image_width, CV_8UC3, cv::Scalar(0))
+                              : annotate(frame.image, t);
+    if (!o_.record.empty()) {
+      if (!writer_.isOpened()) {
+        writer_.open(o_.record, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), o_.folder_fps,
+                     shown.size());
+        if (!writer_.isOpened()) throw std::runtime_error("cannot write video " + o_.record);
+      }
+      writer_.write(shown);
+    }
+    if (o_.show) {
+      cv::imshow("swimbench track", shown);
+      cv::waitKey(1);
     }
   }
-  return count > 0 ? 0 : 1;
+};
+
+int run_track(TrackOptions o) {
+  TrackSession session(std::move(o));
+  if (const int rc = session.open(); rc != 0) return rc;
+  session.run();
+  return session.report();
 }
 
 struct RenderOptions {

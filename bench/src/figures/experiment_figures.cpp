@@ -15,11 +15,11 @@ namespace {
 const cv::Scalar kOpenLoop(180, 90, 20), kIdentify(150, 150, 150), kRefit(60, 160, 40),
     kRefine(30, 130, 240), kGrade(160, 40, 160), kInvalid(40, 40, 220);
 
-cv::Scalar colour_of(const std::string& kind) {
-  if (kind == "open-loop") return kOpenLoop;
-  if (kind == "identify") return kIdentify;
-  if (kind == "model-refit") return kRefit;
-  if (kind == "plant-optimum") return kGrade;
+cv::Scalar colour_of(TrialKind kind) {
+  if (kind == TrialKind::kOpenLoop) return kOpenLoop;
+  if (kind == TrialKind::kIdentify) return kIdentify;
+  if (kind == TrialKind::kModelRefit) return kRefit;
+  if (kind == TrialKind::kPlantOptimum) return kGrade;
   return kRefine;
 }
 
@@ -80,7 +80,7 @@ void learning_curve(const std::string& path, const std::vector<StoredTrial>& tri
     if (t.valid) {
       hi = std::max(hi, sign * t.efficiency);
       lo = std::min(lo, sign * t.efficiency);
-      if (t.kind == "open-loop") open_loop = sign * t.efficiency;
+      if (t.kind == TrialKind::kOpenLoop) open_loop = sign * t.efficiency;
     }
   if (std::isfinite(plant_optimum)) hi = std::max(hi, sign * plant_optimum);
   hi = hi > lo ? hi * 1.1 : 1.0;
@@ -97,7 +97,7 @@ void learning_curve(const std::string& path, const std::vector<StoredTrial>& tri
     }
     const double v = sign * t.efficiency;
     cv::circle(img, ax.at(x, v), 5, colour_of(t.kind), cv::FILLED, cv::LINE_AA);
-    if (t.kind == "plant-optimum") continue;
+    if (t.kind == TrialKind::kPlantOptimum) continue;
     best = std::max(best, v);
     const cv::Point p = ax.at(x, best);
     if (last.x >= 0) {

@@ -20,8 +20,8 @@
 #include "gait_plan_message.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/commands.hpp"
-#include "swimbench/bench/nodes/actuate_config.hpp"
-#include "swimbench/bench/nodes/actuator_map.hpp"
+#include "swimbench/bench/plant/actuate_config.hpp"
+#include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 #include "swimbench/drivers/control_loops.hpp"
@@ -101,6 +101,43 @@ class Actuate {
     ++messages_in_;
     ++rejected_;
     last_rejection_ = std::string(channel) + " refused: not decodable as its type";
+  }
+
+  swimbench_lcm::actuator_status_t actuator_status(std::uint64_t now) const {
+    const drv::ClientHealth h = client_.health(now);
+    swimbench_lcm::actuator_status_t s;
+    s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+    s.plan_id = plan_ ? plan_->id : -1;
+    s.client_state = drv::describe(client_.state());
+    s.fault = drv::describe(h.fault);
+    s.node_state = drv::describe(h.node_state);
+    s.vent_reason = drv::describe(h.node_reason);
+    s.node_heartbeat_lost = h.node_heartbeat_lost;
+    s.status_stale = h.status_stale;
+    s.count = static_cast<std::int16_t>(config_.client.protocol.channels);
+    for (int c = 0; c < s.count; ++c) {
+      s.sent.push_back(client_.last_sent(static_cast<unsigned>(c)));
+      s.measured.push_back(client_.measured(static_cast<unsigned>(c)));
+      s.power.push_back(client_.power(static_cast<unsigned>(c)));
+    }
+    s.magnitude_clamps = static_cast<std::int64_t>(client_.envelope_counters().magnitude_clamps);
+    s.slew_clamps = static_cast<std::int64_t>(client_.envelope_counters().slew_clamps);
+    s.tx_dropped = static_cast<std::int64_t>(client_.counters().tx_dropped);
+    s.commands_rejected = rejected_;
+    s.commander = commander_;
+    s.commands_refused_other_source = refused_other_source_;
+    return s;
+  }
+
+  swimbench_lcm::node_status_t node_status() const {
+    swimbench_lcm::node_status_t s;
+    s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+    s.node = "actuate";
+    s.state = drv::describe(client_.state());
+    s.detail = last_rejection_;
+    s.messages_in = messages_in_;
+    s.messages_rejected = rejected_;
+    return s;
   }
 
   // What to ask for now: a live direct command, else the plan at its phase, else the safe value.
@@ -197,59 +234,25 @@ int run_actuate(const ActuateOptions& o) {
     if (!transport->receive(rx, 0)) break;
     for (const auto& r : rx) a.client_.on_frame(r.frame, now);
     if (now >= a.client_.next_tick_us()) {
-      if (a.client_.next_tick_us() != 0 && lateness.lateness_us.size() < 2000000)
-        lateness.lateness_us.push_back(static_cast<std::uint32_t>(
-            std::min<std::uint64_t>(now - a.client_.next_tick_us(), UINT32_MAX)));
+      if (a.client_.next_tick_us() != 0) lateness.record(now - a.client_.next_tick_us());
       const std::vector<double> t = a.targets(now);
       a.client_.set_targets(t.data(), static_cast<unsigned>(t.size()), now);
       a.client_.tick(now, *transport);
     }
     if (now >= next_status) {
       next_status += 50000;
-      const drv::ClientHealth h = a.client_.health(now);
-      swimbench_lcm::actuator_status_t s;
-      s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
-      s.plan_id = a.plan_ ? a.plan_->id : -1;
-      s.client_state = drv::describe(a.client_.state());
-      s.fault = drv::describe(h.fault);
-      s.node_state = drv::describe(h.node_state);
-      s.vent_reason = drv::describe(h.node_reason);
-      s.node_heartbeat_lost = h.node_heartbeat_lost;
-      s.status_stale = h.status_stale;
-      s.count = static_cast<std::int16_t>(a.config_.client.protocol.channels);
-      for (int c = 0; c < s.count; ++c) {
-        s.sent.push_back(a.client_.last_sent(static_cast<unsigned>(c)));
-        s.measured.push_back(a.client_.measured(static_cast<unsigned>(c)));
-        s.power.push_back(a.client_.power(static_cast<unsigned>(c)));
-      }
-      s.magnitude_clamps =
-          static_cast<std::int64_t>(a.client_.envelope_counters().magnitude_clamps);
-      s.slew_clamps = static_cast<std::int64_t>(a.client_.envelope_counters().slew_clamps);
-      s.tx_dropped = static_cast<std::int64_t>(a.client_.counters().tx_dropped);
-      s.commands_rejected = a.rejected_;
-      s.commander = a.commander_;
-      s.commands_refused_other_source = a.refused_other_source_;
+      const auto s = a.actuator_status(now);
       lcm.publish("ACTUATOR_STATUS", &s);
     }
     if (now >= next_node_status) {
       next_node_status += 1000000;
-      swimbench_lcm::node_status_t s;
-      s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
-      s.node = "actuate";
-      s.state = drv::describe(a.client_.state());
-      s.detail = a.last_rejection_;
-      s.messages_in = a.messages_in_;
-      s.messages_rejected = a.rejected_;
+      const auto s = a.node_status();
       lcm.publish("NODE_STATUS", &s);
     }
   }
   a.client_.disable(drv::monotonic_now_us(), *transport);  // leave the robot vented
   std::cerr << "swimbench actuate: stopped (" << a.rejected_ << " messages refused)\n";
-  if (!lateness.lateness_us.empty()) {
-    std::cerr << "tick lateness: " << lateness.lateness_us.size() << " ticks, p50 "
-              << lateness.percentile(50) << " us, p99 " << lateness.percentile(99) << " us, max "
-              << lateness.max() << " us\n";
-  }
+  if (!lateness.lateness_us.empty()) std::cerr << "tick lateness: " << lateness.summary() << "\n";
   return 0;
 }
 

@@ -15,8 +15,9 @@
 #include <swimbench_lcm/plant_truth_t.hpp>
 
 #include "node_support.hpp"
-#include "swimbench/bench/nodes/actuator_map.hpp"
+#include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/bench/trial/trial_sequencer.hpp"
+#include "swimbench/drivers/actuator_client.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 
 namespace swimbench::bench {
@@ -64,6 +65,9 @@ LcmTrialRunner::~LcmTrialRunner() = default;
 
 namespace {
 
+// ACTUATOR_STATUS.client_state of a client that streams setpoints, in the driver's own words.
+const std::string kStreaming = drv::describe(drv::ClientState::kStreaming);
+
 vis::TrackedFrame tracked_from(const swimbench_lcm::body_state_t& m, double t) {
   vis::TrackedFrame f;
   f.frame = m.frame;
@@ -105,11 +109,11 @@ class LcmRig : public TrialRig {
       reposition_if_near_a_wall(s_.bodies.back());
     }
     const std::uint64_t wait_until = drv::monotonic_now_us() + 5000000;
-    while (!(s_.status && s_.status->client_state == "streaming" &&
+    while (!(s_.status && s_.status->client_state == kStreaming &&
              drv::monotonic_now_us() - s_.status_at < 200000)) {
       if (drv::monotonic_now_us() > wait_until) {
         // A status that says streaming but is old is a node that went silent.
-        const bool silent = !s_.status || s_.status->client_state == "streaming";
+        const bool silent = !s_.status || s_.status->client_state == kStreaming;
         return "the actuate node is not streaming to the robot (" +
                (silent ? std::string("no recent ACTUATOR_STATUS") : s_.status->client_state) + ")";
       }
@@ -153,7 +157,7 @@ class LcmRig : public TrialRig {
       return "another commander holds the robot (" + s_.status->commander + ")";
     if (!s_.status || drv::monotonic_now_us() - s_.status_at > 500000)
       return "lost heartbeat: no ACTUATOR_STATUS from the actuate node for 0.5 s";
-    if (s_.status->client_state != "streaming")
+    if (s_.status->client_state != kStreaming)
       return "actuator fault or lost heartbeat: the client left streaming (" +
              s_.status->client_state + ", " + s_.status->fault + ")";
     return "";

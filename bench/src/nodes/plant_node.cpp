@@ -156,6 +156,97 @@ bool inside(const Tank& t, double x, double y) {
   return x > t.x_min && x < t.x_max && y > t.y_min && y < t.y_max;
 }
 
+struct ResetCounts {
+  std::int64_t done = 0, rejected = 0;
+};
+
+// PLANT_RESET: the body put back by hand, at the pose asked for or the tank's centre; a pose
+// outside the tank or not finite is refused and counted.
+void on_reset(const swimbench_lcm::plant_reset_t& m, const PlantSetup& setup, SimulatedPlant& plant,
+              ResetCounts& counts) {
+  const Tank& tank = setup.plant.tank;
+  double x = m.pose[0], y = m.pose[1];
+  if (m.to_centre) {
+    x = 0.5 * (tank.x_min + tank.x_max);
+    y = 0.5 * (tank.y_min + tank.y_max);
+  }
+  if (!std::isfinite(m.pose[2]) || !std::isfinite(x) || !std::isfinite(y) || !inside(tank, x, y)) {
+    ++counts.rejected;
+    std::cerr << "swimbench plant: PLANT_RESET refused: pose outside the tank or not finite\n";
+    return;
+  }
+  plant.reposition(optimizer::SE2(x, y, m.pose[2]));
+  ++counts.done;
+}
+
+// PLANT_TRUTH of the plant now, stamped `utime` as the camera frame it goes with.
+swimbench_lcm::plant_truth_t truth_message(const SimulatedPlant& plant, const PlantSetup& setup,
+                                           std::int64_t utime) {
+  const PlantTruth t = plant.truth();
+  swimbench_lcm::plant_truth_t tm;
+  tm.utime = utime;
+  tm.t = t.t;
+  tm.pose[0] = t.pose.x();
+  tm.pose[1] = t.pose.y();
+  tm.pose[2] = t.pose.theta();
+  tm.wall_clearance = t.wall_clearance;
+  tm.near_wall = t.wall_clearance < setup.wall_margin;
+  tm.count = static_cast<std::int16_t>(t.actuator_states.size());
+  tm.actuator_state = t.actuator_states;
+  tm.setpoint = t.setpoints;
+  tm.actuator_moment = t.actuator_moment;
+  tm.actuator_power = t.actuator_power;
+  tm.body_finite = t.body_finite;
+  tm.controller_state = drv::describe(plant.controller().state());
+  tm.vent_reason = drv::describe(plant.controller().vent_reason());
+  const auto backbone = plant.body().backbone(50);
+  tm.points = 50;
+  for (const auto& p : backbone) {
+    tm.backbone_x.push_back(p.x);
+    tm.backbone_y.push_back(p.y);
+  }
+  tm.curvature = plant.body().curvature(50);
+  return tm;
+}
+
+swimbench_lcm::node_status_t status_message(const SimulatedPlant& plant, std::int64_t rx,
+                                            const ResetCounts& resets) {
+  swimbench_lcm::node_status_t s;
+  s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+  s.node = "plant";
+  s.state = drv::describe(plant.controller().state());
+  s.detail = std::string("vent reason: ") + drv::describe(plant.controller().vent_reason()) +
+             "; resets " + std::to_string(resets.done) + ", refused " +
+             std::to_string(resets.rejected);
+  s.messages_in = rx + resets.done;
+  const auto& c = plant.controller().counters();
+  s.messages_rejected = c.rejected_checksum + c.rejected_format + c.rejected_repeated +
+                        c.rejected_sequence + resets.rejected;
+  return s;
+}
+
+// The plant's camera: its exact lens (also written to `calib_out` when asked), the body's look and
+// the sensor noise.
+vision::FrameRenderer plant_camera(const PlantSetup& setup, const std::string& calib_out) {
+  const CameraConfig& cam = setup.camera;
+  const vision::CameraCalibration cal =
+      vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens);
+  if (!calib_out.empty()) vision::write_calibration(calib_out, cal);
+  vision::BodyAppearance look;
+  look.max_half_width = setup.max_half_width;
+  vision::SceneEffects effects;
+  effects.noise_sigma = cam.noise;
+  return vision::FrameRenderer(cal, look, effects, setup.seed);
+}
+
+// The schedule's next tick after the one due at `due`; after a stall longer than `stall`, one
+// period from now, so that the loop does not race to catch up.
+std::uint64_t next_tick(std::uint64_t due, std::uint64_t now, std::uint64_t period,
+                        std::uint64_t stall) {
+  const std::uint64_t next = due + period;
+  return now > next + stall ? now + period : next;
+}
+
 int run_plant(const PlantNodeOptions& o) {
   const PlantSetup setup = read_plant_config(o.config);
   SimulatedPlant plant(setup.plant);
@@ -168,38 +259,15 @@ int run_plant(const PlantNodeOptions& o) {
     return 1;
   }
   const CameraConfig& cam = setup.camera;
-  const vision::CameraCalibration cal =
-      vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens);
-  if (!o.calib_out.empty()) vision::write_calibration(o.calib_out, cal);
-  vision::BodyAppearance look;
-  look.max_half_width = setup.max_half_width;
-  vision::SceneEffects effects;
-  effects.noise_sigma = cam.noise;
-  CameraThread camera(vision::FrameRenderer(cal, look, effects, setup.seed), lcm);
+  CameraThread camera(plant_camera(setup, o.calib_out), lcm);
   node::prepare_process();
 
-  std::int64_t resets = 0, resets_rejected = 0;
+  ResetCounts resets;
   node::Subscriptions subs(lcm.getUnderlyingLCM());
   subs.add<swimbench_lcm::plant_reset_t>(
       "PLANT_RESET",
-      [&](const swimbench_lcm::plant_reset_t& m) {
-        const Tank& tank = setup.plant.tank;
-        double x = m.pose[0], y = m.pose[1];
-        if (m.to_centre) {
-          x = 0.5 * (tank.x_min + tank.x_max);
-          y = 0.5 * (tank.y_min + tank.y_max);
-        }
-        if (!std::isfinite(m.pose[2]) || !std::isfinite(x) || !std::isfinite(y) ||
-            !inside(tank, x, y)) {
-          ++resets_rejected;
-          std::cerr
-              << "swimbench plant: PLANT_RESET refused: pose outside the tank or not finite\n";
-          return;
-        }
-        plant.reposition(optimizer::SE2(x, y, m.pose[2]));
-        ++resets;
-      },
-      [&] { ++resets_rejected; });
+      [&](const swimbench_lcm::plant_reset_t& m) { on_reset(m, setup, plant, resets); },
+      [&] { ++resets.rejected; });
   CommandArrivals arrivals(setup.plant.controller.protocol);
 
   const std::uint64_t start = drv::monotonic_now_us();
@@ -228,60 +296,24 @@ int run_plant(const PlantNodeOptions& o) {
     }
     rx += static_cast<std::int64_t>(in.size());
     if (now >= next_physics) {
-      if (physics_lateness.lateness_us.size() < 2000000)
-        physics_lateness.lateness_us.push_back(static_cast<std::uint32_t>(now - next_physics));
+      physics_lateness.record(now - next_physics);
       plant.step(now);
-      next_physics += 1000;
-      if (now > next_physics + 20000) next_physics = now + 1000;  // after a stall, do not race
+      next_physics = next_tick(next_physics, now, 1000, 20000);  // after a stall, do not race
     }
     drv::CanFrame f;
     while (plant.pop_frame(f)) transport->send(f);
     if (now >= next_frame) {
-      next_frame += frame_us;
-      if (now > next_frame + 5 * frame_us) next_frame = now + frame_us;
+      next_frame = next_tick(next_frame, now, frame_us, 5 * frame_us);
       CameraJob job;
       job.utime = static_cast<std::int64_t>(drv::realtime_now_us());
       job.frame = frames++;
       job.backbone = plant.body().backbone(201);
-      const PlantTruth t = plant.truth();
-      swimbench_lcm::plant_truth_t& tm = job.truth;
-      tm.utime = job.utime;
-      tm.t = t.t;
-      tm.pose[0] = t.pose.x();
-      tm.pose[1] = t.pose.y();
-      tm.pose[2] = t.pose.theta();
-      tm.wall_clearance = t.wall_clearance;
-      tm.near_wall = t.wall_clearance < setup.wall_margin;
-      tm.count = static_cast<std::int16_t>(t.actuator_states.size());
-      tm.actuator_state = t.actuator_states;
-      tm.setpoint = t.setpoints;
-      tm.actuator_moment = t.actuator_moment;
-      tm.actuator_power = t.actuator_power;
-      tm.body_finite = t.body_finite;
-      tm.controller_state = drv::describe(plant.controller().state());
-      tm.vent_reason = drv::describe(plant.controller().vent_reason());
-      const auto backbone = plant.body().backbone(50);
-      tm.points = 50;
-      for (const auto& p : backbone) {
-        tm.backbone_x.push_back(p.x);
-        tm.backbone_y.push_back(p.y);
-      }
-      tm.curvature = plant.body().curvature(50);
+      job.truth = truth_message(plant, setup, job.utime);
       camera.submit(std::move(job));
     }
     if (now >= next_status) {
       next_status += 1000000;
-      swimbench_lcm::node_status_t s;
-      s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
-      s.node = "plant";
-      s.state = drv::describe(plant.controller().state());
-      s.detail = std::string("vent reason: ") + drv::describe(plant.controller().vent_reason()) +
-                 "; resets " + std::to_string(resets) + ", refused " +
-                 std::to_string(resets_rejected);
-      s.messages_in = rx + resets;
-      const auto& c = plant.controller().counters();
-      s.messages_rejected = c.rejected_checksum + c.rejected_format + c.rejected_repeated +
-                            c.rejected_sequence + resets_rejected;
+      const auto s = status_message(plant, rx, resets);
       lcm.publish("NODE_STATUS", &s);
     }
   }
@@ -289,11 +321,8 @@ int run_plant(const PlantNodeOptions& o) {
             << " not rendered in time), controller " << drv::describe(plant.controller().state())
             << " (" << drv::describe(plant.controller().vent_reason()) << ")\n";
   arrivals.report(std::cerr);
-  if (!physics_lateness.lateness_us.empty()) {
-    std::cerr << "physics tick lateness: " << physics_lateness.lateness_us.size() << " ticks, p50 "
-              << physics_lateness.percentile(50) << " us, p99 " << physics_lateness.percentile(99)
-              << " us, max " << physics_lateness.max() << " us\n";
-  }
+  if (!physics_lateness.lateness_us.empty())
+    std::cerr << "physics tick lateness: " << physics_lateness.summary() << "\n";
   return 0;
 }
 

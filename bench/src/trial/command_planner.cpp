@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "swimbench/bench/nodes/actuator_map.hpp"
+#include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/bench/trial/actuator_identification.hpp"
 #include "swimbench/optimizer/co_optimizer.hpp"
 #include "swimbench/optimizer/evaluation.hpp"

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../plant/yaml_reader.hpp"
-#include "swimbench/bench/nodes/actuate_config.hpp"
+#include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/bench/trial/actuator_identification.hpp"
 #include "swimbench/bench/trial/command_planner.hpp"
 #include "swimbench/bench/trial/experiment_lock.hpp"
@@ -48,6 +48,33 @@ Eigen::MatrixXd sent_setpoints(const PlantSetup& plant, const opt::GaitFile& com
   return command_setpoints(plant, command, kSetpointSamples).cwiseMax(-1.0).cwiseMin(1.0);
 }
 
+// What a trial's row keeps beside its numbers: the command, the measured field, trajectory and
+// cycles, both objectives (the configured one is the trial's efficiency) and the frame counts.
+json trial_evidence(const TrialResult& r, const opt::GaitFile& command, json extra) {
+  json d = std::move(extra);
+  d["command"] = opt::to_json(command);
+  d["field"] = r.valid ? matrix_json(r.measured_field) : json(nullptr);
+  json traj = json::array();
+  for (const auto& q : r.trajectory) traj.push_back({q[0], q[1], q[2]});
+  d["trajectory"] = traj;
+  d["cycles"] = {{"displacement", r.cycle_displacement},
+                 {"cost", r.cycle_cost},
+                 {"efficiency", r.cycle_efficiency}};
+  // Both objectives for every trial; the configured one is the trial's efficiency.
+  auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  d["objectives"] = {
+      {"geometric",
+       {{"cost", finite(r.cost)}, {"efficiency", finite(r.valid ? r.efficiency : NAN)}}},
+      {"energy",
+       {{"energy_per_cycle_j", finite(r.energy_per_cycle)},
+        {"efficiency", finite(r.energy_efficiency)},
+        {"truth_energy_per_cycle_j", finite(r.truth_energy_per_cycle)}}}};
+  d["frames"] = r.frames;
+  d["valid_frames"] = r.valid_frames;
+  d["aborted"] = r.aborted;
+  return d;
+}
+
 class TrialRunner {
  public:
   TrialRunner(const ExperimentConfig& cfg, const PlantSetup& plant, opt::Design host_shapes,
@@ -65,8 +92,7 @@ class TrialRunner {
 
   // Runs trial `next` (or returns it from the store when resuming). `counts`: part of the
   // budget and a candidate for the best (the grading trial is neither).
-  StoredTrial run(const std::string& kind, const opt::GaitFile& command, json extra,
-                  bool counts = true) {
+  StoredTrial run(TrialKind kind, const opt::GaitFile& command, json extra, bool counts = true) {
     const int i = next_++;
     const std::vector<double> p = flatten(command);
     StoredTrial t;
@@ -78,62 +104,12 @@ class TrialRunner {
         same = std::abs(t.parameters[k] - p[k]) <= 1e-9 * (1.0 + std::abs(p[k]));
       // Every decision is a function of the stored trials: a mismatch is a different experiment.
       if (!same)
-        throw ExperimentError("trial " + std::to_string(i) + " in the store (" + t.kind +
-                              ") is not the one this experiment runs next (" + kind + ")");
+        throw ExperimentError("trial " + std::to_string(i) + " in the store (" + describe(t.kind) +
+                              ") is not the one this experiment runs next (" + describe(kind) +
+                              ")");
       stored = true;
     } else {
-      TrialSpec spec = trial_spec(command, cfg_.period_s, cfg_.measure_cycles, cfg_.settle_cycles);
-      spec.abort_requested = [this]() -> std::string {
-        if (!hooks_.abort_requested) return {};
-        std::string why = hooks_.abort_requested();
-        if (!why.empty()) estop_ = why;
-        return why;
-      };
-      const SimulatedFaults faults = hooks_.faults ? hooks_.faults(i) : SimulatedFaults{};
-      t.index = i;
-      t.kind = kind;
-      t.parameters = p;
-      t.started_s = now_s();
-      const TrialResult r =
-          hooks_.run_trial
-              ? hooks_.run_trial(spec, fluid_, faults)
-              : run_simulated_trial(plant_, spec, fluid_, faults, SimulatedCamera::Rendered,
-                                    &host_shapes_, tracking_ ? &*tracking_ : nullptr);
-      t.finished_s = now_s();
-      note_readiness(r);
-      const bool energy = cfg_.objective == Objective::Energy;
-      t.valid = r.valid && (!energy || std::isfinite(r.energy_efficiency));
-      t.reason = r.valid && !t.valid ? "no actuator power reported: the energy objective needs it"
-                                     : r.reason;
-      t.displacement = r.valid ? r.displacement : std::nan("");
-      t.cost = t.valid ? (energy ? r.energy_per_cycle : r.cost) : std::nan("");
-      t.efficiency = t.valid ? (energy ? r.energy_efficiency : r.efficiency) : std::nan("");
-      t.truth_displacement = r.truth_displacement;
-      t.predicted_efficiency = predicted_efficiency(command);
-      json d = std::move(extra);
-      d["command"] = opt::to_json(command);
-      d["field"] = r.valid ? matrix_json(r.measured_field) : json(nullptr);
-      json traj = json::array();
-      for (const auto& q : r.trajectory) traj.push_back({q[0], q[1], q[2]});
-      d["trajectory"] = traj;
-      d["cycles"] = {{"displacement", r.cycle_displacement},
-                     {"cost", r.cycle_cost},
-                     {"efficiency", r.cycle_efficiency}};
-      // Both objectives for every trial; the configured one is the trial's efficiency.
-      auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-      d["objectives"] = {
-          {"geometric",
-           {{"cost", finite(r.cost)}, {"efficiency", finite(r.valid ? r.efficiency : NAN)}}},
-          {"energy",
-           {{"energy_per_cycle_j", finite(r.energy_per_cycle)},
-            {"efficiency", finite(r.energy_efficiency)},
-            {"truth_energy_per_cycle_j", finite(r.truth_energy_per_cycle)}}}};
-      d["frames"] = r.frames;
-      d["valid_frames"] = r.valid_frames;
-      d["aborted"] = r.aborted;
-      t.details = d.dump();
-      store_.record(t);
-      ++ran_;
+      t = measure(i, kind, command, std::move(extra));
     }
     if (counts && t.valid) {
       if (i == 0) set_floor(t.displacement);
@@ -141,14 +117,13 @@ class TrialRunner {
         best_ = t.efficiency;
         best_index_ = i;
         best_command_ = command;
-        best_kind_ = kind;
       }
     }
     if (hooks_.progress) {
       TrialProgress pr;
       pr.index = i;
       pr.budget = cfg_.trials;
-      pr.kind = kind;
+      pr.kind = describe(kind);
       pr.valid = t.valid;
       pr.stored = stored;
       pr.reason = t.reason;
@@ -170,7 +145,7 @@ class TrialRunner {
   int next() const { return next_; }
   // The command of the next trial when the store already holds it: a resumed run takes it from
   // there instead of planning it again (planning is deterministic, but takes seconds).
-  std::optional<opt::GaitFile> stored_command(const std::string& kind) const {
+  std::optional<opt::GaitFile> stored_command(TrialKind kind) const {
     if (next_ >= static_cast<int>(done_.size())) return std::nullopt;
     if (done_[static_cast<std::size_t>(next_)].kind != kind) return std::nullopt;
     const json d = json::parse(done_[static_cast<std::size_t>(next_)].details, nullptr, false);
@@ -200,7 +175,6 @@ class TrialRunner {
   double best() const { return best_; }
   double best_score() const { return ranking_.score(); }
   double sign() const { return ranking_.sign(); }
-  const std::string& best_command_kind() const { return best_kind_; }
   const opt::GaitFile& best_command() const { return best_command_; }
 
  private:
@@ -217,9 +191,46 @@ class TrialRunner {
   BestTrial ranking_;
   double best_ = 0.0;
   opt::GaitFile best_command_;
-  std::string best_kind_, estop_;
+  std::string estop_;
   std::optional<vision::CameraCalibration> tracking_;  // the lab's calibration; none: exact
   double floor_ = 0.0;
+
+  // Runs trial i on the rig and records it with its evidence (field, cycles, both objectives).
+  StoredTrial measure(int i, TrialKind kind, const opt::GaitFile& command, json extra) {
+    TrialSpec spec = trial_spec(command, cfg_.period_s, cfg_.measure_cycles, cfg_.settle_cycles);
+    spec.abort_requested = [this]() -> std::string {
+      if (!hooks_.abort_requested) return {};
+      std::string why = hooks_.abort_requested();
+      if (!why.empty()) estop_ = why;
+      return why;
+    };
+    const SimulatedFaults faults = hooks_.faults ? hooks_.faults(i) : SimulatedFaults{};
+    StoredTrial t;
+    t.index = i;
+    t.kind = kind;
+    t.parameters = flatten(command);
+    t.started_s = now_s();
+    const TrialResult r =
+        hooks_.run_trial
+            ? hooks_.run_trial(spec, fluid_, faults)
+            : run_simulated_trial(plant_, spec, fluid_, faults, SimulatedCamera::Rendered,
+                                  &host_shapes_, tracking_ ? &*tracking_ : nullptr);
+    t.finished_s = now_s();
+    note_readiness(r);
+    const bool energy = cfg_.objective == Objective::Energy;
+    t.valid = r.valid && (!energy || std::isfinite(r.energy_efficiency));
+    t.reason = r.valid && !t.valid ? "no actuator power reported: the energy objective needs it"
+                                   : r.reason;
+    t.displacement = r.valid ? r.displacement : std::nan("");
+    t.cost = t.valid ? (energy ? r.energy_per_cycle : r.cost) : std::nan("");
+    t.efficiency = t.valid ? (energy ? r.energy_efficiency : r.efficiency) : std::nan("");
+    t.truth_displacement = r.truth_displacement;
+    t.predicted_efficiency = predicted_efficiency(command);
+    t.details = trial_evidence(r, command, std::move(extra)).dump();
+    store_.record(t);
+    ++ran_;
+    return t;
+  }
 
   // From the configuration, or from the open-loop trial's displacement (energy only).
   void set_floor(double open_loop_displacement) {
@@ -233,7 +244,8 @@ class TrialRunner {
 // Everything the valid trials so far say about the actuators and the fluid.
 struct Evidence {
   std::vector<ActuatorEvidence> actuators;
-  std::vector<double> energies;  // J per cycle, with the actuators' (NaN: not measured)
+  std::vector<double> energies;       // J per cycle, with the actuators' (NaN: not measured)
+  std::vector<double> displacements;  // L per cycle, measured
   std::vector<double> drag_ratios;
 
   // One valid trial's: its field against the setpoints sent, its energy, and (low Re) the drag
@@ -242,6 +254,7 @@ struct Evidence {
            double displacement, const opt::FluidModel& model_fluid) {
     actuators.push_back({field, std::move(setpoints)});
     energies.push_back(joules);
+    displacements.push_back(displacement);
     // A trial that hardly moved says little about the drag.
     if (model_fluid.re != opt::Regime::Low || std::abs(displacement) <= 0.01) return;
     try {
@@ -255,7 +268,7 @@ Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
                 const opt::FluidModel& model_fluid) {
   Evidence e;
   for (const auto& t : trials) {
-    if (!t.valid || t.kind == "plant-optimum") continue;
+    if (!t.valid || t.kind == TrialKind::kPlantOptimum) continue;
     const json d = json::parse(t.details, nullptr, false);
     if (d.is_discarded() || !d.contains("command") || !d.contains("field")) continue;
     const Eigen::MatrixXd field = matrix_from_json(d["field"]);
@@ -288,9 +301,10 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-constexpr int kHarmonics = 3;      // of the gait frequency, identified and planned
-constexpr double kPoorFit = 0.35;  // residual over field above which the model is not trusted
-constexpr int kModelRounds = 3;    // re-identify and re-plan at most this often
+constexpr int kHarmonics = 3;         // of the gait frequency, identified and planned
+constexpr double kPoorFit = 0.35;     // residual over field above which the model is not trusted
+constexpr int kModelRounds = 6;       // re-identify and re-plan at most this often
+constexpr double kFloorMargin = 0.1;  // least relative margin a plan keeps above the floor
 
 // The lab's footprints (believed curvature per unit setpoint) at the field's points.
 Eigen::MatrixXd footprints(const opt::Design& shapes, int points) {
@@ -315,10 +329,19 @@ std::optional<ResponseModel> identified_model(const ExperimentConfig& cfg, const
     model.objective = cfg.objective;
     model.min_displacement = floor;
     model.footprints = footprints(host.plant.actuator_shapes, model.response.points());
-    std::vector<std::pair<double, double>> pairs;
-    for (std::size_t t = 0; t < e.actuators.size(); ++t)
-      pairs.emplace_back(modelled_work(model, e.actuators[t].setpoints), e.energies[t]);
-    model.joules_per_work = fit_energy_scale(pairs);
+    std::vector<std::pair<double, double>> work, displacement;
+    for (std::size_t t = 0; t < e.actuators.size(); ++t) {
+      work.emplace_back(modelled_work(model, e.actuators[t].setpoints), e.energies[t]);
+      displacement.emplace_back(predict(model, e.actuators[t].setpoints).displacement,
+                                e.displacements[t]);
+    }
+    model.joules_per_work = fit_scale(work);
+    model.displacement_scale = fit_scale(displacement);
+    // The plan aims above the floor by what the model's displacement misses: a plan on the floor's
+    // ridge that swims a little less than predicted would count almost nothing.
+    model.min_displacement =
+        floor * (1 + std::clamp(relative_fit_residual(displacement, model.displacement_scale),
+                                kFloorMargin, 3 * kFloorMargin));
     if (model.response.relative_residual() > kPoorFit) {
       char b[200];
       std::snprintf(b, sizeof b,
@@ -349,13 +372,64 @@ json identification_json(const ResponseModel& model, const ResponsePlan& plan) {
           {"field_rms", r.field_rms},
           {"gain", gains},
           {"joules_per_work", model.joules_per_work},
+          {"displacement_scale", model.displacement_scale},
           {"predicted_on_identified", plan.predicted.efficiency},
           {"planner_evaluations", plan.evaluations}};
 }
 
-// Identification trials (every actuator on harmonics 1..3 with orthogonal phases), then rounds
-// of: identify the response from every valid trial so far, plan on it, run the plan; ended when
-// the model fits poorly or expects no gain over the best trial.
+// A round of the model stage: identify the response from every valid trial so far, plan on it
+// and run the plan (from the store when resuming). The plan's trial, or nothing when there was
+// nothing worth running.
+std::optional<StoredTrial> model_round(const ExperimentConfig& cfg, const PlantSetup& host,
+                                       const opt::GaitFile& start, TrialStore& store,
+                                       TrialRunner& runner,
+                                       const std::function<void(const std::string&)>& log) {
+  if (const auto stored = runner.stored_command(TrialKind::kModelRefit))
+    return runner.run(
+        TrialKind::kModelRefit, *stored,
+        {{"identified", runner.stored_details().value("identified", json::object())}});
+  std::vector<StoredTrial> so_far = store.trials();
+  so_far.resize(std::min(so_far.size(), static_cast<std::size_t>(runner.next())));
+  std::string why;
+  const auto model = identified_model(cfg, host, gather(so_far, host, start.fluid), start.fluid,
+                                      runner.floor(), why);
+  if (!model) {
+    log(why);
+    return std::nullopt;
+  }
+  const Eigen::MatrixXd best =
+      sent_setpoints(host, runner.best_index() >= 0 ? runner.best_command() : start);
+  const ResponsePlan plan =
+      plan_on_response(*model, {best, sent_setpoints(host, start)}, runner.sign());
+  auto floored = [&](const ResponsePrediction& q) {
+    return floored_efficiency(q.efficiency, q.displacement, model->min_displacement);
+  };
+  const double best_predicted = floored(predict(*model, best));
+  const double plan_predicted = floored(plan.predicted);
+  const FrequencyResponse& r = model->response;
+  char line[360];
+  std::snprintf(line, sizeof line,
+                "identified: response residual %.1f %% of the field (a lag-and-dead-time model "
+                "misses %.0f %% of it), drag ratio %.3g, measured over modelled displacement "
+                "%.3g; planned: predicted %.4f, the best trial so far predicted %.4f",
+                100 * r.relative_residual(), 100 * r.lag_model_residual, model->fluid.drag_ratio,
+                model->displacement_scale, plan_predicted, best_predicted);
+  log(line);
+  if (plan.setpoints.size() == 0 ||
+      runner.sign() * plan_predicted <= 1.01 * runner.sign() * best_predicted) {
+    log("the model expects no gain over the best trial: measured steps next");
+    return std::nullopt;
+  }
+  return runner.run(TrialKind::kModelRefit, setpoint_gait(host, plan.setpoints, 40, start.fluid),
+                    {{"identified", identification_json(*model, plan)}});
+}
+
+// Identification trials (every actuator on harmonics 1..3 with orthogonal phases), then model
+// rounds; ended when the model fits poorly, expects no gain over the best trial, or its last
+// plan measured a lower efficiency than the best trial before it (the model misranks what it
+// plans: more rounds on it would spend the trials that measured steps need). That compares the
+// measured efficiencies, not the floored ones: a plan that gained but fell short of the floor is
+// the model's displacement scale missing, which the next round fits.
 void model_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt::GaitFile& start,
                  TrialStore& store, TrialRunner& runner,
                  const std::function<void(const std::string&)>& log) {
@@ -364,50 +438,22 @@ void model_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt:
     // Within the envelope's slew (0.05 per 5 ms tick), at most 0.9 of the range.
     const Eigen::MatrixXd u = response_identification_setpoints(m, t, kHarmonics, kSetpointSamples,
                                                                 0.9, 8.0, cfg.period_s);
-    runner.run("identify", setpoint_gait(host, u, 40, start.fluid),
+    runner.run(TrialKind::kIdentify, setpoint_gait(host, u, 40, start.fluid),
                {{"identification", {{"trial", t + 1}, {"of", m}}}});
   }
   for (int round = 0; round < kModelRounds && !runner.stopped() && runner.next() < cfg.trials;
        ++round) {
-    if (const auto stored = runner.stored_command("model-refit")) {
-      runner.run("model-refit", *stored,
-                 {{"identified", runner.stored_details().value("identified", json::object())}});
-      continue;
-    }
-    std::vector<StoredTrial> so_far = store.trials();
-    so_far.resize(std::min(so_far.size(), static_cast<std::size_t>(runner.next())));
-    std::string why;
-    const auto model = identified_model(cfg, host, gather(so_far, host, start.fluid), start.fluid,
-                                        runner.floor(), why);
-    if (!model) {
-      log(why);
+    const bool had_best = runner.best_index() >= 0;
+    const double best_before = runner.best();
+    const auto refit = model_round(cfg, host, start, store, runner, log);
+    if (!refit) return;
+    const bool gained = refit->valid && (!had_best || runner.sign() * refit->efficiency >
+                                                          runner.sign() * best_before);
+    if (!gained && !runner.stopped()) {
+      log("the model's plan measured a lower efficiency than the best trial: measured steps "
+          "next");
       return;
     }
-    const Eigen::MatrixXd best =
-        sent_setpoints(host, runner.best_index() >= 0 ? runner.best_command() : start);
-    const ResponsePlan plan =
-        plan_on_response(*model, {best, sent_setpoints(host, start)}, runner.sign());
-    auto floored = [&](const ResponsePrediction& q) {
-      return floored_efficiency(q.efficiency, q.displacement, model->min_displacement);
-    };
-    const double best_predicted = floored(predict(*model, best));
-    const double plan_predicted = floored(plan.predicted);
-    const FrequencyResponse& r = model->response;
-    char line[300];
-    std::snprintf(line, sizeof line,
-                  "identified: response residual %.1f %% of the field (a lag-and-dead-time model "
-                  "misses %.0f %% of it), drag ratio %.3g; planned: predicted %.4f, the best trial "
-                  "so far predicted %.4f",
-                  100 * r.relative_residual(), 100 * r.lag_model_residual, model->fluid.drag_ratio,
-                  plan_predicted, best_predicted);
-    log(line);
-    if (plan.setpoints.size() == 0 ||
-        runner.sign() * plan_predicted <= 1.01 * runner.sign() * best_predicted) {
-      log("the model expects no gain over the best trial: measured steps next");
-      return;
-    }
-    runner.run("model-refit", setpoint_gait(host, plan.setpoints, 40, start.fluid),
-               {{"identified", identification_json(*model, plan)}});
   }
 }
 
@@ -519,7 +565,7 @@ ExperimentConfig read_experiment_config(const std::string& path) {
   c.trials = static_cast<int>(r.number(root["trials"], "trials", 20, 1, 1000));
   c.measure_cycles = static_cast<int>(r.number(root["measure_cycles"], "measure_cycles", 3, 1, 50));
   c.settle_cycles = static_cast<int>(r.number(root["settle_cycles"], "settle_cycles", 1, 0, 50));
-  c.refiner = r.text(root["refiner"], "refiner", "bayes", {"bayes", "bobyqa"});
+  c.refiner = r.text(root["refiner"], "refiner", "bobyqa", {"bobyqa", "bayes"});
   if (root["min_displacement"])
     c.min_displacement = r.number(root["min_displacement"], "min_displacement", 0.0, 0.0, 1.0);
   for (const char* key : {"identify", "grade"}) {
@@ -548,19 +594,15 @@ PlantSetup host_view(const ExperimentConfig& cfg, const PlantSetup& plant) {
   return host;
 }
 
-ExperimentSummary run_experiment(const std::string& config_path, const fs::path& dir, bool resume,
-                                 const ExperimentHooks& hooks,
-                                 const ExperimentOverrides& overrides) {
+namespace {
+
+// The configuration an experiment runs with: the file's, with the command line's overrides for a
+// new one, and the experiment's own copies of its inputs for a resumed one (the experiment that
+// was started is the one continued).
+ExperimentConfig experiment_inputs(const std::string& config_path, const fs::path& dir, bool resume,
+                                   const ExperimentOverrides& overrides) {
   ExperimentConfig cfg = read_experiment_config(config_path);
-  const fs::path store_path = dir / "trials.sqlite";
-  if (resume && !fs::exists(dir)) throw ExperimentError("nothing to resume in " + dir.string());
-  const ExperimentLock lock(dir);  // before anything else of it is read: one commander at a time
-  if (!resume && fs::exists(store_path))
-    throw ExperimentError(dir.string() + " already holds an experiment; --resume continues it");
-  if (resume && !fs::exists(store_path))
-    throw ExperimentError("nothing to resume in " + dir.string());
   if (resume) {
-    // The experiment's own copies: the one that was started is the one continued.
     cfg.plant = dir / "plant.yaml";
     cfg.gait = dir / "open_loop_gait.json";
     if (fs::exists(dir / "actuate.yaml")) cfg.actuate = dir / "actuate.yaml";
@@ -569,107 +611,102 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
     if (overrides.gait) cfg.gait = *overrides.gait;
     if (overrides.trials) cfg.trials = *overrides.trials;
   }
-  const PlantSetup plant = read_plant_config(cfg.plant.string());
-  const PlantSetup host = host_view(cfg, plant);  // what the lab believes of the robot
-  const opt::GaitFile start = opt::read_gait_file(cfg.gait);
-  if (cfg.objective == Objective::Energy && !hooks.run_trial &&
-      plant.plant.body_model != BodyModel::Elastic)
-    throw PlantConfigError(config_path, "objective",
-                           "geometric: this plant's board reports no actuator power (body.model "
-                           "kinematic); the energy objective needs body.model elastic");
-  TrialStore store(store_path.string());
-  if (resume) {
-    if (const auto t = store.meta("trials")) cfg.trials = std::stoi(*t);
-  } else {
-    store.set_meta("trials", std::to_string(cfg.trials));
-    fs::copy_file(config_path, dir / "config.yaml", fs::copy_options::overwrite_existing);
-    fs::copy_file(cfg.plant, dir / "plant.yaml", fs::copy_options::overwrite_existing);
-    if (cfg.actuate)
-      fs::copy_file(*cfg.actuate, dir / "actuate.yaml", fs::copy_options::overwrite_existing);
-    opt::write_json_file(dir / "open_loop_gait.json", opt::to_json(start));
-    // The camera calibration the trials track with: the lab's, or the plant's lens exactly.
-    const CameraConfig& cam = plant.camera;
-    const vision::CameraCalibration cal =
-        cfg.calibration
-            ? vision::read_calibration(cfg.calibration->string())
-            : vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens);
-    if (cal.image_width != cam.width || cal.image_height != cam.height)
-      throw PlantConfigError(config_path, "calibration",
-                             "a calibration of the plant's " + std::to_string(cam.width) + "x" +
-                                 std::to_string(cam.height) + " camera");
-    vision::write_calibration((dir / "calibration.yaml").string(), cal);
-    store.set_meta("version", SWIMBENCH_VERSION);
-    store.set_meta("config", fs::absolute(config_path).string());
-  }
-  auto log = [&](const std::string& s) {
-    if (hooks.log) hooks.log(s);
-  };
-  const opt::FluidModel model_fluid = start.fluid;
-  std::optional<vision::CameraCalibration> tracking;
-  if (cfg.calibration) tracking = vision::read_calibration((dir / "calibration.yaml").string());
-  TrialRunner runner(cfg, plant, host.plant.actuator_shapes, model_fluid, store, hooks, tracking);
-  const int m = static_cast<int>(plant.plant.actuator_shapes.size());
-  PlannerOptions po;
-  po.period_s = cfg.period_s;
+  return cfg;
+}
 
-  runner.run("open-loop", start, json::object());
-  if (!runner.stopped() && cfg.identify && cfg.trials >= m + 2)
-    model_stage(cfg, host, start, store, runner, log);
+// A new experiment's directory: its budget, copies of its inputs and the camera calibration the
+// trials track with (the lab's, or the plant's lens exactly).
+void record_inputs(const std::string& config_path, const fs::path& dir, const ExperimentConfig& cfg,
+                   const PlantSetup& plant, const opt::GaitFile& start, TrialStore& store) {
+  store.set_meta("trials", std::to_string(cfg.trials));
+  fs::copy_file(config_path, dir / "config.yaml", fs::copy_options::overwrite_existing);
+  fs::copy_file(cfg.plant, dir / "plant.yaml", fs::copy_options::overwrite_existing);
+  if (cfg.actuate)
+    fs::copy_file(*cfg.actuate, dir / "actuate.yaml", fs::copy_options::overwrite_existing);
+  opt::write_json_file(dir / "open_loop_gait.json", opt::to_json(start));
+  const CameraConfig& cam = plant.camera;
+  const vision::CameraCalibration cal =
+      cfg.calibration ? vision::read_calibration(cfg.calibration->string())
+                      : vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens);
+  if (cal.image_width != cam.width || cal.image_height != cam.height)
+    throw PlantConfigError(config_path, "calibration",
+                           "a calibration of the plant's " + std::to_string(cam.width) + "x" +
+                               std::to_string(cam.height) + " camera");
+  vision::write_calibration((dir / "calibration.yaml").string(), cal);
+  store.set_meta("version", SWIMBENCH_VERSION);
+  store.set_meta("config", fs::absolute(config_path).string());
+}
+
+// Measured steps around the best trial so far, for the rest of the budget. They scale and shift
+// each actuator's setpoints (the best command as the robot receives it), not the model's shape
+// variables: a robot's actuators are what the lab can drive one by one, and a gait of the model's
+// modes reaches the actuators mixed.
+void refine_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt::FluidModel& fluid,
+                  TrialRunner& runner) {
   const int left = cfg.trials - runner.next();
-  if (!runner.stopped() && left > 0 && runner.best_index() >= 0) {
-    const opt::GaitFile around = runner.best_command();
-    const RefineStep known{true, runner.best_score()};
-    const auto step = [&](const std::vector<double>& p) {
-      const StoredTrial t = runner.run("refine", gait_at(around, p), {{"subspace", p}});
-      if (runner.stopped()) throw RefineStop{};
-      if (!t.valid) return RefineStep{false, 0.0, 0.0};
-      const double v = runner.score(t);
-      return RefineStep{true, v, relative_spread(t) * std::abs(v)};
-    };
-    if (cfg.refiner == "bayes")
-      refine_gait_bayes(around, left, step, &known);
-    else
-      refine_gait(around, left, step, &known);
-  }
+  if (runner.stopped() || left <= 0 || runner.best_index() < 0) return;
+  const opt::GaitFile around =
+      setpoint_gait(host, sent_setpoints(host, runner.best_command()), 40, fluid);
+  const RefineStep known{true, runner.best_score()};
+  const auto step = [&](const std::vector<double>& p) {
+    const StoredTrial t = runner.run(TrialKind::kRefine, gait_at(around, p), {{"subspace", p}});
+    if (runner.stopped()) throw RefineStop{};
+    if (!t.valid) return RefineStep{false, 0.0, 0.0};
+    const double v = runner.score(t);
+    return RefineStep{true, v, relative_spread(t) * std::abs(v)};
+  };
+  if (cfg.refiner == "bayes")
+    refine_gait_bayes(around, left, step, &known);
+  else
+    refine_gait(around, left, step, &known);
+}
 
-  std::optional<double> plant_best;
-  if (!runner.stopped() && cfg.grade) {
-    opt::GaitFile grade_command;
-    json grade_details;
-    if (const auto stored = runner.stored_command("plant-optimum")) {
-      grade_command = *stored;
-      grade_details = {
-          {"predicted_on_truth", runner.stored_details().value("predicted_on_truth", 0.0)}};
-    } else {
-      const PlantGrade g =
-          search_plant_optimum(cfg, plant, host, start, runner.sign(), runner.floor(), po);
-      grade_command = g.command;
-      grade_details = {{"grade_search",
-                        {{"objective", describe(cfg.objective)},
-                         {"efficiency_on_truth", g.efficiency},
-                         {"simulated_trials", g.evaluations},
-                         {"cached", g.cached}}}};
-    }
-    opt::write_json_file(dir / "plant_optimum_gait.json", opt::to_json(grade_command));
-    const StoredTrial g = runner.run("plant-optimum", grade_command, grade_details, false);
-    if (g.valid) plant_best = runner.score(g);
+// The grading trial: the plant's own optimum (searched, or from the store when resuming), run as
+// a trial like the others. Its score, or nothing when it is not graded or not valid.
+std::optional<double> grade_stage(const ExperimentConfig& cfg, const fs::path& dir,
+                                  const PlantSetup& plant, const PlantSetup& host,
+                                  const opt::GaitFile& start, TrialRunner& runner) {
+  if (runner.stopped() || !cfg.grade) return std::nullopt;
+  opt::GaitFile grade_command;
+  json grade_details;
+  if (const auto stored = runner.stored_command(TrialKind::kPlantOptimum)) {
+    grade_command = *stored;
+    grade_details = {
+        {"predicted_on_truth", runner.stored_details().value("predicted_on_truth", 0.0)}};
+  } else {
+    PlannerOptions po;
+    po.period_s = cfg.period_s;
+    const PlantGrade g =
+        search_plant_optimum(cfg, plant, host, start, runner.sign(), runner.floor(), po);
+    grade_command = g.command;
+    grade_details = {{"grade_search",
+                      {{"objective", describe(cfg.objective)},
+                       {"efficiency_on_truth", g.efficiency},
+                       {"simulated_trials", g.evaluations},
+                       {"cached", g.cached}}}};
   }
+  opt::write_json_file(dir / "plant_optimum_gait.json", opt::to_json(grade_command));
+  const StoredTrial g = runner.run(TrialKind::kPlantOptimum, grade_command, grade_details, false);
+  return g.valid ? std::optional<double>(runner.score(g)) : std::nullopt;
+}
 
+// What the store says of the experiment: counts, the best trial by the one rule (BestTrial),
+// when the targets were first reached, and whether the grade held.
+ExperimentSummary summarise(const std::vector<StoredTrial>& all, const TrialRunner& runner,
+                            std::optional<double> plant_best, double& best_measured) {
   ExperimentSummary s;
   s.stopped = runner.stopped();
   s.stop_reason = runner.stop_reason();
   s.rig_lost = runner.rig_lost();
-  const std::vector<StoredTrial> all = store.trials();
   BestTrial ranking;
-  double best = 0.0;
   for (const auto& t : all) {
-    if (t.kind == "plant-optimum") continue;
+    if (t.kind == TrialKind::kPlantOptimum) continue;
     ++s.trials;
     if (!t.valid) continue;
     ++s.valid_trials;
-    if (t.kind == "open-loop") s.open_loop_efficiency = runner.score(t);
+    if (t.kind == TrialKind::kOpenLoop) s.open_loop_efficiency = runner.score(t);
     if (ranking.offer(t.efficiency, runner.score(t))) {
-      best = t.efficiency;
+      best_measured = t.efficiency;
       s.best_trial = t.index + 1;
     }
     // Counted on the floored efficiency: a stroke below the floor reaches no target.
@@ -680,36 +717,36 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
         best_score / *s.open_loop_efficiency >= kTargetOverOpenLoop)
       s.trials_to_target = s.trials;
   }
-  const bool have = ranking.have();
-  const double best_score = ranking.score();
   // The summary's efficiencies are floored (floored_efficiency): the measured ones for every trial
   // that swam at least the floor; the store keeps each trial's measured one.
-  if (have) s.best_efficiency = best_score;
+  if (ranking.have()) s.best_efficiency = ranking.score();
   s.plant_optimum_efficiency = plant_best;
-  if (plant_best && have) {
+  if (plant_best && ranking.have()) {
     // The loop may come out above the optimum only by what the two measurements can scatter.
     double se_best = 0, se_grade = 0;
     for (const auto& t : all) {
-      if (t.kind == "plant-optimum") se_grade = relative_spread(t);
+      if (t.kind == TrialKind::kPlantOptimum) se_grade = relative_spread(t);
       if (t.index + 1 == s.best_trial) se_best = relative_spread(t);
     }
     s.grade_tolerance = 2 * std::sqrt(se_best * se_best + se_grade * se_grade);
-    s.grade_failed = best_score / *plant_best > 1 + *s.grade_tolerance;
+    s.grade_failed = ranking.score() / *plant_best > 1 + *s.grade_tolerance;
   }
-  if (runner.best_index() >= 0)
-    opt::write_json_file(dir / "best_gait.json", opt::to_json(runner.best_command()));
+  return s;
+}
 
+void write_summary(const fs::path& dir, const ExperimentConfig& cfg, const ExperimentSummary& s,
+                   double floor, std::optional<double> best_measured) {
   auto opt_num = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   json summary = {{"objective", describe(cfg.objective)},
-                  {"min_displacement", runner.floor()},
+                  {"min_displacement", floor},
                   {"open_loop_efficiency", opt_num(s.open_loop_efficiency)},
                   {"best_efficiency", opt_num(s.best_efficiency)},
-                  {"best_measured_efficiency", have ? json(best) : json(nullptr)},
+                  {"best_measured_efficiency", opt_num(best_measured)},
                   {"best_trial", s.best_trial},
                   {"trials", s.trials},
                   {"valid_trials", s.valid_trials},
                   {"best_gait", fs::absolute(dir / "best_gait.json").string()},
-                  {"plant_optimum_efficiency", opt_num(plant_best)},
+                  {"plant_optimum_efficiency", opt_num(s.plant_optimum_efficiency)},
                   {"trials_to_target", s.trials_to_target},
                   {"trials_to_95_percent_of_plant_optimum", s.trials_to_95_percent},
                   {"stopped", s.stopped},
@@ -717,8 +754,8 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
                   {"rig_lost", s.rig_lost}};
   if (s.open_loop_efficiency && s.best_efficiency)
     summary["improvement_over_open_loop"] = *s.best_efficiency / *s.open_loop_efficiency;
-  if (plant_best && s.best_efficiency) {
-    summary["fraction_of_plant_optimum"] = *s.best_efficiency / *plant_best;
+  if (s.plant_optimum_efficiency && s.best_efficiency) {
+    summary["fraction_of_plant_optimum"] = *s.best_efficiency / *s.plant_optimum_efficiency;
     summary["grade"] = {{"tolerance", *s.grade_tolerance},
                         {"passed", !s.grade_failed},
                         {"why", s.grade_failed ? "the loop beat the plant's optimum by more than "
@@ -726,6 +763,54 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
                                                : "the loop's best is within the plant's optimum"}};
   }
   opt::write_json_file(dir / "summary.json", summary);
+}
+
+}  // namespace
+
+ExperimentSummary run_experiment(const std::string& config_path, const fs::path& dir, bool resume,
+                                 const ExperimentHooks& hooks,
+                                 const ExperimentOverrides& overrides) {
+  ExperimentConfig cfg = experiment_inputs(config_path, dir, resume, overrides);
+  const fs::path store_path = dir / "trials.sqlite";
+  if (resume && !fs::exists(dir)) throw ExperimentError("nothing to resume in " + dir.string());
+  const ExperimentLock lock(dir);  // before anything else of it is read: one commander at a time
+  if (!resume && fs::exists(store_path))
+    throw ExperimentError(dir.string() + " already holds an experiment; --resume continues it");
+  if (resume && !fs::exists(store_path))
+    throw ExperimentError("nothing to resume in " + dir.string());
+  const PlantSetup plant = read_plant_config(cfg.plant.string());
+  const PlantSetup host = host_view(cfg, plant);  // what the lab believes of the robot
+  const opt::GaitFile start = opt::read_gait_file(cfg.gait);
+  if (cfg.objective == Objective::Energy && !hooks.run_trial &&
+      plant.plant.body_model != BodyModel::Elastic)
+    throw PlantConfigError(config_path, "objective",
+                           "geometric: this plant's board reports no actuator power (body.model "
+                           "kinematic); the energy objective needs body.model elastic");
+  TrialStore store(store_path.string());
+  if (!resume)
+    record_inputs(config_path, dir, cfg, plant, start, store);
+  else if (const auto t = store.meta("trials"))
+    cfg.trials = std::stoi(*t);
+  auto log = [&](const std::string& s) {
+    if (hooks.log) hooks.log(s);
+  };
+  std::optional<vision::CameraCalibration> tracking;
+  if (cfg.calibration) tracking = vision::read_calibration((dir / "calibration.yaml").string());
+  TrialRunner runner(cfg, plant, host.plant.actuator_shapes, start.fluid, store, hooks, tracking);
+  const int m = static_cast<int>(plant.plant.actuator_shapes.size());
+
+  runner.run(TrialKind::kOpenLoop, start, json::object());
+  if (!runner.stopped() && cfg.identify && cfg.trials >= m + 2)
+    model_stage(cfg, host, start, store, runner, log);
+  refine_stage(cfg, host, start.fluid, runner);
+  const std::optional<double> plant_best = grade_stage(cfg, dir, plant, host, start, runner);
+
+  double best_measured = 0.0;
+  const ExperimentSummary s = summarise(store.trials(), runner, plant_best, best_measured);
+  if (runner.best_index() >= 0)
+    opt::write_json_file(dir / "best_gait.json", opt::to_json(runner.best_command()));
+  write_summary(dir, cfg, s, runner.floor(),
+                s.best_efficiency ? std::optional<double>(best_measured) : std::nullopt);
   return s;
 }
 

@@ -9,21 +9,23 @@
 namespace swimbench::bench {
 
 std::vector<double> open_loop_point(const optimizer::GaitFile& start) {
-  std::vector<double> p(start.gait.size(), 1.0);
-  p.push_back(0.0);
+  const std::size_t m = start.gait.size();
+  std::vector<double> p(m, 1.0);
+  p.resize(m + (m > 1 ? m - 1 : 0), 0.0);
   return p;
 }
 
 optimizer::GaitFile gait_at(const optimizer::GaitFile& start, const std::vector<double>& p) {
   const std::size_t m = start.gait.size();
-  if (p.size() != m + 1) throw std::invalid_argument("subspace point of the wrong size");
+  if (p.size() != open_loop_point(start).size())
+    throw std::invalid_argument("subspace point of the wrong size");
   optimizer::GaitFile f = start;
   const optimizer::Gait g = start.make_gait();
   std::vector<double> b(m), bd(m);
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t n = start.gait[i].size();
     for (std::size_t k = 0; k < n; ++k) {
-      double t = static_cast<double>(k) / static_cast<double>(n) - (i == 1 ? p[m] : 0.0);
+      double t = static_cast<double>(k) / static_cast<double>(n) - (i > 0 ? p[m + i - 1] : 0.0);
       t -= std::floor(t);
       g.sample(t, b.data(), bd.data());
       f.gait[i][k] = p[i] * b[i];
@@ -33,9 +35,9 @@ optimizer::GaitFile gait_at(const optimizer::GaitFile& start, const std::vector<
 }
 
 std::pair<std::vector<double>, std::vector<double>> refine_bounds(std::size_t m) {
-  std::vector<double> lo(m + 1, 0.5), hi(m + 1, 1.5);
-  lo[m] = -0.15;  // a phase shift of up to 0.15 cycle either way
-  hi[m] = 0.15;
+  const std::size_t n = m + (m > 1 ? m - 1 : 0);
+  std::vector<double> lo(n, 0.5), hi(n, 1.5);
+  for (std::size_t i = m; i < n; ++i) lo[i] = -0.15, hi[i] = 0.15;  // up to 0.15 cycle either way
   return {lo, hi};
 }
 
@@ -82,11 +84,11 @@ RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
     unsigned n;
   } data{objective, n};
   nlopt::opt opt(nlopt::LN_BOBYQA, n);
-  const auto [lo, hi] = refine_bounds(n - 1);
+  const auto [lo, hi] = refine_bounds(start.gait.size());
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   std::vector<double> step(n, 0.15);
-  step[n - 1] = 0.04;
+  for (std::size_t i = start.gait.size(); i < n; ++i) step[i] = 0.04;
   opt.set_initial_step(step);
   opt.set_maxeval(budget + (known_start ? 1 : 0));
   opt.set_xtol_abs(1e-3);

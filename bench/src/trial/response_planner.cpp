@@ -97,19 +97,28 @@ double modelled_work(const ResponseModel& model, const Eigen::MatrixXd& u) {
   return work_of(model, u, setpoint_harmonics(u, model.response.harmonics()));
 }
 
-double fit_energy_scale(const std::vector<std::pair<double, double>>& pairs) {
+double fit_scale(const std::vector<std::pair<double, double>>& pairs) {
   double num = 0.0, den = 0.0;
   for (const auto& [modelled, measured] : pairs)
-    if (std::isfinite(modelled) && std::isfinite(measured) && modelled > 0)
+    if (std::isfinite(modelled) && std::isfinite(measured))
       num += modelled * measured, den += modelled * modelled;
   return den > 0 && num > 0 ? num / den : 1.0;
+}
+
+double relative_fit_residual(const std::vector<std::pair<double, double>>& pairs, double scale) {
+  double miss = 0.0, total = 0.0;
+  for (const auto& [modelled, measured] : pairs)
+    if (std::isfinite(modelled) && std::isfinite(measured))
+      miss += std::pow(measured - scale * modelled, 2), total += measured * measured;
+  return total > 0 ? std::sqrt(miss / total) : 0.0;
 }
 
 ResponsePrediction predict(const ResponseModel& model, const Eigen::MatrixXd& u) {
   const Eigen::MatrixXcd uh = setpoint_harmonics(u, model.response.harmonics());
   const Eigen::MatrixXd field = model.response.field(uh, kBins);
   ResponsePrediction p;
-  p.displacement = optimizer::measured_displacement(field, model.fluid, kSegments).x();
+  p.displacement = model.displacement_scale *
+                   optimizer::measured_displacement(field, model.fluid, kSegments).x();
   p.cost = model.objective == Objective::Energy
                ? model.joules_per_work * work_of(model, u, uh)
                : optimizer::measured_cost(field, model.fluid, kSegments, kTimeSamples);

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "swimbench/bench/nodes/actuator_map.hpp"
+#include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/bench/trial/trial_sequencer.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
 #include "swimbench/vision/frame_renderer.hpp"

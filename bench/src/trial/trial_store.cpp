@@ -142,7 +142,7 @@ void TrialStore::record(const StoredTrial& t) {
                    path_);
   const std::string params = nlohmann::json(t.parameters).dump();
   sqlite3_bind_int(s.get(), 1, t.index);
-  sqlite3_bind_text(s.get(), 2, t.kind.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s.get(), 2, describe(t.kind), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s.get(), 3, params.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_double(s.get(), 4, t.started_s);
   sqlite3_bind_double(s.get(), 5, t.finished_s);
@@ -173,7 +173,7 @@ std::vector<StoredTrial> TrialStore::trials() const {
   while (sqlite3_step(s.get()) == SQLITE_ROW) {
     StoredTrial t;
     t.index = sqlite3_column_int(s.get(), 0);
-    t.kind = column_text(s.get(), 1);
+    t.kind = trial_kind(column_text(s.get(), 1));
     const auto params = nlohmann::json::parse(column_text(s.get(), 2), nullptr, false);
     if (!params.is_array())
       throw TrialStoreError(path_ + ": trial " + std::to_string(t.index) +

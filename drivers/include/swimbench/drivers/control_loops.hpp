@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "swimbench/drivers/actuator_client.hpp"
@@ -29,9 +30,15 @@ class CandumpWriter {
 
 struct LatenessStats {
   std::vector<std::uint32_t> lateness_us;  // actual start of each tick minus its schedule
+  // One tick `late_us` after its schedule; at most kMaxTicks are kept (a day-long run at 1 kHz
+  // would otherwise grow without bound), each capped at UINT32_MAX.
+  static constexpr std::size_t kMaxTicks = 2000000;
+  void record(std::uint64_t late_us);
   // Percentile (0..100) of the recorded lateness, microseconds.
   double percentile(double p) const;
   std::uint32_t max() const;
+  // "N ticks, p50 A us, p99 B us, max C us".
+  std::string summary() const;
 };
 
 class ActuatorLoop {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "swimbench/bench/plant/plant_config.hpp"
-#include "swimbench/bench/trial/simulated_trial.hpp"
+#include "swimbench/bench/trial/trial_spec.hpp"
 
 namespace swimbench::bench {
 

@@ -1,10 +1,11 @@
 #pragma once
 // Measured, derivative-free refinement of a gait around its open-loop form: NLopt's BOBYQA in a
-// small subspace (each shape variable's amplitude scale, the second one's phase relative to the
-// first), each point one trial, trusted by measured efficiency alone. Trials come from a callback,
-// so the same search runs on the simulated plant or the tank. Resumable: a search with the same
-// start replays the same points, so a caller that returns stored measurements for trials already
-// made continues exactly where a killed run stopped.
+// small subspace (each shape variable's amplitude scale, and each later one's phase relative to
+// the first: the directions in which an actuator's travelling wave is tuned), each point one trial,
+// trusted by measured efficiency alone. Trials come from a callback, so the same search runs on the
+// simulated plant or the tank. Resumable: a search with the same start replays the same points, so
+// a caller that returns stored measurements for trials already made continues exactly where a
+// killed run stopped.
 #include <functional>
 #include <vector>
 
@@ -12,7 +13,8 @@
 
 namespace swimbench::bench {
 
-// The gait at subspace point p = (scale_0, ..., scale_{m-1}, phase_1 in cycles).
+// The gait at subspace point p = (scale_0, ..., scale_{m-1}, phase_1, ..., phase_{m-1} in
+// cycles): 2m - 1 numbers for m shape variables.
 optimizer::GaitFile gait_at(const optimizer::GaitFile& start, const std::vector<double>& p);
 std::vector<double> open_loop_point(const optimizer::GaitFile& start);
 
@@ -47,7 +49,7 @@ RefineResult refine_gait_bayes(
     const std::function<RefineStep(const std::vector<double>& point)>& trial,
     const RefineStep* known_start = nullptr);
 
-// The subspace's bounds (lower, upper): each amplitude scale 0.5 to 1.5, the phase +-0.15 cycle.
+// The subspace's bounds (lower, upper): each amplitude scale 0.5 to 1.5, each phase +-0.15 cycle.
 std::pair<std::vector<double>, std::vector<double>> refine_bounds(std::size_t shape_variables);
 
 }  // namespace swimbench::bench

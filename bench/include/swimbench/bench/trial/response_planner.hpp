@@ -22,7 +22,10 @@ struct ResponseModel {
   // points x actuators: the lab's footprint of each actuator (its believed curvature per unit
   // setpoint) at the field's points, weighting the bending it works against.
   Eigen::MatrixXd footprints;
-  double joules_per_work = 1.0;   // the modelled work's scale (fit_energy_scale)
+  double joules_per_work = 1.0;  // the modelled work's scale (fit_scale)
+  // Measured over modelled displacement (fit_scale over the trials): what the connection and
+  // the response's second-order error leave out, which matters where a floor is near.
+  double displacement_scale = 1.0;
   double min_displacement = 0.0;  // L per cycle to count in full (floored_efficiency)
 };
 
@@ -38,9 +41,14 @@ ResponsePrediction predict(const ResponseModel& model, const Eigen::MatrixXd& se
 // The actuators' positive work per cycle in the model's units (before joules_per_work).
 double modelled_work(const ResponseModel& model, const Eigen::MatrixXd& setpoints);
 
-// The scale that best maps modelled work to measured joules (least squares through zero) over
-// pairs (modelled, measured); 1 when no pair has both.
-double fit_energy_scale(const std::vector<std::pair<double, double>>& pairs);
+// The scale that best maps modelled to measured values (least squares through zero) over pairs
+// (modelled, measured): work to joules, displacement to displacement. 1 when no pair has both
+// or the fit is not positive (the model then has the sign wrong and no scale mends it).
+double fit_scale(const std::vector<std::pair<double, double>>& pairs);
+
+// What that scale leaves unexplained: sqrt(sum (measured - scale modelled)^2 / sum measured^2)
+// over the pairs with both (0 when none has).
+double relative_fit_residual(const std::vector<std::pair<double, double>>& pairs, double scale);
 
 struct ResponsePlan {
   Eigen::MatrixXd setpoints;  // samples x actuators, within +-limit

@@ -7,7 +7,7 @@
 // trial invalid with the reason.
 #include <vector>
 
-#include "swimbench/bench/trial/simulated_trial.hpp"
+#include "swimbench/bench/trial/trial_spec.hpp"
 #include "swimbench/vision/body_tracker.hpp"
 
 namespace swimbench::bench {

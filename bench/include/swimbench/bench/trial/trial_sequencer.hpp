@@ -2,9 +2,9 @@
 // The one trial sequence for every way of running a trial: ramp the gait in, let it settle,
 // measure, ramp out; the safety supervisor (outside aborts, actuator faults and lost heartbeats,
 // the wall, lost tracking) and the measurement (trial_measurement.hpp). The rig is the adapter.
-#include "swimbench/bench/nodes/actuator_map.hpp"
-#include "swimbench/bench/trial/simulated_trial.hpp"
+#include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/bench/trial/trial_rig.hpp"
+#include "swimbench/bench/trial/trial_spec.hpp"
 
 namespace swimbench::bench {
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "swimbench/bench/trial/trial_kind.hpp"
+
 struct sqlite3;
 
 namespace swimbench::bench {
@@ -19,7 +21,7 @@ class TrialStoreError : public std::runtime_error {
 
 struct StoredTrial {
   int index = 0;
-  std::string kind;                          // "open-loop", "identify", "refine", ...
+  TrialKind kind = TrialKind::kUnknown;      // stored as its text (describe)
   std::vector<double> parameters;            // what was run, as the refiner sees it
   double started_s = 0.0, finished_s = 0.0;  // seconds since the epoch
   bool valid = false;

@@ -1,4 +1,4 @@
-#include "swimbench/bench/nodes/actuator_map.hpp"
+#include "swimbench/bench/plant/actuator_map.hpp"
 
 #include <stdexcept>
 

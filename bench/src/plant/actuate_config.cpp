@@ -1,6 +1,6 @@
-#include "swimbench/bench/nodes/actuate_config.hpp"
+#include "swimbench/bench/plant/actuate_config.hpp"
 
-#include "../plant/yaml_reader.hpp"
+#include "yaml_reader.hpp"
 
 namespace swimbench::bench {
 
