@@ -70,6 +70,18 @@ std::vector<ShapeDirection> shape_directions(const SwimmerModel& model) {
   return out;
 }
 
+// What the gradient's three parts (displacement, low-Re cost, high-Re cost) share, made once.
+struct GradientParts {
+  const DesignVariables& vars;
+  const SwimmerModel& model;
+  const Gait& gait;
+  const GradientOptions& o;
+  const ModeProfiles& profiles;
+  GaitBasis basis;
+  std::vector<ShapeDirection> dirs;
+  SwimmerModel::Workspace ws;
+};
+
 // High Re: cost = (mean_t r)^(1/4), r = F' M^-1 F with F = M bdd + C the generalised force and
 // C = (sum_k dM/db_k bd_k) bd - 1/2 (bd' dM/db_l bd)_l. With a = M^-1 F, a change delta of M's
 // dependence on the shape (a shape variable b_i, or a mode's profile) changes r by
@@ -79,14 +91,11 @@ std::vector<ShapeDirection> shape_directions(const SwimmerModel& model) {
 // The three bracketed scalars are metric sensitivities; the last two with their exact rate of
 // change along bd and along a (the reverse pass on dual numbers). A mode direction's angles are
 // b_i phi, so its value's rate along v also has v_i phi against the sensitivity itself.
-void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& model, const Gait& gait,
-                           const GradientOptions& o, GaitBasis& basis, const ModeProfiles& profiles,
-                           PartsGradient& out) {
+void high_re_cost_gradient(GradientParts& p, PartsGradient& out) {
+  auto& [vars, model, gait, o, profiles, basis, dirs, ws] = p;
   const int m = model.mode_count(), samples = o.time_samples;
-  const auto dirs = shape_directions(model);
   const auto& points = profiles.points;
   ModePointSums mode_sums(profiles, m);
-  auto ws = model.make_workspace();
   LocalQuantities lq;
   Eigen::VectorXd b(m), bd(m), bdd(m);
   ShapeSensitivity value, rate;
@@ -137,13 +146,10 @@ void high_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& mode
 }
 
 // d(cost)/dx at low Re: the cost is the mean of sqrt(bd' M bd) over the time samples.
-void low_re_cost_gradient(const DesignVariables& vars, const SwimmerModel& model, const Gait& gait,
-                          const GradientOptions& o, GaitBasis& basis, const ModeProfiles& profiles,
-                          PartsGradient& out) {
+void low_re_cost_gradient(GradientParts& p, PartsGradient& out) {
+  auto& [vars, model, gait, o, profiles, basis, dirs, ws] = p;
   const int m = model.mode_count();
-  const auto dirs = shape_directions(model);
   const auto& points = profiles.points;
-  auto ws = model.make_workspace();
   Eigen::VectorXd b(m), bd(m);
   ModePointSums cost_sums(profiles, m);
   double mean = 0.0;
@@ -190,13 +196,10 @@ void gauss_times(const Gait& gait, int gauss_points, std::vector<double>& times,
 
 // The displacement over one cycle and (o.displacement_gradient) its gradient: the end pose's
 // change is the sum over the Gauss points of lambda_r . (dA bd), lambda_r carried to the end.
-void displacement_gradient(const DesignVariables& vars, const SwimmerModel& model, const Gait& gait,
-                           const GradientOptions& o, GaitBasis& basis, const ModeProfiles& profiles,
-                           PartsGradient& out) {
+void displacement_gradient(GradientParts& p, PartsGradient& out) {
+  auto& [vars, model, gait, o, profiles, basis, dirs, ws] = p;
   const int m = model.mode_count();
-  const auto dirs = shape_directions(model);
   const auto& points = profiles.points;
-  auto ws = model.make_workspace();
   std::vector<double> times, weights;
   gauss_times(gait, o.gauss_points, times, weights);
   std::vector<SE2> poses;
@@ -245,17 +248,18 @@ PartsGradient parts_gradient(const DesignVariables& vars, const Eigen::VectorXd&
   const SwimmerModel model(f.modes, f.fluid, o.segments);
   const Gait gait = f.make_gait();
   const int n = vars.size();
-  GaitBasis basis;
   PartsGradient out;
   out.displacement_gradient = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n);
   out.cost_gradient = Eigen::RowVectorXd::Zero(n);
   const std::vector<ModePoint> points = mode_points(vars);  // the profiles refer to them
   const ModeProfiles profiles(model, points);
-  displacement_gradient(vars, model, gait, o, basis, profiles, out);
+  GradientParts parts{
+      vars, model, gait, o, profiles, {}, shape_directions(model), model.make_workspace()};
+  displacement_gradient(parts, out);
   if (f.fluid.re == Regime::Low)
-    low_re_cost_gradient(vars, model, gait, o, basis, profiles, out);
+    low_re_cost_gradient(parts, out);
   else
-    high_re_cost_gradient(vars, model, gait, o, basis, profiles, out);
+    high_re_cost_gradient(parts, out);
   return out;
 }
 

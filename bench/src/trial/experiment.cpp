@@ -332,7 +332,7 @@ std::optional<ResponseModel> identified_model(const ExperimentConfig& cfg, const
     std::vector<std::pair<double, double>> work, displacement;
     for (std::size_t t = 0; t < e.actuators.size(); ++t) {
       work.emplace_back(modelled_work(model, e.actuators[t].setpoints), e.energies[t]);
-      displacement.emplace_back(predict(model, e.actuators[t].setpoints).displacement,
+      displacement.emplace_back(modelled_displacement(model, e.actuators[t].setpoints),
                                 e.displacements[t]);
     }
     model.joules_per_work = fit_scale(work);

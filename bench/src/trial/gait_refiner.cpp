@@ -8,10 +8,19 @@
 
 namespace swimbench::bench {
 
+namespace {
+
+// m scales and m - 1 shifts (none for a single variable).
+std::size_t subspace_size(std::size_t m) {
+  return m > 1 ? 2 * m - 1 : m;
+}
+
+}  // namespace
+
 std::vector<double> open_loop_point(const optimizer::GaitFile& start) {
   const std::size_t m = start.gait.size();
   std::vector<double> p(m, 1.0);
-  p.resize(m + (m > 1 ? m - 1 : 0), 0.0);
+  p.resize(subspace_size(m), 0.0);
   return p;
 }
 
@@ -35,7 +44,7 @@ optimizer::GaitFile gait_at(const optimizer::GaitFile& start, const std::vector<
 }
 
 std::pair<std::vector<double>, std::vector<double>> refine_bounds(std::size_t m) {
-  const std::size_t n = m + (m > 1 ? m - 1 : 0);
+  const std::size_t n = subspace_size(m);
   std::vector<double> lo(n, 0.5), hi(n, 1.5);
   for (std::size_t i = m; i < n; ++i) lo[i] = -0.15, hi[i] = 0.15;  // up to 0.15 cycle either way
   return {lo, hi};

@@ -113,6 +113,12 @@ double relative_fit_residual(const std::vector<std::pair<double, double>>& pairs
   return total > 0 ? std::sqrt(miss / total) : 0.0;
 }
 
+double modelled_displacement(const ResponseModel& model, const Eigen::MatrixXd& u) {
+  const Eigen::MatrixXcd uh = setpoint_harmonics(u, model.response.harmonics());
+  return optimizer::measured_displacement(model.response.field(uh, kBins), model.fluid, kSegments)
+      .x();
+}
+
 ResponsePrediction predict(const ResponseModel& model, const Eigen::MatrixXd& u) {
   const Eigen::MatrixXcd uh = setpoint_harmonics(u, model.response.harmonics());
   const Eigen::MatrixXd field = model.response.field(uh, kBins);

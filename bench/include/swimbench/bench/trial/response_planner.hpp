@@ -38,6 +38,10 @@ struct ResponsePrediction {
 // What the model predicts of setpoints over one cycle (samples x actuators, as sent).
 ResponsePrediction predict(const ResponseModel& model, const Eigen::MatrixXd& setpoints);
 
+// The body lengths per cycle the model's connection makes of the setpoints' predicted field
+// (before displacement_scale).
+double modelled_displacement(const ResponseModel& model, const Eigen::MatrixXd& setpoints);
+
 // The actuators' positive work per cycle in the model's units (before joules_per_work).
 double modelled_work(const ResponseModel& model, const Eigen::MatrixXd& setpoints);
 
