@@ -42,24 +42,26 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED IMPORTED_TARGET yaml-cpp)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 
-# Debian 12 ships OpenCV's CMake config only with the full libopencv-dev; the figures need just
-# core, imgproc and imgcodecs, so find those three directly.
+# Debian 12 ships OpenCV's CMake config only with the full libopencv-dev, so the modules are
+# found directly, in three groups by what they cost a process to load: drawing (core, imgproc),
+# vision (calibration and ArUco from contrib) and image I/O (codecs, cameras and video files, the
+# --show window), which alone brings about 250 shared libraries.
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATHS /usr/include/opencv4 REQUIRED)
-foreach(component core imgproc imgcodecs)
-  find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
-  list(APPEND OPENCV_DRAW_LIBRARIES ${OPENCV_${component}_LIBRARY})
-endforeach()
-add_library(swimbench_opencv_draw INTERFACE)
-target_include_directories(swimbench_opencv_draw SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
-target_link_libraries(swimbench_opencv_draw INTERFACE ${OPENCV_DRAW_LIBRARIES})
-# Vision needs more: calibration (calib3d, aruco from contrib), cameras and video files (videoio),
-# the --show window (highgui).
-foreach(component calib3d aruco videoio highgui)
-  find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
-  list(APPEND OPENCV_VISION_LIBRARIES ${OPENCV_${component}_LIBRARY})
-endforeach()
-add_library(swimbench_opencv_vision INTERFACE)
-target_link_libraries(swimbench_opencv_vision INTERFACE swimbench_opencv_draw ${OPENCV_VISION_LIBRARIES})
+function(swimbench_opencv_group target)
+  set(libs "")
+  foreach(component ${ARGN})
+    find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
+    list(APPEND libs ${OPENCV_${component}_LIBRARY})
+  endforeach()
+  add_library(${target} INTERFACE)
+  target_include_directories(${target} SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+  target_link_libraries(${target} INTERFACE ${libs})
+endfunction()
+swimbench_opencv_group(swimbench_opencv_draw core imgproc)
+swimbench_opencv_group(swimbench_opencv_vision calib3d aruco)
+target_link_libraries(swimbench_opencv_vision INTERFACE swimbench_opencv_draw)
+swimbench_opencv_group(swimbench_opencv_io imgcodecs videoio highgui)
+target_link_libraries(swimbench_opencv_io INTERFACE swimbench_opencv_draw)
 
 set(SWIMBENCH_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples")
 

@@ -1,17 +1,18 @@
 # The bench: the simulated plant, trials and experiments, the LCM nodes and the command line
 # (the rooms and their arrows: README.md in this folder).
 find_package(Threads REQUIRED)
+# The command line in two executables (README.md in this folder): swimbench, every command that
+# needs no image I/O, and swimbench-imaging, those that read, write or show images.
 add_library(swimbench_cli STATIC
-  src/cli/calibrate_command.cpp
+  src/cli/command_line.cpp
+  src/cli/imaging_commands.cpp
   src/cli/can_command.cpp
   src/cli/evaluate_command.cpp
   src/cli/examples_command.cpp
   src/cli/report_format.cpp
   src/cli/optimize_command.cpp
   src/cli/optimize_support.cpp
-  src/cli/reproduce_command.cpp
   src/cli/run_command.cpp
-  src/cli/track_command.cpp
   src/nodes/actuate_node.cpp
   src/nodes/gait_plan_message.cpp
   src/nodes/launch_command.cpp
@@ -20,10 +21,6 @@ add_library(swimbench_cli STATIC
   src/nodes/lcm_trial.cpp
   src/nodes/replay_command.cpp
   src/nodes/plant_node.cpp
-  src/figures/paper_figures.cpp
-  src/figures/experiment_figures.cpp
-  src/cli/report_command.cpp
-  src/cli/demo_command.cpp
   src/cli/estop_command.cpp
   src/cli/lcm_estop.cpp
 )
@@ -36,6 +33,22 @@ target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drive
                                            PkgConfig::YAML_CPP
                                            swimbench::lcmtypes CLI11::CLI11 Threads::Threads
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
+
+add_library(swimbench_cli_imaging STATIC
+  src/cli/calibrate_command.cpp
+  src/cli/track_command.cpp
+  src/cli/reproduce_command.cpp
+  src/cli/report_command.cpp
+  src/cli/demo_command.cpp
+  src/figures/paper_figures.cpp
+  src/figures/experiment_figures.cpp
+)
+add_library(swimbench::cli_imaging ALIAS swimbench_cli_imaging)
+target_compile_definitions(swimbench_cli_imaging PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
+                                                         SWIMBENCH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(swimbench_cli_imaging PUBLIC swimbench::cli swimbench::vision_io
+                                            PRIVATE swimbench_flags swimbench_opencv_io
+                                                    nlohmann_json::nlohmann_json)
 
 # LCM message types: C++11 headers and Python modules generated from the same .lcm files.
 file(GLOB SWIMBENCH_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcm/*.lcm)
@@ -95,7 +108,17 @@ target_link_libraries(swimbench_trial PUBLIC swimbench::plant PkgConfig::NLOPT
                                       PRIVATE PkgConfig::SQLITE3 PkgConfig::YAML_CPP
                                               nlohmann_json::nlohmann_json swimbench_flags)
 
+add_executable(swimbench-imaging src/cli/imaging_main.cpp)
+target_compile_definitions(swimbench-imaging PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(swimbench-imaging PRIVATE swimbench::cli_imaging swimbench_flags)
+set_target_properties(swimbench-imaging PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+
+# --as-needed: a shared library none of swimbench's own code calls is not loaded at start (the
+# test `lean_command_line` checks that the image I/O modules stay out).
 add_executable(swimbench src/cli/main.cpp)
 target_compile_definitions(swimbench PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swimbench PRIVATE swimbench::cli swimbench_flags)
+target_link_options(swimbench PRIVATE -Wl,--as-needed)
 set_target_properties(swimbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+add_dependencies(swimbench swimbench-imaging)  # one is no use without the other
+install(TARGETS swimbench swimbench-imaging RUNTIME DESTINATION bin)

@@ -21,6 +21,7 @@ packages=(
   # kernel tests: Debian's kernel under qemu, with busybox, can-utils' candump, ip and tc
   qemu-system-x86 busybox-static can-utils iproute2 file
   chromium             # `swimbench report` is checked in a real browser (headless screenshot)
+  hyperfine            # scripts/bench-startup.sh: whole-process start-up timings
 )
 
 missing=()

@@ -8,10 +8,16 @@ add_library(swimbench_vision STATIC
   src/camera_calibration.cpp
   src/cycle_analysis.cpp
   src/frame_renderer.cpp
-  src/frame_source.cpp
   src/synthetic_swimmer.cpp
   src/track_output.cpp
 )
 add_library(swimbench::vision ALIAS swimbench_vision)
 target_include_directories(swimbench_vision PUBLIC include)
 target_link_libraries(swimbench_vision PUBLIC swimbench_opencv_vision PRIVATE nlohmann_json::nlohmann_json swimbench_flags)
+
+# Cameras, video files and image files: the codecs, video and window modules of OpenCV bring
+# about 250 shared libraries (GDAL, FFmpeg, GStreamer, Qt), so only what reads or shows images
+# links this part (docs/architecture.md, "Commands and their libraries").
+add_library(swimbench_vision_io STATIC src/frame_source.cpp src/board_files.cpp)
+add_library(swimbench::vision_io ALIAS swimbench_vision_io)
+target_link_libraries(swimbench_vision_io PUBLIC swimbench::vision swimbench_opencv_io PRIVATE swimbench_flags)

@@ -1,4 +1,4 @@
-set(SWIMBENCH_TEST_LIBS swimbench::cli)
+set(SWIMBENCH_TEST_LIBS swimbench::cli_imaging)
 swimbench_test(cli_tests integration cli_test.cpp)
 add_dependencies(cli_tests swimbench)
 swimbench_test(can_cli_tests integration can_cli_test.cpp)
@@ -104,3 +104,7 @@ add_test(NAME one_commander
                  ${PROJECT_SOURCE_DIR}/examples ${SWIMBENCH_LCM_PYTHON}
                  ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(one_commander PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
+add_test(NAME lean_command_line
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lean_command_line_test.sh $<TARGET_FILE:swimbench>
+                 $<TARGET_FILE:swimbench-imaging>)
+set_tests_properties(lean_command_line PROPERTIES LABELS integration TIMEOUT 60)

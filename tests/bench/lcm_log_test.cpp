@@ -76,6 +76,7 @@ swimbench_lcm::node_status_t status(int i) {
   s.detail = "event " + std::to_string(i);
   s.messages_in = i;
   s.messages_rejected = 0;
+  s.resident_bytes = 0;
   return s;
 }
 

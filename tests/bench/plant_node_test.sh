@@ -44,6 +44,10 @@ if "operational" not in states: fail.append("never operational")
 if not states or states[-1] != "stopped" or truth[-1]["vent_reason"] != "host heartbeat lost":
     fail.append("did not vent after the host went: %s / %s" % (states[-1:], truth[-1]["vent_reason"] if truth else None))
 if not 3 <= len(status) <= 5: fail.append("node status %d times in 4 s" % len(status))
+# The node's own reading of its resident memory: a running process holds megabytes, not bytes
+# and not gigabytes (0 would mean it was never filled in).
+rss = [e["fields"]["resident_bytes"] for e in status]
+if not rss or not all(4 << 20 < r < 2 << 30 for r in rss): fail.append("resident memory in NODE_STATUS: %r" % rss)
 if truth and abs(truth[-1]["actuator_state"][0]) > 0.05: fail.append("actuators not vented: %r" % truth[-1]["actuator_state"])
 if sys.argv[2] == "elastic":
     powers = [abs(p) for t in truth for p in t["actuator_power"]]

@@ -117,6 +117,8 @@ if not plant_status or "resets 1, refused 1" not in plant_status[-1]["detail"]:
     fail.append("the out-of-tank reset was not refused and counted: %s" % (plant_status[-1]["detail"] if plant_status else "no plant status"))
 if not status or status[-1]["messages_in"] < len(body) - 70:
     fail.append("track NODE_STATUS missing or not counting")
+if not status or not 4 << 20 < status[-1]["resident_bytes"] < 2 << 30:
+    fail.append("track NODE_STATUS resident memory %r" % (status[-1]["resident_bytes"] if status else None))
 def lines(p):
     # "t" counts from each tracker's first frame, so it is left out of the comparison.
     out = {}

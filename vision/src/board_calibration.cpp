@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "aruco_compat.hpp"
@@ -84,13 +83,6 @@ BoardSpec parse_board_spec(const std::string& spec) {
   }
   if (!(b.square > 0)) throw std::invalid_argument("board '" + spec + "': square must be positive");
   return b;
-}
-
-IntrinsicsResult calibrate_intrinsics(const std::vector<std::string>& paths,
-                                      const BoardSpec& board) {
-  std::vector<cv::Mat> images;
-  for (const auto& p : paths) images.push_back(cv::imread(p, cv::IMREAD_GRAYSCALE));
-  return calibrate_intrinsics(images, paths, board);
 }
 
 IntrinsicsResult calibrate_intrinsics(const std::vector<cv::Mat>& images,

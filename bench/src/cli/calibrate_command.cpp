@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/imaging_commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/vision/board_calibration.hpp"
 #include "swimbench/vision/calibration_views.hpp"
@@ -147,7 +148,7 @@ int run_tank(const TankOptions& o) {
 }  // namespace
 
 void add_calibrate_command(CLI::App& app, int& status) {
-  CLI::App* cal = app.add_subcommand("calibrate", "Calibrate the tank camera (docs/tank-guide.md)");
+  CLI::App* cal = app.add_subcommand("calibrate", imaging_description("calibrate"));
   cal->require_subcommand(1);
   auto io = std::make_shared<IntrinsicsOptions>();
   CLI::App* in =

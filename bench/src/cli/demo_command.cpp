@@ -26,6 +26,7 @@
 #include "optimize_support.hpp"
 #include "run_support.hpp"
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/imaging_commands.hpp"
 
 extern char** environ;
 
@@ -80,8 +81,10 @@ class NodeProcesses {
   std::vector<pid_t> pids_;
 };
 
-std::string self_exe() {
-  return fs::read_symlink("/proc/self/exe").string();
+// The nodes and the re-run in a namespace go through swimbench itself: the nodes need none of
+// this process's image I/O.
+std::string swimbench_exe() {
+  return swimbench_executable().string();
 }
 
 // As root and not yet inside one: run this demo again inside a private network namespace with
@@ -94,7 +97,7 @@ void enter_network_namespace(const DemoOptions& o) {
       "-c",
       "ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo && "
       "exec env SWIMBENCH_DEMO_NETNS=1 \"$0\" \"$@\"",
-      self_exe(),
+      swimbench_exe(),
       "demo",
       "--multiprocess",
       "--out",
@@ -154,7 +157,8 @@ int run_demo(DemoOptions o) {
     // ttl=0 keeps every packet on this machine; camera frames need a large receive buffer.
     ::setenv("LCM_DEFAULT_URL", "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304", 0);
     const ExperimentConfig cfg = read_experiment_config(o.config);
-    const std::string exe = self_exe(), calib = fs::absolute(dir / "calibration.yaml").string();
+    const std::string exe = swimbench_exe(),
+                      calib = fs::absolute(dir / "calibration.yaml").string();
     fs::create_directories(dir / "nodes");
     fs::remove(calib);
     std::cout << "\n   nodes: plant, actuate, track (logs in " << (dir / "nodes").string() << ")\n";
@@ -196,8 +200,7 @@ int run_demo(DemoOptions o) {
 
 void add_demo_command(CLI::App& app, int& status) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* c = app.add_subcommand(
-      "demo", "The main job: model optimum, closed-loop refinement on the simulated plant, report");
+  CLI::App* c = app.add_subcommand("demo", imaging_description("demo"));
   c->add_option("--out", o->out, "experiment directory (default swimbench-demo-DATE-TIME)");
   c->add_option("--config", o->config, "experiment configuration")->check(CLI::ExistingFile);
   c->add_option("--trials", o->trials, "trial budget instead of the configuration's")

@@ -20,6 +20,7 @@
 
 #include "../figures/experiment_figures.hpp"
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/imaging_commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/bench/trial/objective.hpp"
 #include "swimbench/bench/trial/trial_details.hpp"
@@ -423,8 +424,7 @@ void add_report_command(CLI::App& app, int& status) {
   auto dir = std::make_shared<std::string>();
   auto shot = std::make_shared<std::string>();
   auto to = std::make_shared<std::string>();
-  CLI::App* c = app.add_subcommand(
-      "report", "Write an experiment's HTML report with its figures (DIR/report.html)");
+  CLI::App* c = app.add_subcommand("report", imaging_description("report"));
   c->add_option("dir", *dir, "experiment directory (swimbench run --out)")->required();
   c->add_option("--screenshot", *shot, "also take a PNG screenshot of it in headless Chromium");
   c->add_option("--out", *to,

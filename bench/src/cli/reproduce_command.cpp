@@ -18,6 +18,7 @@
 #include "../figures/paper_figures.hpp"
 #include "optimize_support.hpp"
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/imaging_commands.hpp"
 #include "swimbench/optimizer/curvature_field.hpp"
 
 namespace swimbench::bench {
@@ -241,7 +242,7 @@ int reproduce(ReproduceArgs a) {
 
 void add_reproduce_command(CLI::App& app, int& status) {
   auto a = std::make_shared<ReproduceArgs>();
-  auto* cmd = app.add_subcommand("reproduce", "Run the paper's comparison at low and high Re");
+  auto* cmd = app.add_subcommand("reproduce", imaging_description("reproduce"));
   cmd->add_option("--out", a->out, "output folder (table, gait files, figures)");
   cmd->add_option("--re", a->re, "low, high or both")
       ->check(CLI::IsMember({"low", "high", "both"}));

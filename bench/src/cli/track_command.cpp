@@ -20,6 +20,7 @@
 #include "../nodes/body_state_message.hpp"
 #include "../nodes/node_support.hpp"
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/imaging_commands.hpp"
 #include "swimbench/bench/nodes/lcm_frame_source.hpp"
 #include "swimbench/vision/body_tracker.hpp"
 #include "swimbench/vision/cycle_analysis.hpp"
@@ -187,6 +188,7 @@ class TrackSession {
     s.detail = std::to_string(valid_) + " of " + std::to_string(count_) + " frames valid";
     s.messages_in = count_;
     s.messages_rejected = source_ ? source_->lost_frames() : 0;
+    s.resident_bytes = node::resident_bytes();
     lcm_->publish("NODE_STATUS", &s);
   }
 
@@ -314,8 +316,7 @@ int run_render(const RenderOptions& o) {
 
 void add_track_command(CLI::App& app, int& status) {
   auto o = std::make_shared<TrackOptions>();
-  CLI::App* c =
-      app.add_subcommand("track", "Track the body curve from a camera, video file or image folder");
+  CLI::App* c = app.add_subcommand("track", imaging_description("track"));
   c->add_option("source", o->source,
                 "/dev/videoN or N (camera), a video file, a folder of images, lcm:CHANNEL (live) "
                 "or lcm-log:FILE (a recorded session)")
@@ -364,8 +365,7 @@ void add_track_command(CLI::App& app, int& status) {
   });
 
   auto r = std::make_shared<RenderOptions>();
-  CLI::App* rc = app.add_subcommand(
-      "render", "Write rendered camera frames of a swimming body with known truth");
+  CLI::App* rc = app.add_subcommand("render", imaging_description("render"));
   rc->add_option("--out", r->out, "output folder")->required();
   rc->add_option("--frames", r->frames, "number of frames")->check(CLI::Range(1, 100000));
   rc->add_option("--size", r->size, "WIDTHxHEIGHT");

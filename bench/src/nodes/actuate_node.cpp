@@ -137,6 +137,7 @@ class Actuate {
     s.detail = last_rejection_;
     s.messages_in = messages_in_;
     s.messages_rejected = rejected_;
+    s.resident_bytes = node::resident_bytes();
     return s;
   }
 

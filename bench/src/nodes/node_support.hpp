@@ -3,12 +3,14 @@
 // descriptors until the next deadline with microsecond resolution.
 #include <poll.h>
 #include <sys/prctl.h>
+#include <unistd.h>
 
 #include <lcm/lcm.h>
 #include <atomic>
 #include <csignal>
 #include <cstdint>
 #include <ctime>
+#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <memory>
@@ -31,6 +33,14 @@ inline void prepare_process() {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+}
+
+// This process's resident memory in bytes (statm's second field, in pages); 0 if unreadable.
+inline std::int64_t resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  long long size = 0, resident = 0;
+  if (!(statm >> size >> resident)) return 0;
+  return static_cast<std::int64_t>(resident) * ::sysconf(_SC_PAGESIZE);
 }
 
 // Waits until one of `fds` is readable or `deadline_us` (monotonic) passes; which were readable.

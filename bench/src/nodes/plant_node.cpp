@@ -222,6 +222,7 @@ swimbench_lcm::node_status_t status_message(const SimulatedPlant& plant, std::in
   const auto& c = plant.controller().counters();
   s.messages_rejected = c.rejected_checksum + c.rejected_format + c.rejected_repeated +
                         c.rejected_sequence + resets.rejected;
+  s.resident_bytes = node::resident_bytes();
   return s;
 }
 

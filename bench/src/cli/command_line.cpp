@@ -1,0 +1,31 @@
+#include <exception>
+#include <iostream>
+
+#include "swimbench/bench/imaging_commands.hpp"
+#include "swimbench/optimizer/evaluation.hpp"
+
+namespace swimbench::bench {
+
+int run_command_line(CLI::App& app, int argc, char** argv, const int& status) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // bad arguments are bad input, as for files (formats.md)
+  } catch (const swimbench::optimizer::EvaluationRefused& e) {
+    std::cerr << "swimbench: refused: " << e.what() << "\n";
+    return 2;  // an input the model will not integrate is bad input
+  } catch (const std::exception& e) {
+    std::cerr << "swimbench: " << e.what() << "\n";
+    return 1;
+  }
+  return status;
+}
+
+}  // namespace swimbench::bench
