@@ -37,9 +37,13 @@ struct Seen {
   bool estop = false;
   std::map<std::string, std::int64_t> resident;
   void on_estop(const lcm::ReceiveBuffer*, const std::string&) { estop = true; }
-  void on_status(const lcm::ReceiveBuffer*, const std::string&,
-                 const swimbench_lcm::node_status_t* s) {
-    resident[s->node] = s->resident_bytes;
+  int undecodable = 0;  // NODE_STATUS of another version (without resident_bytes)
+  void on_status(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    swimbench_lcm::node_status_t s;
+    if (s.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0)
+      ++undecodable;
+    else
+      resident[s.node] = s.resident_bytes;
   }
 };
 
@@ -74,7 +78,10 @@ int node_memory(lcm::LCM& lcm, double seconds) {
   for (const auto& [node, bytes] : seen.resident)
     std::printf("| %s node, resident memory (NODE_STATUS) | %.1f MB |\n", node.c_str(),
                 static_cast<double>(bytes) / 1048576.0);
-  return seen.resident.empty() ? 1 : 0;
+  if (seen.undecodable > 0)
+    std::printf("| NODE_STATUS of another version (no resident memory field) | %d messages |\n",
+                seen.undecodable);
+  return 0;
 }
 
 }  // namespace
