@@ -79,6 +79,7 @@ set(SWIMBENCH_LCM_PYTHON ${SWIMBENCH_LCM_OUT}/python PARENT_SCOPE)
 add_library(swimbench_plant STATIC
   src/plant/actuator_dynamics.cpp
   src/plant/plant_config.cpp
+  src/plant/camera_config.cpp
   src/plant/actuate_config.cpp
   src/plant/simulated_plant.cpp
   src/plant/actuator_map.cpp

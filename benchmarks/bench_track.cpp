@@ -1,16 +1,20 @@
 // Tracking accuracy and speed on rendered frames with known truth (a bench-style command that
 // prints a table; not a test):
 //   build/release/benchmarks/bench_track [--frames 10000] [--size 640x480] [--seed 1]
+//   build/release/benchmarks/bench_track --artefacts [--frames 3000]   one row per tank artefact
 // A travelling-wave swimmer (the paper's serpenoid amplitude) circles in the tank; frames carry a
 // lighting gradient, vignetting, noise, blur, perspective and lens distortion. Reports the centre
 // error (fraction of body length), curvature RMS error (fraction of peak curvature) on the
 // interior 90 % and at the ends, displacement-per-cycle error, head-tail flips, invalid frames,
-// and tracking time per frame on one core (rendering excluded).
+// and tracking time per frame on one core (rendering excluded). With --artefacts: the same swim
+// with each artefact of a real tank on alone, then all of them together (tank_artefacts.hpp),
+// and the frames that are valid but wrong (head and tail swapped, or the backbone off the body).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,6 +36,12 @@ double percentile(std::vector<double> v, double p) {
                     static_cast<std::size_t>(p / 100.0 * static_cast<double>(v.size())))];
 }
 
+double rms(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return v.empty() ? NAN : std::sqrt(s / static_cast<double>(v.size()));
+}
+
 // A camera looking down at a slight tilt with barrel distortion: tank metres centred at the
 // image centre, about `ppm` pixels per metre.
 CameraCalibration tank_camera(int w, int h, double ppm) {
@@ -41,79 +51,67 @@ CameraCalibration tank_camera(int w, int h, double ppm) {
   return lens_camera(w, h, ppm, lens);
 }
 
-}  // namespace
+struct Stats {
+  int frames = 0, invalid = 0, flips = 0, off_body = 0;
+  std::vector<double> centre_err, kappa_interior, kappa_ends, latency_ms;
+  double disp_err = NAN;
+  int cycles = 0;
+};
 
-int main(int argc, char** argv) {
-  int frames = 10000, w = 640, h = 480;
-  unsigned seed = 1;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &w, &h);
-    if (!std::strcmp(argv[i], "--seed")) seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
-  }
-  cv::setNumThreads(1);  // "one core": OpenCV would otherwise spread some calls over threads
+Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAppearance& body,
+           int frames, unsigned seed, double max_gap) {
   const double fps = 60.0;
-  const double ppm = w / 0.64;  // the view spans 0.64 m across whatever the resolution
-  const CameraCalibration cal = tank_camera(w, h, ppm);
   SyntheticSwimmer swimmer;
   swimmer.speed = 0.03;
   swimmer.turn_rate = 0.2;
   swimmer.start = {{0.0, -0.15}, 0.0};  // circles about the tank centre
-  BodyAppearance body;
-  SceneEffects scene;
   TrackerOptions options;
   options.body_length = swimmer.length;
   BodyTracker tracker(cal, options);
   tracker.set_background(render_background(cal, body, scene));
-  std::mt19937 rng(seed);
-
-  std::vector<double> centre_err, kappa_interior, kappa_ends, latency_ms;
+  FrameRenderer renderer(cal, body, scene, seed);
+  Stats st;
   std::vector<TrackedFrame> tracked;
-  int invalid = 0, flips = 0;
-  bool have_last = false;
-  cv::Point2d last_head;
   for (int f = 0; f < frames; ++f) {
     const double t = f / fps;
     const std::vector<cv::Point2d> truth = swimmer.backbone(t);
-    const cv::Mat img = render_frame(cal, truth, body, scene, rng);
+    const cv::Mat img = renderer.render(truth, t);
     const auto a = std::chrono::steady_clock::now();
     TrackedFrame out = tracker.track(img, f, t);
     const auto b = std::chrono::steady_clock::now();
-    latency_ms.push_back(std::chrono::duration<double, std::milli>(b - a).count());
+    st.latency_ms.push_back(std::chrono::duration<double, std::milli>(b - a).count());
+    ++st.frames;
     if (!out.valid) {
-      ++invalid;
+      ++st.invalid;
       tracked.push_back(out);
       continue;
     }
     const std::vector<cv::Point2d> tb = resample_by_arclength(truth, options.points);
     const std::vector<double> tk = swimmer.curvature(t, options.points);  // the wave itself
     const BodyFrame g = body_frame(tb);
-    centre_err.push_back(cv::norm(g.centre - out.body.centre) / swimmer.length);
-    double peak = 0, se = 0, se_end = 0;
+    st.centre_err.push_back(cv::norm(g.centre - out.body.centre) / swimmer.length);
+    double peak = 0, se = 0, se_end = 0, off = 0;
     int n = 0, n_end = 0;
     for (double k : tk) peak = std::max(peak, std::abs(k));
     const int m = options.points;
     for (int i = 0; i < m; ++i) {
       const double e = tk[i] - out.curvature[i];
       const double u = static_cast<double>(i) / (m - 1);
-      if (u >= 0.05 && u <= 0.95) {
-        se += e * e;
-        ++n;
-      } else {
-        se_end += e * e;
-        ++n_end;
-      }
+      (u >= 0.05 && u <= 0.95 ? se : se_end) += e * e;
+      ++(u >= 0.05 && u <= 0.95 ? n : n_end);
+      off = std::max(off, cv::norm(out.backbone[i] - tb[i]));
     }
-    kappa_interior.push_back(std::sqrt(se / n) / peak);
-    kappa_ends.push_back(std::sqrt(se_end / n_end) / peak);
+    st.kappa_interior.push_back(std::sqrt(se / n) / peak);
+    st.kappa_ends.push_back(std::sqrt(se_end / n_end) / peak);
     // A flip: the tracked head nearer the true tail than the true head.
     if (cv::norm(out.backbone.back() - tb.front()) < cv::norm(out.backbone.back() - tb.back()))
-      ++flips;
-    (void)have_last;
-    (void)last_head;
+      ++st.flips;
+    // Off the body: a backbone point further from its true place than the body is wide.
+    else if (off > 2 * body.max_half_width)
+      ++st.off_body;
     tracked.push_back(out);
   }
-  const CycleDisplacement d = displacement_per_cycle(tracked, swimmer.period, 0.0, 2.0 / fps);
+  const CycleDisplacement d = displacement_per_cycle(tracked, swimmer.period, 0.0, max_gap);
   // Truth: the same average over the same whole cycles.
   double tx = 0, ty = 0;
   for (int k = 0; k < d.cycles; ++k) {
@@ -125,27 +123,114 @@ int main(int argc, char** argv) {
   }
   tx /= std::max(1, d.cycles);
   ty /= std::max(1, d.cycles);
-  const double disp_err = std::hypot(d.x - tx, d.y - ty) / std::hypot(tx, ty);
+  st.cycles = d.cycles;
+  st.disp_err = std::hypot(d.x - tx, d.y - ty) / std::hypot(tx, ty);
+  return st;
+}
+
+double throughput(const Stats& s) {
   double total_ms = 0;
-  for (double l : latency_ms) total_ms += l;
-  std::printf("| %dx%d, %d frames, seed %u | value | target |\n|---|---|---|\n", w, h, frames,
+  for (double l : s.latency_ms) total_ms += l;
+  return 1000.0 * static_cast<double>(s.latency_ms.size()) / total_ms;
+}
+
+void print_plain(const Stats& s, int w, int h, unsigned seed) {
+  std::printf("| %dx%d, %d frames, seed %u | value | target |\n|---|---|---|\n", w, h, s.frames,
               seed);
   std::printf(
       "| centre error, median / p99 (fraction of L) | %.3f %% / %.3f %% | median <= 0.2 %% |\n",
-      100 * percentile(centre_err, 50), 100 * percentile(centre_err, 99));
+      100 * percentile(s.centre_err, 50), 100 * percentile(s.centre_err, 99));
   std::printf(
       "| curvature RMS error, interior 90 %% (fraction of peak), median / p99 | %.2f %% / %.2f %% "
       "| <= 5 %% |\n",
-      100 * percentile(kappa_interior, 50), 100 * percentile(kappa_interior, 99));
+      100 * percentile(s.kappa_interior, 50), 100 * percentile(s.kappa_interior, 99));
   std::printf("| curvature RMS error, end 5 %% each side, median | %.1f %% | reported |\n",
-              100 * percentile(kappa_ends, 50));
-  std::printf("| displacement per cycle error (%d cycles) | %.2f %% | <= 1 %% |\n", d.cycles,
-              100 * disp_err);
-  std::printf("| head-tail flips | %d | 0 |\n", flips);
-  std::printf("| invalid frames | %d | 0 |\n", invalid);
+              100 * percentile(s.kappa_ends, 50));
+  std::printf("| displacement per cycle error (%d cycles) | %.2f %% | <= 1 %% |\n", s.cycles,
+              100 * s.disp_err);
+  std::printf("| head-tail flips | %d | 0 |\n", s.flips);
+  std::printf("| invalid frames | %d | 0 |\n", s.invalid);
   std::printf("| tracking time per frame, median / p99 | %.2f / %.2f ms | |\n",
-              percentile(latency_ms, 50), percentile(latency_ms, 99));
+              percentile(s.latency_ms, 50), percentile(s.latency_ms, 99));
   std::printf("| throughput, one core | %.0f frames/s | 640x480 >= 300, 1280x1024 >= 100 |\n",
-              1000.0 * static_cast<double>(latency_ms.size()) / total_ms);
+              throughput(s));
+}
+
+// Each artefact at a strength a real tank shows (the trial video: caustics, a lower
+// contrast, a tether, bubbles, a glare patch over the body, noise of 7 grey levels).
+struct Artefact {
+  const char* name;
+  std::function<void(SceneEffects&)> apply;
+};
+std::vector<Artefact> artefacts() {
+  return {
+      {"caustics (25 grey levels, moving)", [](SceneEffects& e) { e.tank.caustics = 25; }},
+      {"uneven lighting (20)", [](SceneEffects& e) { e.tank.uneven_lighting = 20; }},
+      {"glare patch sweeping over the body",
+       [](SceneEffects& e) {
+         e.tank.glare = {Glare{{0.0, -0.12}, {0.2, 0.05}, 5.0, 0.05, 90}};
+       }},
+      {"bubbles (12, rising)", [](SceneEffects& e) { e.tank.bubbles = 12; }},
+      {"tether from near the head", [](SceneEffects& e) { e.tank.tether = true; }},
+      {"lower contrast (0.6)", [](SceneEffects& e) { e.tank.contrast = 0.6; }},
+      {"motion blur (half the interval)", [](SceneEffects& e) { e.tank.motion_blur = 0.5; }},
+      {"noise 7 grey levels", [](SceneEffects& e) { e.noise_sigma = 7; }},
+      {"a thin pole over the path (occlusion)",
+       [](SceneEffects& e) { e.occluders = {cv::Rect2d(0.12, -0.25, 0.01, 0.2)}; }},
+  };
+}
+
+void print_artefacts(const CameraCalibration& cal, int frames, unsigned seed) {
+  std::printf(
+      "| artefact (%d frames) | valid | flips among valid | off body among valid | centre error "
+      "median / p99 (of L) | curvature RMS over valid (of peak), median / RMS | displacement "
+      "per cycle | frames/s |\n|---|---|---|---|---|---|---|---|\n",
+      frames);
+  const BodyAppearance body;
+  auto row = [&](const char* name, const SceneEffects& scene) {
+    const Stats s = swim(cal, scene, body, frames, seed, 0.1);
+    char disp[48] = "-- (no whole cycle)";
+    if (s.cycles > 0)
+      std::snprintf(disp, sizeof disp, "%.2f %% (%d cycles)", 100 * s.disp_err, s.cycles);
+    std::printf("| %s | %.1f %% | %d | %d | %.3f %% / %.3f %% | %.1f %% / %.1f %% | %s | %.0f |\n",
+                name, 100.0 * (s.frames - s.invalid) / s.frames, s.flips, s.off_body,
+                100 * percentile(s.centre_err, 50), 100 * percentile(s.centre_err, 99),
+                100 * percentile(s.kappa_interior, 50), 100 * rms(s.kappa_interior), disp,
+                throughput(s));
+    std::fflush(stdout);
+  };
+  row("none", SceneEffects{});
+  SceneEffects all;
+  for (const auto& a : artefacts()) {
+    SceneEffects one;
+    a.apply(one);
+    row(a.name, one);
+    if (std::strstr(a.name, "occlusion") == nullptr) a.apply(all);
+  }
+  row("all of the above but the pole", all);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = -1, w = 640, h = 480;
+  unsigned seed = 1;
+  bool table = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--artefacts")) table = true;
+    if (i + 1 >= argc) continue;
+    if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &w, &h);
+    if (!std::strcmp(argv[i], "--seed")) seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
+  }
+  cv::setNumThreads(1);  // "one core": OpenCV would otherwise spread some calls over threads
+  const CameraCalibration cal = tank_camera(w, h, w / 0.64);  // the view spans 0.64 m across
+  if (table) {
+    print_artefacts(cal, frames > 0 ? frames : 3000, seed);
+    return 0;
+  }
+  const Stats s =
+      swim(cal, SceneEffects{}, BodyAppearance{}, frames > 0 ? frames : 10000, seed, 2.0 / 60.0);
+  print_plain(s, w, h, seed);
   return 0;
 }

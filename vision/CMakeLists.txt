@@ -9,6 +9,7 @@ add_library(swimbench_vision STATIC
   src/cycle_analysis.cpp
   src/frame_renderer.cpp
   src/synthetic_swimmer.cpp
+  src/tank_artefacts.cpp
   src/track_output.cpp
 )
 add_library(swimbench::vision ALIAS swimbench_vision)

@@ -2,6 +2,7 @@ set(SWIMBENCH_TEST_LIBS swimbench::vision_io)
 swimbench_test(vision_unit_tests unit body_curve_test.cpp calibration_test.cpp)
 swimbench_test(vision_calibration_tests integration board_calibration_test.cpp calibration_views_test.cpp)
 swimbench_test(vision_tracking_tests integration body_tracker_test.cpp)
+swimbench_test(vision_tank_tests integration tank_artefacts_test.cpp)
 
 # Live V4L2 capture in Debian's stock kernel under qemu with the vivid virtual camera (see
 # v4l2/run_v4l2_test.sh). The probe and swimbench run from this machine's root over 9p; not in

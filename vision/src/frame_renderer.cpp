@@ -64,6 +64,12 @@ cv::Mat background_levels(const CameraCalibration& cal, const BodyAppearance& bo
       row[x] = static_cast<float>(base + gx - scene.vignette * 0.5 * (rx * rx + ry * ry));
     }
   }
+  if (scene.tank.uneven_lighting > 0) {
+    TankArtefacts still = scene.tank;  // the lighting alone: no caustic layers to make
+    still.caustics = 0;
+    still.bubbles = 0;
+    TankArtefactField(cal, still).add_lighting(bg);
+  }
   return bg;
 }
 
@@ -116,6 +122,7 @@ cv::Point2d marker_centre(const std::vector<cv::Point2d>& backbone, double offse
 FrameRenderer::FrameRenderer(const CameraCalibration& cal, const BodyAppearance& body,
                              const SceneEffects& scene, std::uint32_t seed, int noise_images)
     : cal_(cal), body_(body), scene_(scene), rng_(seed) {
+  if (scene.tank.any()) field_.emplace(cal, scene.tank);
   background_ = background_levels(cal, body, scene);
   if (scene.blur_sigma > 0)
     cv::GaussianBlur(background_, background_, cv::Size(0, 0), scene.blur_sigma);
@@ -131,61 +138,106 @@ FrameRenderer::FrameRenderer(const CameraCalibration& cal, const BodyAppearance&
   }
 }
 
-cv::Mat FrameRenderer::render(const std::vector<cv::Point2d>& backbone) {
-  cv::Mat img = background_.clone();
+// What moves with the body, in pixels: the body (and other bodies, the tether) and its marker.
+std::vector<FrameRenderer::Shape> FrameRenderer::moving_shapes(
+    const std::vector<cv::Point2d>& backbone) const {
+  std::vector<Shape> shapes;
+  if (backbone.size() < 2) return shapes;
+  shapes.push_back({cal_.tank_to_pixels(outline(backbone, body_.max_half_width)), 0});
+  for (const auto& other : scene_.other_bodies)
+    shapes.push_back({cal_.tank_to_pixels(outline(other, body_.max_half_width)), 0});
+  if (field_ && scene_.tank.tether) {
+    const auto line = field_->tether(backbone);
+    if (!line.empty()) shapes.push_back({cal_.tank_to_pixels(line), 0});
+  }
+  if (scene_.show_marker)
+    shapes.push_back({cal_.tank_to_pixels(
+                          ring(marker_centre(backbone, body_.marker_offset), body_.marker_radius)),
+                      1});
+  return shapes;
+}
+
+// Draws `shapes` into `layer` (an offset from the background, float) with `weight` (motion blur
+// averages several positions). Moving shapes (body, marker) first, then what lies over them.
+void FrameRenderer::draw(cv::Mat& layer, const std::vector<Shape>& shapes, cv::Point o,
+                         double weight, bool moving) const {
   const double base = body_.dark_body ? body_.background_level : body_.body_level;
-  const double body_level = body_.dark_body ? body_.body_level : body_.background_level;
-  const double marker_level = body_.dark_body ? body_.marker_level : body_.body_level * 0.5;
-  // Everything drawn, in pixels; the drawing and the blur happen only in their bounding box.
-  std::vector<std::pair<std::vector<cv::Point2f>, int>>
-      shapes;  // 0 body, 1 marker, 2 spot, 3 occluder
-  if (backbone.size() >= 2) {
-    shapes.emplace_back(cal_.tank_to_pixels(outline(backbone, body_.max_half_width)), 0);
-    for (const auto& other : scene_.other_bodies) {
-      shapes.emplace_back(cal_.tank_to_pixels(outline(other, body_.max_half_width)), 0);
+  const double c = scene_.tank.contrast;
+  const double body_level =
+      c * ((body_.dark_body ? body_.body_level : body_.background_level) - base);
+  const double marker_level =
+      c * ((body_.dark_body ? body_.marker_level : body_.body_level * 0.5) - base);
+  cv::Mat unit(layer.size(), CV_32F), part;
+  if (moving) part = cv::Mat::zeros(layer.size(), CV_32F);
+  cv::Mat& target = moving ? part : layer;
+  for (const auto& s : shapes) {
+    if (s.kind == 0) {
+      fill_in(target, s.px, o, body_level);
+      continue;
     }
-    if (scene_.show_marker) {
-      shapes.emplace_back(cal_.tank_to_pixels(ring(marker_centre(backbone, body_.marker_offset),
-                                                   body_.marker_radius)),
-                          1);
+    unit.setTo(0);
+    fill_in(unit, s.px, o, 1.0);
+    if (s.kind == 1) {
+      // The marker replaces the body inside its disk (its antialiased edge blends the two).
+      target = target.mul(1.0 - unit) + unit * marker_level;
+    } else if (s.kind == 2) {
+      target += unit * (body_.dark_body ? 60.0 : -30.0);
+    } else if (s.kind == 4) {
+      target += unit * scene_.tank.bubble_level;
+    } else {
+      target = target.mul(1.0 - unit);
     }
   }
-  for (const auto& spot : scene_.bright_spots) {
-    shapes.emplace_back(cal_.tank_to_pixels(ring(spot, scene_.bright_spot_radius)), 2);
+  if (moving) layer += part * weight;
+}
+
+cv::Mat FrameRenderer::render(const std::vector<cv::Point2d>& backbone) {
+  return render(backbone, static_cast<double>(frames_) * scene_.tank.frame_interval_s);
+}
+
+cv::Mat FrameRenderer::render(const std::vector<cv::Point2d>& backbone, double t) {
+  ++frames_;
+  cv::Mat img = background_.clone();
+  // Motion blur: the body at a few positions over the exposure, from the last frame's on.
+  std::vector<std::vector<Shape>> moving;
+  const double blur = std::clamp(scene_.tank.motion_blur, 0.0, 1.0);
+  if (blur > 0 && last_backbone_.size() == backbone.size() && backbone.size() >= 2) {
+    for (int k = 0; k < 5; ++k) {
+      const double u = 1.0 - blur * k / 4.0;  // 1: now
+      std::vector<cv::Point2d> b(backbone.size());
+      for (std::size_t i = 0; i < b.size(); ++i)
+        b[i] = last_backbone_[i] + (backbone[i] - last_backbone_[i]) * u;
+      moving.push_back(moving_shapes(b));
+    }
+  } else {
+    moving.push_back(moving_shapes(backbone));
   }
-  for (const auto& r : scene_.occluders) {
-    shapes.emplace_back(
-        cal_.tank_to_pixels({r.tl(), {r.x + r.width, r.y}, r.br(), {r.x, r.y + r.height}}), 3);
-  }
+  last_backbone_ = backbone;
+  std::vector<Shape> over;  // what lies over the body: reflections, bubbles, occluders
+  for (const auto& spot : scene_.bright_spots)
+    over.push_back({cal_.tank_to_pixels(ring(spot, scene_.bright_spot_radius)), 2});
+  if (field_)
+    for (const auto& b : field_->bubbles(t))
+      over.push_back({cal_.tank_to_pixels(ring(b, scene_.tank.bubble_radius)), 4});
+  for (const auto& r : scene_.occluders)
+    over.push_back(
+        {cal_.tank_to_pixels({r.tl(), {r.x + r.width, r.y}, r.br(), {r.x, r.y + r.height}}), 3});
+  // The drawing and the blur happen only in the bounding box of what is drawn.
   const cv::Rect frame(0, 0, img.cols, img.rows);
   cv::Rect roi;
-  for (const auto& [px, kind] : shapes) {
-    const cv::Rect b = cv::boundingRect(px);
-    roi = roi.area() == 0 ? b : (roi | b);
-  }
+  for (const auto* list : {&over, &moving.front(), &moving.back()})
+    for (const auto& s : *list) {
+      const cv::Rect b = cv::boundingRect(s.px);
+      roi = roi.area() == 0 ? b : (roi | b);
+    }
   const int margin = 3 + static_cast<int>(std::ceil(4 * scene_.blur_sigma));
   roi = cv::Rect(roi.x - margin, roi.y - margin, roi.width + 2 * margin, roi.height + 2 * margin) &
         frame;
   if (roi.area() > 0) {
-    const cv::Point o = roi.tl();
     cv::Mat layer = cv::Mat::zeros(roi.size(), CV_32F);
-    cv::Mat unit(roi.size(), CV_32F);
-    for (const auto& [px, kind] : shapes) {
-      if (kind == 0) {
-        fill_in(layer, px, o, body_level - base);
-        continue;
-      }
-      unit.setTo(0);
-      fill_in(unit, px, o, 1.0);
-      if (kind == 1) {
-        // The marker replaces the body inside its disk (its antialiased edge blends the two).
-        layer = layer.mul(1.0 - unit) + unit * (marker_level - base);
-      } else if (kind == 2) {
-        layer += unit * (body_.dark_body ? 60.0 : -30.0);
-      } else {
-        layer = layer.mul(1.0 - unit);
-      }
-    }
+    for (const auto& shapes : moving)
+      draw(layer, shapes, roi.tl(), 1.0 / static_cast<double>(moving.size()), true);
+    draw(layer, over, roi.tl(), 1.0, false);
     // The lighting applies to the body too: the layer is an offset from the background.
     cv::Mat unblurred = background_levels_roi(roi) + layer;
     if (scene_.blur_sigma > 0)
@@ -194,6 +246,7 @@ cv::Mat FrameRenderer::render(const std::vector<cv::Point2d>& backbone) {
     // Keep the pre-blurred background outside the margin where the blur has no body to spread.
     unblurred.copyTo(img(roi));
   }
+  if (field_) field_->add_moving_light(img, t);
   if (!noise_.empty()) {
     const cv::Mat& n = noise_[rng_() % noise_.size()];
     const int dx = static_cast<int>(rng_() % kNoisePad), dy = static_cast<int>(rng_() % kNoisePad);

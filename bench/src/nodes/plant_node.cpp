@@ -235,9 +235,7 @@ vision::FrameRenderer plant_camera(const PlantSetup& setup, const std::string& c
   if (!calib_out.empty()) vision::write_calibration(calib_out, cal);
   vision::BodyAppearance look;
   look.max_half_width = setup.max_half_width;
-  vision::SceneEffects effects;
-  effects.noise_sigma = cam.noise;
-  return vision::FrameRenderer(cal, look, effects, setup.seed);
+  return vision::FrameRenderer(cal, look, camera_scene(setup), setup.seed);
 }
 
 // The schedule's next tick after the one due at `due`; after a stall longer than `stall`, one

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "camera_config.hpp"
 #include "yaml_reader.hpp"
 
 namespace swimbench::bench {
@@ -264,27 +265,7 @@ PlantSetup read_plant_config(const std::string& path) {
 
   check_timing(r, s);
 
-  const YAML::Node cam = root["camera"];
-  if (cam)
-    r.only(cam, "camera",
-           {"width", "height", "fps", "noise", "pixels_per_metre", "distortion", "keystone"});
-  s.camera.width = static_cast<int>(r.number(cam["width"], "camera.width", 640, 64, 8192));
-  s.camera.height = static_cast<int>(r.number(cam["height"], "camera.height", 480, 64, 8192));
-  s.camera.fps = r.number(cam["fps"], "camera.fps", 60, 1, 1000);
-  s.camera.noise = r.number(cam["noise"], "camera.noise", 4, 0, 100);
-  s.camera.pixels_per_metre =
-      r.number(cam["pixels_per_metre"], "camera.pixels_per_metre", 533, 10, 100000);
-  if (cam && cam["distortion"]) {
-    const YAML::Node d = cam["distortion"];
-    if (!d.IsSequence() || d.size() != 5)
-      throw PlantConfigError(path, "camera.distortion", "five numbers: k1 k2 p1 p2 k3");
-    for (std::size_t i = 0; i < 5; ++i) {
-      s.camera.lens.distortion.push_back(
-          r.number(d[i], "camera.distortion[" + std::to_string(i) + "]", 0,
-                   i < 2 || i == 4 ? -1 : -0.05, i < 2 || i == 4 ? 1 : 0.05));
-    }
-  }
-  s.camera.lens.keystone = r.number(cam["keystone"], "camera.keystone", 0, 0, 0.2);
+  read_camera(r, root["camera"], s.camera);
 
   const YAML::Node tank = root["tank"];
   if (tank) r.only(tank, "tank", {"x_min", "x_max", "y_min", "y_max", "wall_margin"});

@@ -59,7 +59,7 @@ class SimulatedRig : public TrialRig {
         client_(client_config(s)),
         cal_(vis::lens_camera(s.camera.width, s.camera.height, s.camera.pixels_per_metre,
                               s.camera.lens)),
-        effects_(noise(s)),
+        effects_(camera_scene(s)),
         renderer_(cal_, appearance(s), effects_, s.seed),
         tracker_(tracking ? *tracking : cal_, tracker_options(s)),
         frame_us_(static_cast<std::uint64_t>(std::llround(1e6 / s.camera.fps))),
@@ -113,11 +113,6 @@ class SimulatedRig : public TrialRig {
 
  private:
   double since_start(std::uint64_t t) const { return static_cast<double>(t - start_) * 1e-6; }
-  static vis::SceneEffects noise(const PlantSetup& s) {
-    vis::SceneEffects e;
-    e.noise_sigma = s.camera.noise;
-    return e;
-  }
 
   // One millisecond of the bus, the controller, the plant and (when due) the camera.
   void tick() {

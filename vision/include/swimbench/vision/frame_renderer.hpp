@@ -4,12 +4,14 @@
 // blur, and the camera's perspective and lens distortion (through the calibration). The simulated
 // plant's camera and the tracking benchmarks use it; the extras are the failure cases.
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "swimbench/vision/camera_calibration.hpp"
+#include "swimbench/vision/tank_artefacts.hpp"
 
 namespace swimbench::vision {
 
@@ -35,6 +37,7 @@ struct SceneEffects {
   double bright_spot_radius = 0.01;
   std::vector<cv::Rect2d> occluders;  // regions hidden by a background-coloured object (metres)
   std::vector<std::vector<cv::Point2d>> other_bodies;  // a second body-like object
+  TankArtefacts tank;                                  // what a real tank adds (tank_artefacts.hpp)
 };
 
 // Half-width at arclength fraction u in [0, 1] (tail 0): tapered at both ends, widest near the
@@ -47,10 +50,20 @@ class FrameRenderer {
  public:
   FrameRenderer(const CameraCalibration& calibration, const BodyAppearance& body,
                 const SceneEffects& scene, std::uint32_t seed, int noise_images = 8);
+  // The frame at time t (seconds; moving artefacts and motion blur need it); without t, the
+  // renderer's own clock advances by tank.frame_interval_s per frame.
+  cv::Mat render(const std::vector<cv::Point2d>& backbone, double t);
   cv::Mat render(const std::vector<cv::Point2d>& backbone);
 
  private:
   static constexpr int kNoisePad = 17;
+  struct Shape {
+    std::vector<cv::Point2f> px;
+    int kind;  // 0 body-coloured, 1 marker, 2 bright spot, 3 occluder, 4 bubble
+  };
+  std::vector<Shape> moving_shapes(const std::vector<cv::Point2d>& backbone) const;
+  void draw(cv::Mat& layer, const std::vector<Shape>& shapes, cv::Point origin, double weight,
+            bool moving) const;
   cv::Mat background_levels_roi(const cv::Rect& roi);
   CameraCalibration cal_;
   BodyAppearance body_;
@@ -59,6 +72,9 @@ class FrameRenderer {
   cv::Mat background_;  // lit and blurred
   cv::Mat unblurred_background_;
   std::vector<cv::Mat> noise_;
+  std::optional<TankArtefactField> field_;
+  long frames_ = 0;
+  std::vector<cv::Point2d> last_backbone_;  // for motion blur
 };
 
 // Renders a grayscale 8-bit frame of calibration.image_width x image_height.

@@ -1,5 +1,5 @@
 #pragma once
-// The simulated plant's YAML configuration (docs/plant.md, examples/plant.yaml).
+// The simulated plant's YAML configuration (README, examples/plant.yaml).
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -7,6 +7,7 @@
 #include <yaml-cpp/node/node.h>
 
 #include "swimbench/bench/plant/simulated_plant.hpp"
+#include "swimbench/vision/frame_renderer.hpp"
 
 namespace swimbench::bench {
 
@@ -24,8 +25,9 @@ struct CameraConfig {
   int width = 640, height = 480;
   double fps = 60;
   double noise = 4;
-  double pixels_per_metre = 533;  // the 1.2 m tank across 640 pixels
-  vision::LensModel lens;         // distortion and keystone; none by default
+  double pixels_per_metre = 533;    // the 1.2 m tank across 640 pixels
+  vision::LensModel lens;           // distortion and keystone; none by default
+  vision::TankArtefacts artefacts;  // what a real tank adds (caustics, glare, ...); none by default
 };
 
 struct PlantSetup {
@@ -35,6 +37,10 @@ struct PlantSetup {
   double wall_margin = 0.05;
   std::uint32_t seed = 1;
 };
+
+// What the plant's camera adds to the picture of the body: its sensor noise and the tank's
+// artefacts, on the camera's own clock. Every simulated camera (node and in process) uses this.
+vision::SceneEffects camera_scene(const PlantSetup& setup);
 
 // The actuators' bending shapes as the lab models them: "serpenoid" (two: cos and sin of one
 // wave) or "segments" (count smooth bumps along the body), `amplitude` in 1/L per unit state.
