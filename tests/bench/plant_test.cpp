@@ -222,5 +222,45 @@ TEST(Plant, ExampleConfigurationAndBadKeysNamed) {
   std::filesystem::remove(path);
 }
 
+TEST(Plant, TheTankArtefactsAreReadAndTheirKeysNamed) {
+  const std::string example = std::string(SWIMBENCH_EXAMPLES_DIR) + "/elastic-plant-tank.yaml";
+  const PlantSetup s = read_plant_config(example);
+  const vision::TankArtefacts& a = s.camera.artefacts;
+  EXPECT_DOUBLE_EQ(a.caustics, 20);
+  ASSERT_EQ(a.glare.size(), 1U);
+  EXPECT_DOUBLE_EQ(a.glare[0].sweep.y, 0.1);
+  EXPECT_EQ(a.bubbles, 10);
+  EXPECT_TRUE(a.tether);
+  EXPECT_DOUBLE_EQ(a.tether_anchor.y, 2.0);
+  EXPECT_DOUBLE_EQ(a.contrast, 0.7);
+  const vision::SceneEffects scene = camera_scene(s);
+  EXPECT_DOUBLE_EQ(scene.tank.frame_interval_s, 1.0 / 60);  // the camera's own clock
+  EXPECT_DOUBLE_EQ(scene.noise_sigma, 6);
+  std::stringstream text;
+  text << std::ifstream(example).rdbuf();
+  const std::pair<const char*, const char*> cases[][2] = {
+      {{"level: 80", "level: 300"}, {"camera.glare[0].level", ""}},
+      {{"period: 7", "periodic: 7"}, {"camera.glare[0].periodic", ""}},
+      {{"tether: true", "tether: maybe"}, {"camera.tether", ""}},
+      {{"tether_anchor: \\[0.0, 2.0\\]", "tether_anchor: [0.0]"}, {"camera.tether_anchor", ""}},
+      {{"contrast: 0.7", "contrast: 0"}, {"camera.contrast", ""}},
+      {{"bubbles: 10", "bubbles: -1"}, {"camera.bubbles", ""}},
+  };
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("sb-plant-tank-" + std::to_string(::getpid()) + ".yaml");
+  for (const auto& c : cases) {
+    const std::string changed = std::regex_replace(text.str(), std::regex(c[0].first), c[0].second);
+    ASSERT_NE(changed, text.str()) << c[0].first;
+    std::ofstream(path) << changed;
+    try {
+      read_plant_config(path.string());
+      ADD_FAILURE() << "accepted " << c[0].second;
+    } catch (const PlantConfigError& e) {
+      EXPECT_EQ(e.key(), c[1].first) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace swimbench::bench
