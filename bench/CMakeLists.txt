@@ -110,14 +110,12 @@ target_link_libraries(swimbench_trial PUBLIC swimbench::plant PkgConfig::NLOPT
                                               nlohmann_json::nlohmann_json swimbench_flags)
 
 add_executable(swimbench-imaging src/cli/imaging_main.cpp)
-target_compile_definitions(swimbench-imaging PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swimbench-imaging PRIVATE swimbench::cli_imaging swimbench_flags)
 set_target_properties(swimbench-imaging PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 
 # --as-needed: a shared library none of swimbench's own code calls is not loaded at start (the
 # test `lean_command_line` checks that the image I/O modules stay out).
 add_executable(swimbench src/cli/main.cpp)
-target_compile_definitions(swimbench PRIVATE SWIMBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swimbench PRIVATE swimbench::cli swimbench_flags)
 target_link_options(swimbench PRIVATE -Wl,--as-needed)
 set_target_properties(swimbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -6,6 +6,13 @@
 
 namespace swimbench::bench {
 
+void prepare_app(CLI::App& app) {
+  app.description(
+      "swimbench: design-and-gait co-optimisation and a test bench for soft swimming robots");
+  app.set_version_flag("--version", SWIMBENCH_VERSION);
+  app.require_subcommand(1);
+}
+
 int run_command_line(CLI::App& app, int argc, char** argv, const int& status) {
   try {
     app.parse(argc, argv);

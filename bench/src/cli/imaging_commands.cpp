@@ -40,28 +40,25 @@ void add_imaging_placeholders(CLI::App& app) {
 
 namespace {
 
-// Beside this executable (the build tree, an installed bin/), else in ../libexec/swimbench.
-fs::path imaging_executable() {
+// `name` beside this executable (the build tree, an installed bin/), else at `elsewhere`
+// relative to this executable's folder (an installation that keeps helpers in libexec).
+fs::path beside_me(const char* name, const fs::path& elsewhere) {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return "swimbench-imaging";
-  const fs::path beside = self.parent_path() / "swimbench-imaging";
+  if (ec) return name;
+  const fs::path beside = self.parent_path() / name;
   if (fs::exists(beside, ec)) return beside;
-  return self.parent_path().parent_path() / "libexec" / "swimbench" / "swimbench-imaging";
+  return (self.parent_path() / elsewhere / name).lexically_normal();
 }
 
 }  // namespace
 
 fs::path swimbench_executable() {
-  const fs::path self = fs::read_symlink("/proc/self/exe");
-  std::error_code ec;
-  const fs::path beside = self.parent_path() / "swimbench";
-  if (fs::exists(beside, ec)) return beside;
-  return self.parent_path().parent_path().parent_path() / "bin" / "swimbench";
+  return beside_me("swimbench", "../../bin");
 }
 
 int exec_imaging(char** argv) {
-  const fs::path helper = imaging_executable();
+  const fs::path helper = beside_me("swimbench-imaging", "../libexec/swimbench");
   ::execv(helper.c_str(), argv);
   const int err = errno;
   std::cerr << "swimbench: " << argv[1] << " runs in " << helper.string()

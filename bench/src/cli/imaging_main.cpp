@@ -7,10 +7,8 @@
 // its own command line (argv[0] is still "swimbench").
 int main(int argc, char** argv) {
   namespace b = swimbench::bench;
-  CLI::App app{
-      "swimbench: design-and-gait co-optimisation and a test bench for soft swimming robots"};
-  app.set_version_flag("--version", SWIMBENCH_VERSION);
-  app.require_subcommand(1);
+  CLI::App app;
+  b::prepare_app(app);
   int status = 0;
   b::add_reproduce_command(app, status);
   b::add_track_command(app, status);

@@ -8,10 +8,8 @@
 int main(int argc, char** argv) {
   namespace b = swimbench::bench;
   if (argc > 1 && b::is_imaging_command(argv[1])) return b::exec_imaging(argv);
-  CLI::App app{
-      "swimbench: design-and-gait co-optimisation and a test bench for soft swimming robots"};
-  app.set_version_flag("--version", SWIMBENCH_VERSION);
-  app.require_subcommand(1);
+  CLI::App app;
+  b::prepare_app(app);
   int status = 0;
   b::add_evaluate_command(app, status);
   b::add_examples_command(app, status);

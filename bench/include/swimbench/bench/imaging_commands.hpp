@@ -28,6 +28,9 @@ int exec_imaging(char** argv);
 // From swimbench-imaging: the swimbench beside it (or in ../../bin when it sits in libexec).
 std::filesystem::path swimbench_executable();
 
+// The title, --version and "one subcommand" that both executables' command lines share.
+void prepare_app(CLI::App& app);
+
 // Parses and runs `app`: 0/1/2 as the subcommand set `status`, 2 for bad arguments and for an
 // input the model refuses, 1 for any other failure (formats.md's exit statuses).
 int run_command_line(CLI::App& app, int argc, char** argv, const int& status);
