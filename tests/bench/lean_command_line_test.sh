@@ -6,9 +6,13 @@ set -uo pipefail
 sb=$1 imaging=$2
 fail=0
 heavy='libopencv_(imgcodecs|videoio|highgui)|libgdal|libQt5|libavcodec|libgst'
-if ldd "$sb" | grep -E "$heavy"; then echo "FAIL: swimbench loads the libraries above"; fail=1; fi
+# ldd's output is read whole before grep sees it: `ldd | grep -q` under pipefail fails at random,
+# when grep stops at the first match and ldd dies of SIGPIPE.
+sb_libs=$(ldd "$sb") || { echo "FAIL: ldd $sb"; fail=1; }
+imaging_libs=$(ldd "$imaging") || { echo "FAIL: ldd $imaging"; fail=1; }
+if grep -E "$heavy" <<< "$sb_libs"; then echo "FAIL: swimbench loads the libraries above"; fail=1; fi
 # The same pattern finds them in the helper: the check above can see what it looks for.
-if ! ldd "$imaging" | grep -qE 'libopencv_imgcodecs'; then echo "FAIL: pattern finds nothing in $imaging"; fail=1; fi
+if ! grep -qE "$heavy" <<< "$imaging_libs"; then echo "FAIL: pattern finds nothing in $imaging"; fail=1; fi
 
 help=$("$sb" --help)
 for c in evaluate run actuate track render calibrate report reproduce demo; do
