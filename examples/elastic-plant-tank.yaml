@@ -1,7 +1,7 @@
 # The elastic plant of elastic-plant.yaml (the same body, actuators, water and lens) seen by a
-# camera over a real tank: every artefact of the camera section (README, "The tank's artefacts") is on. A stress
-# case for the tracker (swimbench plant --config examples/elastic-plant-tank.yaml): today's
-# tracker keeps too few of these frames for a trial (README, "The tank's artefacts").
+# camera over a real tank: every artefact of the camera section (README, "The tank's artefacts")
+# is on. A stress case for the tracker; the closed loop on it: swimbench run
+# examples/elastic-tank-demo.yaml --out DIR.
 seed: 11
 body:
   model: elastic

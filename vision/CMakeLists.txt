@@ -8,6 +8,7 @@ add_library(swimbench_vision STATIC
   src/camera_calibration.cpp
   src/cycle_analysis.cpp
   src/frame_renderer.cpp
+  src/silhouette_checks.cpp
   src/synthetic_swimmer.cpp
   src/tank_artefacts.cpp
   src/track_output.cpp

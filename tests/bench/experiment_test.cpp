@@ -70,9 +70,13 @@ TEST(Experiment, ClosesTheGapToTheMismatchedPlantWithinAFewTrials) {
   EXPECT_NE(trials[7].reason.find("tracking lost"), std::string::npos) << trials[7].reason;
   EXPECT_TRUE(std::isnan(trials[7].efficiency));
   int compared = 0;
+  // Within 2 % and one camera pixel (533 px/m): on the refit gaits' 0.11 m the tracked
+  // displacement falls short of the truth by 1.6 to 2.2 mm (about a pixel), whatever frames the
+  // tracker keeps, a bias of the silhouette at this resolution rather than of the scale.
+  const double pixel = 1.0 / 533;
   for (const auto& t : trials) {
     if (!t.valid || std::abs(t.truth_displacement) < 0.02) continue;
-    EXPECT_NEAR(t.displacement, t.truth_displacement, 0.02 * std::abs(t.truth_displacement))
+    EXPECT_NEAR(t.displacement, t.truth_displacement, 0.02 * std::abs(t.truth_displacement) + pixel)
         << "trial " << t.index + 1;
     ++compared;
   }

@@ -1,11 +1,14 @@
-// The tank's artefacts in the renderer: each does what it says, against the frame without it.
-// (How the tracker fares under them: benchmarks/bench_track --artefacts.)
+// The tank's artefacts in the renderer (each does what it says, against the frame without it)
+// and the tracker under each: a frame it keeps valid has the head at the head and the backbone
+// on the body (checked against the rendered truth), and it keeps most frames.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include <opencv2/imgproc.hpp>
 
+#include "swimbench/vision/body_tracker.hpp"
 #include "swimbench/vision/frame_renderer.hpp"
 #include "swimbench/vision/synthetic_swimmer.hpp"
 #include "test_camera.hpp"
@@ -127,6 +130,126 @@ TEST(TankArtefacts, BubblesRiseAndContrastAndBlurChangeTheBody) {
     return cv::countNonZero(mid);
   };
   EXPECT_GT(greys(r.render(moved, 1.0 / 60)), 1.5 * greys(sharp.render(moved, 1.0 / 60)));
+}
+
+struct Outcome {
+  int frames = 0, valid = 0, flips = 0, off_body = 0;
+};
+
+// The circling swimmer through one scene, tracked with a background learned without the
+// moving artefacts (as a median of frames would be).
+Outcome swim(const SceneEffects& e, int frames, bool learned = true) {
+  const CameraCalibration cal = test::distorted_camera();
+  const SyntheticSwimmer s = circling();
+  FrameRenderer r(cal, BodyAppearance{}, e, 9);
+  BodyTracker tracker(cal, TrackerOptions{});
+  if (learned) tracker.set_background(render_background(cal, BodyAppearance{}, e));
+  Outcome o;
+  for (int f = 0; f < frames; ++f) {
+    const double t = f / 60.0;
+    const auto truth = s.backbone(t);
+    const TrackedFrame out = tracker.track(r.render(truth, t), f, t);
+    ++o.frames;
+    if (!out.valid) continue;
+    ++o.valid;
+    const auto tb = resample_by_arclength(truth, static_cast<int>(out.backbone.size()));
+    if (cv::norm(out.backbone.back() - tb.front()) < cv::norm(out.backbone.back() - tb.back())) {
+      ++o.flips;
+      continue;
+    }
+    double off = 0;
+    for (std::size_t i = 0; i < tb.size(); ++i)
+      off = std::max(off, cv::norm(out.backbone[i] - tb[i]));
+    if (off > 0.024) ++o.off_body;  // further than the body is wide
+  }
+  return o;
+}
+
+struct Case {
+  const char* name;
+  std::function<void(SceneEffects&)> apply;
+  double min_valid;            // fraction of frames (the benchmark's table, with a margin)
+  double min_valid_estimated;  // the same with no background frame
+};
+
+// gtest names a case by this, not by its bytes.
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
+
+class TrackerUnder : public ::testing::TestWithParam<Case> {};
+
+TEST_P(TrackerUnder, NeverAWrongValidFrame) {
+  SceneEffects e;
+  GetParam().apply(e);
+  const Outcome o = swim(e, 600);  // 10 s: the glare's sweep passes the body
+  EXPECT_EQ(o.flips, 0) << GetParam().name;
+  EXPECT_EQ(o.off_body, 0) << GetParam().name;
+  EXPECT_GE(o.valid, GetParam().min_valid * o.frames) << GetParam().name;
+}
+
+// The same without a background frame (the tracker estimates one from each frame, as a trial
+// started with the robot already in view does).
+TEST_P(TrackerUnder, NeverAWrongValidFrameWithoutABackground) {
+  SceneEffects e;
+  GetParam().apply(e);
+  const Outcome o = swim(e, 600, false);
+  EXPECT_EQ(o.flips, 0) << GetParam().name;
+  EXPECT_EQ(o.off_body, 0) << GetParam().name;
+  EXPECT_GE(o.valid, GetParam().min_valid_estimated * o.frames) << GetParam().name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Artefacts, TrackerUnder,
+    ::testing::Values(
+        Case{"caustics", [](SceneEffects& e) { e.tank.caustics = 25; }, 0.98, 0.98},
+        Case{"uneven lighting", [](SceneEffects& e) { e.tank.uneven_lighting = 20; }, 0.98, 0.98},
+        Case{"glare",
+             [](SceneEffects& e) {
+               e.tank.glare = {Glare{{0.0, -0.1}, {0.2, 0.05}, 5.0, 0.05, 90}};
+             },
+             0.6, 0.9},
+        Case{"bubbles", [](SceneEffects& e) { e.tank.bubbles = 20; }, 0.95, 0.95},
+        Case{"tether", [](SceneEffects& e) { e.tank.tether = true; }, 0.9, 0.98},
+        Case{"low contrast", [](SceneEffects& e) { e.tank.contrast = 0.5; }, 0.98, 0.98},
+        Case{"motion blur", [](SceneEffects& e) { e.tank.motion_blur = 0.6; }, 0.98, 0.98},
+        Case{"noise", [](SceneEffects& e) { e.noise_sigma = 8; }, 0.98, 0.98},
+        Case{"all at once",
+             [](SceneEffects& e) {
+               e.tank.caustics = 25;
+               e.tank.uneven_lighting = 20;
+               e.tank.glare = {Glare{{0.0, -0.1}, {0.2, 0.05}, 5.0, 0.05, 90}};
+               e.tank.bubbles = 12;
+               e.tank.tether = true;
+               e.tank.contrast = 0.6;
+               e.tank.motion_blur = 0.5;
+               e.noise_sigma = 7;
+             },
+             0.5, 0.65}),
+    [](const ::testing::TestParamInfo<Case>& c) {
+      std::string n = c.param.name;
+      for (auto& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
+
+// A marker-sized bright spot beside the tail (a bubble, a reflection) never decides the head.
+TEST(TrackerUnder, ASpotBesideTheTailIsNotTheMarker) {
+  const CameraCalibration cal = test::distorted_camera();
+  const SyntheticSwimmer s = circling();
+  SceneEffects e;
+  BodyTracker tracker(cal, TrackerOptions{});
+  tracker.set_background(render_background(cal, BodyAppearance{}, e));
+  ASSERT_TRUE(tracker.track(frame(e, 0, s.backbone(0)), 0, 0).valid);
+  const auto body = s.backbone(1.0 / 60);
+  const cv::Point2d d = body[4] - body[0];
+  e.bright_spots = {body[2] + cv::Point2d(-d.y, d.x) * (0.014 / cv::norm(d))};
+  e.bright_spot_radius = 0.005;
+  e.show_marker = false;
+  const TrackedFrame out = tracker.track(frame(e, 1.0 / 60, body), 1, 1.0 / 60);
+  ASSERT_TRUE(out.valid) << describe(out.failure) << " " << out.detail;
+  EXPECT_FALSE(out.head_from_marker);
+  EXPECT_LT(cv::norm(out.backbone.back() - body.back()), 0.01);
 }
 
 }  // namespace

@@ -7,8 +7,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "swimbench/vision/frame_renderer.hpp"
+#include "tracker_stages.hpp"
 
 namespace swimbench::vision {
+using detail::project_arclength;
+using detail::reject;
 namespace {
 
 // Circular Gaussian smoothing of a closed contour (sigma in points).
@@ -54,24 +57,6 @@ std::vector<cv::Point2d> arc(const std::vector<cv::Point2f>& c, int a, int b) {
   return out;
 }
 
-// Arclength along the polyline of the point nearest to q.
-double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s,
-                         cv::Point2d q) {
-  double best = 1e300, at = 0;
-  for (std::size_t j = 1; j < line.size(); ++j) {
-    const cv::Point2d d = line[j] - line[j - 1];
-    const double dd = d.dot(d);
-    const double u = dd > 0 ? std::clamp((q - line[j - 1]).dot(d) / dd, 0.0, 1.0) : 0.0;
-    const cv::Point2d e = line[j - 1] + d * u - q;
-    const double dist = e.dot(e);
-    if (dist < best) {
-      best = dist;
-      at = s[j - 1] + u * (s[j] - s[j - 1]);
-    }
-  }
-  return at;
-}
-
 // The side's position at midline arclength `target`, from its points sorted by projected arclength.
 cv::Point2d side_at(const std::vector<std::pair<double, cv::Point2d>>& side, double target) {
   if (target <= side.front().first) return side.front().second;
@@ -108,6 +93,28 @@ void pair_by_projection(std::vector<cv::Point2f>& mid, const std::vector<cv::Poi
 
 }  // namespace
 
+namespace detail {
+
+double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s,
+                         cv::Point2d q, double* distance) {
+  double best = 1e300, at = 0;
+  for (std::size_t j = 1; j < line.size(); ++j) {
+    const cv::Point2d d = line[j] - line[j - 1];
+    const double dd = d.dot(d);
+    const double u = dd > 0 ? std::clamp((q - line[j - 1]).dot(d) / dd, 0.0, 1.0) : 0.0;
+    const cv::Point2d e = line[j - 1] + d * u - q;
+    const double dist = e.dot(e);
+    if (dist < best) {
+      best = dist;
+      at = s[j - 1] + u * (s[j] - s[j - 1]);
+    }
+  }
+  if (distance) *distance = std::sqrt(best);
+  return at;
+}
+
+}  // namespace detail
+
 const char* describe(TrackFailure f) {
   switch (f) {
     case TrackFailure::kNone:
@@ -126,6 +133,8 @@ const char* describe(TrackFailure f) {
       return "head end unknown (no marker, no earlier frame)";
     case TrackFailure::kFlip:
       return "sudden head-tail flip";
+    case TrackFailure::kShape:
+      return "shape implausible for the body";
   }
   return "unknown";
 }
@@ -141,6 +150,9 @@ BodyTracker::BodyTracker(const CameraCalibration& calibration, const TrackerOpti
                       (metres_per_pixel_ * metres_per_pixel_);
   const double marker_radius_px = options_.marker_radius / metres_per_pixel_;
   marker_area_px_ = 3.0 * CV_PI * marker_radius_px * marker_radius_px + 20;
+  marker_disk_px_ = CV_PI * marker_radius_px * marker_radius_px;
+  marker_diameter_px_ = 2 * marker_radius_px;
+  width_px_ = 2 * options_.max_half_width / metres_per_pixel_;
 }
 
 void BodyTracker::set_background(const cv::Mat& gray) {
@@ -163,25 +175,23 @@ void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
 }
 
 // Without a learned background: a grey closing (dark body) or opening (bright body) wider than
-// the body removes it and keeps the slow lighting, at half resolution for speed.
+// the body removes it and keeps the slow lighting, at half resolution for speed. The marker
+// (and any spot of its size or smaller) is taken out first by the opposite filter: a closing
+// keeps bright spots, and a marker left in the background would stand out by its rim only, so
+// the body's tip beyond it would come loose from the silhouette.
 cv::Mat BodyTracker::estimate_background(const cv::Mat& gray) const {
   cv::Mat small, bg;
   cv::pyrDown(gray, small);
   const double width_px = 2 * options_.max_half_width / metres_per_pixel_ / 2;  // at half size
   const int k = std::max(3, static_cast<int>(std::ceil(width_px * 2.5)) | 1);
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k));
-  cv::morphologyEx(small, bg, options_.dark_body ? cv::MORPH_CLOSE : cv::MORPH_OPEN, kernel);
+  const int m = std::max(3, static_cast<int>(std::ceil(1.5 * marker_diameter_px_ / 2)) | 1);
+  const auto spot = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(m, m));
+  const auto kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k));
+  cv::morphologyEx(small, bg, options_.dark_body ? cv::MORPH_OPEN : cv::MORPH_CLOSE, spot);
+  cv::morphologyEx(bg, bg, options_.dark_body ? cv::MORPH_CLOSE : cv::MORPH_OPEN, kernel);
   cv::resize(bg, bg, gray.size(), 0, 0, cv::INTER_LINEAR);
   return bg;
 }
-
-// The body found in one frame: its pixels and the marker's, inside a box of the frame.
-struct BodyTracker::Silhouette {
-  cv::Mat region;    // 255 on the body, inside `roi` of the search window
-  cv::Rect roi;      // in search-window coordinates
-  cv::Point offset;  // roi's top-left corner in the frame
-  cv::Rect box;      // the body's bounding box in the frame
-};
 
 TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   TrackedFrame out;
@@ -191,8 +201,9 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   Silhouette body;
   std::vector<cv::Point> contour;
   std::vector<cv::Point2f> mid;
-  if (!to_gray(input, gray, out) || !segment(gray, body, out) || !outline(body, contour, out) ||
-      !midline(contour, mid, out) || !orient(body, mid, out) || !measure(mid, out)) {
+  if (!to_gray(input, gray, out) || !segment(gray, body, out) || !cut_thin_parts(body, out) ||
+      !outline(body, contour, out) || !midline(contour, mid, out) || !orient(body, mid, out) ||
+      !measure(mid, out)) {
     out.valid = false;
     return out;
   }
@@ -202,14 +213,6 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   last_box_ = body.box;
   return out;
 }
-
-namespace {
-bool reject(TrackedFrame& out, TrackFailure failure, std::string detail) {
-  out.failure = failure;
-  out.detail = std::move(detail);
-  return false;
-}
-}  // namespace
 
 bool BodyTracker::to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out) const {
   if (input.empty() || input.cols != calibration_.image_width ||
@@ -295,16 +298,7 @@ int BodyTracker::body_candidates(const cv::Rect& window, double level,
                 std::max(options_.min_contrast, options_.marker_level_fraction * level), 255,
                 cv::THRESH_BINARY);
   body_mask_.copyTo(dark_mask_);
-  // Bright regions larger than a marker (reflections, glare) never join the silhouette.
-  {
-    cv::Mat bright_labels, bright_stats, bright_centroids;
-    const int nb = cv::connectedComponentsWithStats(marker_mask_, bright_labels, bright_stats,
-                                                    bright_centroids, 8, CV_32S);
-    for (int i = 1; i < nb; ++i) {
-      if (bright_stats.at<int>(i, cv::CC_STAT_AREA) > marker_area_px_)
-        marker_mask_.setTo(0, bright_labels == i);
-    }
-  }
+  keep_marker_like(marker_mask_);
   // The marker belongs to the body's silhouette (it may cut it in two otherwise); a bright spot
   // on its own is refused below because a body is mostly dark. Its antialiased rim is neither
   // dark nor bright, so it is grown by two pixels first.
@@ -396,21 +390,43 @@ bool BodyTracker::midline(const std::vector<cv::Point>& contour, std::vector<cv:
   return true;
 }
 
-// Tail to head: the marker if seen on the body, else the end nearest the last head.
+// Tail to head: the marker if seen at one end of the body, else the end nearest the last head.
+// First, the midline must lie on the silhouette (a midline cut across a gap is not the body's).
 bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out) {
-  cv::Mat marker_here = marker_mask_(body.roi).clone();
-  cv::Mat grown;
-  cv::dilate(body.region, grown, cv::Mat(), cv::Point(-1, -1), 2);
-  marker_here &= grown;
-  const cv::Moments mm = cv::moments(marker_here, true);
-  bool reversed = false;
-  const bool from_marker = mm.m00 >= 4;
-  if (from_marker) {
-    const cv::Point2f marker(
-        static_cast<float>(mm.m10 / mm.m00) + static_cast<float>(body.offset.x),
-        static_cast<float>(mm.m01 / mm.m00) + static_cast<float>(body.offset.y));
-    reversed = cv::norm(marker - mid.front()) < cv::norm(marker - mid.back());
+  int inside = 0;
+  const cv::Rect inner(0, 0, body.region.cols, body.region.rows);
+  for (const auto& p : mid) {
+    const cv::Point q(static_cast<int>(std::lround(p.x)) - body.offset.x,
+                      static_cast<int>(std::lround(p.y)) - body.offset.y);
+    inside += inner.contains(q) && body.region.at<std::uint8_t>(q) != 0;
   }
+  if (inside < options_.min_inside_fraction * static_cast<double>(mid.size())) {
+    return reject(out, TrackFailure::kShape,
+                  std::to_string(mid.size() - static_cast<std::size_t>(inside)) + " of " +
+                      std::to_string(mid.size()) + " midline points off the silhouette");
+  }
+  int end = 0;
+  double from_end = 0, off_axis = 0;
+  const bool from_marker = marker_end(body, mid, end, from_end, off_axis);
+  // The marker sits on the body's axis: one beside the midline says the midline is not it (it
+  // follows a tether's stub, say, where the head is hidden).
+  if (from_marker && off_axis > 0.5 * width_px_) {
+    return reject(
+        out, TrackFailure::kShape,
+        "the marker " + std::to_string(static_cast<int>(off_axis)) + " px off the midline");
+  }
+  // The head end lies where the marker says: nearer, it is hidden (glare, the frame's edge);
+  // further, something thin follows it (a tether's stub).
+  const double off = std::abs(from_end - options_.marker_offset);
+  const double tolerance = std::max({options_.marker_radius, 3 * metres_per_pixel_,
+                                     options_.marker_offset_tolerance * options_.body_length});
+  if (from_marker && off > tolerance) {
+    char buf[112];
+    std::snprintf(buf, sizeof buf, "the marker %.0f mm from the head end, %.0f mm expected",
+                  1000 * from_end, 1000 * options_.marker_offset);
+    return reject(out, TrackFailure::kShape, buf);
+  }
+  bool reversed = from_marker && end == 0;
   if (last_head_px_) {
     const cv::Point2f& h = *last_head_px_;
     const bool continuity_reversed = cv::norm(h - mid.front()) < cv::norm(h - mid.back());
@@ -449,6 +465,15 @@ bool BodyTracker::measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out
   out.curvature =
       signed_curvature(out.backbone, options_.curvature_smoothing,
                        static_cast<int>(std::lround(options_.untrusted_tips * options_.points)));
+  double sharpest = 0;
+  for (double k : out.curvature) sharpest = std::max(sharpest, std::abs(k));
+  const double tightest = options_.min_bend_radius * options_.max_half_width;
+  if (sharpest * tightest > 1) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "a bend of radius %.1f mm, the body's at least %.1f mm",
+                  1000 / sharpest, 1000 * tightest);
+    return reject(out, TrackFailure::kShape, buf);
+  }
   out.body = body_frame(out.backbone);
   const int k = static_cast<int>(mid.size());
   std::vector<double> xs(k), ys(k);

@@ -332,6 +332,9 @@ void add_track_command(CLI::App& app, int& status) {
       ->check(CLI::PositiveNumber);
   c->add_option("--marker-radius", o->tracker.marker_radius, "head marker radius, metres")
       ->check(CLI::PositiveNumber);
+  c->add_option("--marker-offset", o->tracker.marker_offset,
+                "head marker's centre from the head end along the body, metres")
+      ->check(CLI::PositiveNumber);
   c->add_option("--points", o->tracker.points, "backbone points, tail to head")
       ->check(CLI::Range(5, 1000));
   c->add_flag("--bright-body", o->bright_body, "a bright body on a dark background");

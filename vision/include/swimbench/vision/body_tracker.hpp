@@ -19,9 +19,10 @@ struct TrackerOptions {
   double body_length = 0.3;          // metres, known from the robot
   double max_half_width = 0.012;     // metres, the body's widest half-width (for the expected area)
   double marker_radius = 0.005;      // metres, the head marker's radius
+  double marker_offset = 0.02;       // metres from the head end along the body to its centre
   int points = 50;                   // backbone points, tail to head
   bool dark_body = true;             // false: a bright body on a dark background
-  double length_tolerance = 0.10;    // relative: a longer or shorter curve is not the body
+  double length_tolerance = 0.05;    // relative: a longer or shorter curve is not the body
   double curvature_smoothing = 1.5;  // Gaussian sigma on the tangent angle, in backbone points
   double untrusted_tips = 0.04;  // fraction of the points at each tip whose angle is extrapolated
   double min_contrast = 25;      // grey levels: differences below are never the body
@@ -34,6 +35,16 @@ struct TrackerOptions {
   double min_tip_separation = 1.0 / 3;  // of the outline between the two ends
   double min_tip_distance = 0.25;       // body lengths between the ends (closer: coiled)
   double continuity_radius = 0.25;      // body lengths an end may move between frames
+  // What a real tank puts beside the body (tank_artefacts.hpp) must not decide anything:
+  double marker_end_fraction = 0.2;       // of the body length: the marker sits this near its end
+  double marker_offset_tolerance = 0.02;  // of the body length (at least a marker radius, 3 px)
+  double min_marker_fraction = 0.25;  // of the marker's disk area: smaller bright specks are not it
+  double thin_fraction = 0.25;      // of the body's widest width: thinner parts (a tether) are cut
+  double max_tip_fraction = 0.1;    // of the body length: a thin part longer is not a tip
+  double max_tip_turn = CV_PI / 4;  // radians: a thin part leaving the body's axis more is not
+  double max_width_ratio = 1.5;  // of the body's widest width: a wider silhouette is not the body
+  double min_inside_fraction = 0.95;  // of the midline that must lie on the silhouette
+  double min_bend_radius = 1.0;  // widest half-widths: a tighter bend would fold the inner side
 };
 
 enum class TrackFailure {
@@ -45,6 +56,7 @@ enum class TrackFailure {
   kLength,         // curve length off the known body length by more than the tolerance
   kHeadUnknown,    // no marker and no earlier frame to continue from
   kFlip,           // the marker puts the head at the end that was the tail a frame ago
+  kShape,          // too wide for the body, or the midline leaves the silhouette
 };
 const char* describe(TrackFailure failure);
 
@@ -81,6 +93,11 @@ class BodyTracker {
   bool to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out) const;
   bool segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out);
   int body_candidates(const cv::Rect& window, double level, std::vector<int>& candidates);
+  void keep_marker_like(cv::Mat& bright) const;
+  bool cut_thin_parts(Silhouette& body, TrackedFrame& out) const;
+  bool is_tip(const cv::Mat& piece, const cv::Mat& kept, const cv::Mat& dist, double r) const;
+  bool marker_end(const Silhouette& body, const std::vector<cv::Point2f>& mid, int& end,
+                  double& from_end, double& off_axis) const;
   bool outline(const Silhouette& body, std::vector<cv::Point>& contour, TrackedFrame& out);
   bool midline(const std::vector<cv::Point>& contour, std::vector<cv::Point2f>& mid,
                TrackedFrame& out) const;
@@ -91,7 +108,8 @@ class BodyTracker {
   TrackerOptions options_;
   cv::Mat background_;
   double metres_per_pixel_;
-  double length_px_, expected_area_px_, marker_area_px_;  // from the options, in pixels
+  double length_px_, expected_area_px_, marker_area_px_;   // from the options, in pixels
+  double marker_disk_px_, marker_diameter_px_, width_px_;  // the marker; the widest width
   std::optional<cv::Point2f> last_head_px_;
   static constexpr int kMarkerFramesToOverrule = 3;
   int marker_disagreements_ = 0;  // consecutive frames the marker contradicted continuity

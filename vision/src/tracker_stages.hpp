@@ -1,0 +1,37 @@
+#pragma once
+// What the tracker's stages share across its source files (body_tracker.cpp: segmentation,
+// midline, orientation, measurement; silhouette_checks.cpp: what a real tank puts beside the
+// body). Private to the library.
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "swimbench/vision/body_tracker.hpp"
+
+namespace swimbench::vision {
+
+// The body found in one frame: its pixels and the marker's, inside a box of the frame.
+struct BodyTracker::Silhouette {
+  cv::Mat region;    // 255 on the body, inside `roi` of the search window
+  cv::Rect roi;      // in search-window coordinates
+  cv::Point offset;  // roi's top-left corner in the frame
+  cv::Rect box;      // the body's bounding box in the frame
+};
+
+namespace detail {
+
+// Marks the frame invalid with the reason; returns false, so that a stage can end with it.
+inline bool reject(TrackedFrame& out, TrackFailure failure, std::string detail) {
+  out.failure = failure;
+  out.detail = std::move(detail);
+  return false;
+}
+
+// Arclength along the polyline (cumulative lengths s) of the point nearest to q, and if asked
+// that point's distance from q.
+double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s,
+                         cv::Point2d q, double* distance = nullptr);
+
+}  // namespace detail
+}  // namespace swimbench::vision
