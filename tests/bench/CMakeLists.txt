@@ -90,6 +90,10 @@ if(NOT SWIMBENCH_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/elastic_run_test.sh $<TARGET_FILE:swimbench>
                    ${PROJECT_SOURCE_DIR}/examples)
   set_tests_properties(elastic_run PROPERTIES LABELS integration TIMEOUT 600)
+  add_test(NAME elastic_tank_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/elastic_tank_run_test.sh
+                   $<TARGET_FILE:swimbench> ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(elastic_tank_run PROPERTIES LABELS integration TIMEOUT 600)
 endif()
 # The shared trial sequence through its in-process and LCM adapters (needs root for the demo's
 # private network namespace; real time, so not in sanitizer builds).
