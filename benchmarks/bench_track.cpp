@@ -200,14 +200,19 @@ void print_artefacts(const CameraCalibration& cal, int frames, unsigned seed) {
     std::fflush(stdout);
   };
   row("none", SceneEffects{});
-  SceneEffects all;
+  SceneEffects all, all_but_glare;
   for (const auto& a : artefacts()) {
     SceneEffects one;
     a.apply(one);
     row(a.name, one);
-    if (std::strstr(a.name, "occlusion") == nullptr) a.apply(all);
+    if (std::strstr(a.name, "occlusion") != nullptr) continue;
+    a.apply(all);
+    if (std::strstr(a.name, "glare") == nullptr) a.apply(all_but_glare);
   }
   row("all of the above but the pole", all);
+  // While the glare lies over an end of the body, that end cannot be seen (the frames say so):
+  // what the rest costs.
+  row("all but the pole and the glare", all_but_glare);
 }
 
 }  // namespace

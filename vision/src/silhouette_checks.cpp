@@ -19,6 +19,43 @@ cv::Rect component_box(const cv::Mat& stats, int i) {
           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)};
 }
 
+// The pixels within 3 of region `id` (a 7x7 square's reach) but not in it, and how many of them
+// are dark (dark_mask), by a separable maximum over the region's box alone: caustics make
+// hundreds of small bright regions per frame, and whole-frame operations for each cost more
+// than the rest of the tracker.
+void count_surroundings(const cv::Mat& labels, const cv::Mat& dark_mask, int id, cv::Rect box,
+                        std::vector<std::uint8_t>& near, int& around, int& dark) {
+  constexpr int kReach = 3;
+  box = (box - cv::Point(kReach, kReach) + cv::Size(2 * kReach, 2 * kReach)) &
+        cv::Rect(0, 0, labels.cols, labels.rows);
+  const int w = box.width, h = box.height;
+  near.assign(static_cast<std::size_t>(2 * w * h), 0);
+  std::uint8_t* rows = near.data();  // the region grown along rows
+  std::uint8_t* both = near.data() + static_cast<std::ptrdiff_t>(w) * h;
+  for (int y = 0; y < h; ++y) {
+    const int* l = labels.ptr<int>(box.y + y) + box.x;
+    for (int x = 0; x < w; ++x)
+      if (l[x] == id)
+        for (int k = std::max(0, x - kReach); k <= std::min(w - 1, x + kReach); ++k)
+          rows[y * w + k] = 1;
+  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (rows[y * w + x])
+        for (int k = std::max(0, y - kReach); k <= std::min(h - 1, y + kReach); ++k)
+          both[k * w + x] = 1;
+  around = dark = 0;
+  for (int y = 0; y < h; ++y) {
+    const int* l = labels.ptr<int>(box.y + y) + box.x;
+    const std::uint8_t* d = dark_mask.ptr<std::uint8_t>(box.y + y) + box.x;
+    for (int x = 0; x < w; ++x) {
+      if (!both[y * w + x] || l[x] == id) continue;
+      ++around;
+      dark += d[x] != 0;
+    }
+  }
+}
+
 // Holes no larger than `max_hole` pixels are the body's (the marker's inside, when only its rim
 // stands out) and are filled; larger ones are the body touching itself, which the outline
 // refuses, and stay (`largest_hole` says how large the largest is).
@@ -67,48 +104,62 @@ double axis_angle(double a, double b) {
 void BodyTracker::keep_marker_like(cv::Mat& bright) const {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(bright, labels, stats, centroids, 8, CV_32S);
-  std::vector<std::uint8_t> keep(static_cast<std::size_t>(std::max(n, 1)), 0);
-  const cv::Rect all(0, 0, bright.cols, bright.rows);
+  const auto count = static_cast<std::size_t>(std::max(n, 1));
+  std::vector<std::uint8_t> candidate(count, 0);
   for (int i = 1; i < n; ++i) {
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    const cv::Rect r = component_box(stats, i);
     // Compact: about the marker's size either way (a ring counts: with a background estimated
     // from the frame, only the marker's rim may stand out).
+    const cv::Rect r = component_box(stats, i);
     const double aspect =
         std::max(r.width, r.height) / static_cast<double>(std::min(r.width, r.height));
-    if (area > marker_area_px_ || aspect > 2.5 ||
-        std::max(r.width, r.height) > 2.5 * marker_diameter_px_ + 2)
-      continue;
-    const cv::Rect around = (r - cv::Point(4, 4) + cv::Size(8, 8)) & all;
-    const cv::Mat mine = labels(around) == i;
-    cv::Mat ring;
-    cv::dilate(mine, ring, cv::Mat(), cv::Point(-1, -1), 3);
-    ring &= ~mine;
-    const int ring_px = cv::countNonZero(ring);
-    const int dark_px = cv::countNonZero(ring & dark_mask_(around));
-    keep[static_cast<std::size_t>(i)] = ring_px > 0 && dark_px >= 0.25 * ring_px;
+    candidate[static_cast<std::size_t>(i)] =
+        stats.at<int>(i, cv::CC_STAT_AREA) <= marker_area_px_ && aspect <= 2.5 &&
+        std::max(r.width, r.height) <= 2.5 * marker_diameter_px_ + 2;
   }
+  // Most of a caustic's regions lie on the floor with nothing dark within reach: one pass
+  // finds the candidates that have some, and only those are looked at closely.
+  cv::Mat near_dark;
+  cv::dilate(dark_mask_, near_dark, cv::Mat(), cv::Point(-1, -1), 3);
+  std::vector<std::uint8_t> reaches_dark(count, 0);
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const std::uint8_t* d = near_dark.ptr<std::uint8_t>(y);
+    for (int x = 0; x < labels.cols; ++x)
+      if (l[x] > 0 && d[x]) reaches_dark[static_cast<std::size_t>(l[x])] = 1;
+  }
+  std::vector<int> around(count, 0), dark(count, 0);
+  std::vector<std::uint8_t> near;
+  for (int i = 1; i < n; ++i)
+    if (candidate[static_cast<std::size_t>(i)] && reaches_dark[static_cast<std::size_t>(i)])
+      count_surroundings(labels, dark_mask_, i, component_box(stats, i), near,
+                         around[static_cast<std::size_t>(i)], dark[static_cast<std::size_t>(i)]);
   for (int y = 0; y < bright.rows; ++y) {
     const int* l = labels.ptr<int>(y);
     std::uint8_t* b = bright.ptr<std::uint8_t>(y);
-    for (int x = 0; x < bright.cols; ++x)
-      if (l[x] > 0 && !keep[static_cast<std::size_t>(l[x])]) b[x] = 0;
+    for (int x = 0; x < bright.cols; ++x) {
+      const auto id = static_cast<std::size_t>(l[x]);
+      if (id > 0 && !(candidate[id] && around[id] > 0 && dark[id] >= 0.25 * around[id])) b[x] = 0;
+    }
   }
 }
 
 // A thin piece of the silhouette (what an opening by the tether-cutting disk took) is the body's
 // own tapered tip when it is short, the body tapers where it joins, and it carries on along the
 // body's axis there; a tether's stub leaves at an angle, or beside a wide part of the body.
-bool BodyTracker::is_tip(const cv::Mat& piece, const cv::Mat& kept, const cv::Mat& dist,
-                         double r) const {
-  const cv::Rect box = cv::boundingRect(piece);
+bool BodyTracker::is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept,
+                         const cv::Mat& dist, double r) const {
   if (std::max(box.width, box.height) > options_.max_tip_fraction * length_px_) return false;
   const int reach = static_cast<int>(std::ceil(2 * r));
+  // Everything below happens near the piece: its box grown by what the tests reach.
+  const int grow = reach + static_cast<int>(std::ceil(width_px_)) + 1;
+  const cv::Rect near_box = (box - cv::Point(grow, grow) + cv::Size(2 * grow, 2 * grow)) &
+                            cv::Rect(0, 0, labels.cols, labels.rows);
+  const cv::Mat piece = labels(near_box) == id, body = kept(near_box);
   cv::Mat near;
   cv::dilate(piece, near,
              cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach + 1, 2 * reach + 1}));
   double widest_near = 0;
-  cv::minMaxLoc(dist, nullptr, &widest_near, nullptr, nullptr, near & kept);
+  cv::minMaxLoc(dist(near_box), nullptr, &widest_near, nullptr, nullptr, near & body);
   if (widest_near > 1.8 * r) return false;
   double piece_elongation = 1, body_elongation = 1;
   const double piece_axis = principal_axis(piece, piece_elongation);
@@ -116,13 +167,13 @@ bool BodyTracker::is_tip(const cv::Mat& piece, const cv::Mat& kept, const cv::Ma
   if (piece_elongation < 3 || std::max(box.width, box.height) < 2 * reach) return true;
   cv::Mat joint;
   cv::dilate(piece, joint, cv::Mat());
-  joint &= kept;
+  joint &= body;
   const cv::Moments j = cv::moments(joint, true);
   if (j.m00 == 0) return true;  // not joined to the body: the largest part is kept anyway
-  cv::Mat around = cv::Mat::zeros(kept.size(), CV_8U);
+  cv::Mat around = cv::Mat::zeros(body.size(), CV_8U);
   cv::circle(around, cv::Point(static_cast<int>(j.m10 / j.m00), static_cast<int>(j.m01 / j.m00)),
              static_cast<int>(std::ceil(width_px_)), cv::Scalar(255), cv::FILLED);
-  const double body_axis = principal_axis(around & kept, body_elongation);
+  const double body_axis = principal_axis(around & body, body_elongation);
   return body_elongation < 1.5 || axis_angle(piece_axis, body_axis) <= options_.max_tip_turn;
 }
 
@@ -157,18 +208,21 @@ bool BodyTracker::cut_thin_parts(Silhouette& body, TrackedFrame& out) const {
   const int k = 2 * static_cast<int>(std::ceil(r)) + 1;
   cv::dilate(keep, keep, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
   keep &= body.region;
-  const cv::Mat kept = keep.clone();
   int n =
       cv::connectedComponentsWithStats(body.region & ~keep, labels, stats, centroids, 8, CV_32S);
   int dropped = 0;
+  std::vector<int> tips;
   for (int i = 1; i < n; ++i) {
-    const cv::Mat piece = labels == i;
-    if (is_tip(piece, kept, dist, r))
-      keep |= piece;
+    if (is_tip(labels, i, component_box(stats, i), keep, dist, r))
+      tips.push_back(i);
     else
       ++dropped;
   }
   if (dropped == 0) return true;
+  for (int i : tips) {
+    const cv::Rect b = component_box(stats, i);
+    keep(b).setTo(255, labels(b) == i);
+  }
   n = cv::connectedComponentsWithStats(keep, labels, stats, centroids, 8, CV_32S);
   int best = 0;
   for (int i = 1; i < n; ++i)

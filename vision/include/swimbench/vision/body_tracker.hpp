@@ -95,7 +95,8 @@ class BodyTracker {
   int body_candidates(const cv::Rect& window, double level, std::vector<int>& candidates);
   void keep_marker_like(cv::Mat& bright) const;
   bool cut_thin_parts(Silhouette& body, TrackedFrame& out) const;
-  bool is_tip(const cv::Mat& piece, const cv::Mat& kept, const cv::Mat& dist, double r) const;
+  bool is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept, const cv::Mat& dist,
+              double r) const;
   bool marker_end(const Silhouette& body, const std::vector<cv::Point2f>& mid, int& end,
                   double& from_end, double& off_axis) const;
   bool outline(const Silhouette& body, std::vector<cv::Point>& contour, TrackedFrame& out);
