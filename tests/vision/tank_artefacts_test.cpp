@@ -165,6 +165,14 @@ Outcome swim(const SceneEffects& e, int frames, bool learned = true) {
   return o;
 }
 
+// 10 s: the glare's sweep (5 s period) passes the body twice. Under the sanitizers (a pass
+// about memory, not about the tracker's figures) one sweep: they slow these tests fivefold.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kFrames = 300;
+#else
+constexpr int kFrames = 600;
+#endif
+
 struct Case {
   const char* name;
   std::function<void(SceneEffects&)> apply;
@@ -182,7 +190,7 @@ class TrackerUnder : public ::testing::TestWithParam<Case> {};
 TEST_P(TrackerUnder, NeverAWrongValidFrame) {
   SceneEffects e;
   GetParam().apply(e);
-  const Outcome o = swim(e, 600);  // 10 s: the glare's sweep passes the body
+  const Outcome o = swim(e, kFrames);
   EXPECT_EQ(o.flips, 0) << GetParam().name;
   EXPECT_EQ(o.off_body, 0) << GetParam().name;
   EXPECT_GE(o.valid, GetParam().min_valid * o.frames) << GetParam().name;
@@ -193,7 +201,7 @@ TEST_P(TrackerUnder, NeverAWrongValidFrame) {
 TEST_P(TrackerUnder, NeverAWrongValidFrameWithoutABackground) {
   SceneEffects e;
   GetParam().apply(e);
-  const Outcome o = swim(e, 600, false);
+  const Outcome o = swim(e, kFrames, false);
   EXPECT_EQ(o.flips, 0) << GetParam().name;
   EXPECT_EQ(o.off_body, 0) << GetParam().name;
   EXPECT_GE(o.valid, GetParam().min_valid_estimated * o.frames) << GetParam().name;
