@@ -10,6 +10,7 @@
 #include "tracker_stages.hpp"
 
 namespace swimbench::vision {
+using detail::cumulative_arclength;
 using detail::project_arclength;
 using detail::reject;
 namespace {
@@ -75,8 +76,7 @@ cv::Point2d side_at(const std::vector<std::pair<double, cv::Point2d>>& side, dou
 void pair_by_projection(std::vector<cv::Point2f>& mid, const std::vector<cv::Point2d>& a,
                         const std::vector<cv::Point2d>& b) {
   const std::vector<cv::Point2d> line(mid.begin(), mid.end());
-  std::vector<double> s(line.size(), 0.0);
-  for (std::size_t j = 1; j < line.size(); ++j) s[j] = s[j - 1] + cv::norm(line[j] - line[j - 1]);
+  const std::vector<double> s = cumulative_arclength(line);
   auto project = [&](const std::vector<cv::Point2d>& side) {
     std::vector<std::pair<double, cv::Point2d>> out;
     for (const auto& p : side) out.emplace_back(project_arclength(line, s, p), p);
@@ -94,6 +94,12 @@ void pair_by_projection(std::vector<cv::Point2f>& mid, const std::vector<cv::Poi
 }  // namespace
 
 namespace detail {
+
+std::vector<double> cumulative_arclength(const std::vector<cv::Point2d>& line) {
+  std::vector<double> s(line.size(), 0.0);
+  for (std::size_t j = 1; j < line.size(); ++j) s[j] = s[j - 1] + cv::norm(line[j] - line[j - 1]);
+  return s;
+}
 
 double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s,
                          cv::Point2d q, double* distance) {
@@ -182,8 +188,7 @@ void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
 cv::Mat BodyTracker::estimate_background(const cv::Mat& gray) const {
   cv::Mat small, bg;
   cv::pyrDown(gray, small);
-  const double width_px = 2 * options_.max_half_width / metres_per_pixel_ / 2;  // at half size
-  const int k = std::max(3, static_cast<int>(std::ceil(width_px * 2.5)) | 1);
+  const int k = std::max(3, static_cast<int>(std::ceil(width_px_ / 2 * 2.5)) | 1);  // half size
   const int m = std::max(3, static_cast<int>(std::ceil(1.5 * marker_diameter_px_ / 2)) | 1);
   const auto spot = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(m, m));
   const auto kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k));
@@ -358,8 +363,7 @@ bool BodyTracker::midline(const std::vector<cv::Point>& contour, std::vector<cv:
                           TrackedFrame& out) const {
   const std::vector<cv::Point2f> c = smooth_closed(contour, 1.5);
   const int m = static_cast<int>(c.size());
-  const double width_px = 2 * options_.max_half_width / metres_per_pixel_;
-  const int span = std::max(3, static_cast<int>(std::lround(width_px * 0.8)));
+  const int span = std::max(3, static_cast<int>(std::lround(width_px_ * 0.8)));
   const std::vector<double> turn = turning(c, span);
   const int tip1 = static_cast<int>(std::max_element(turn.begin(), turn.end()) - turn.begin());
   const int apart = static_cast<int>(options_.min_tip_separation * m);

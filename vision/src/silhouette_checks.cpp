@@ -10,6 +10,7 @@
 #include "tracker_stages.hpp"
 
 namespace swimbench::vision {
+using detail::cumulative_arclength;
 using detail::project_arclength;
 using detail::reject;
 namespace {
@@ -247,8 +248,7 @@ bool BodyTracker::marker_end(const Silhouette& body, const std::vector<cv::Point
   cv::dilate(marker_mask_(body.roi) & grown, here, cv::Mat(), cv::Point(-1, -1), 1);
   const int n = cv::connectedComponentsWithStats(here, labels, stats, centroids, 8, CV_32S);
   const std::vector<cv::Point2d> line(mid.begin(), mid.end());
-  std::vector<double> s(line.size(), 0.0);
-  for (std::size_t j = 1; j < line.size(); ++j) s[j] = s[j - 1] + cv::norm(line[j] - line[j - 1]);
+  const std::vector<double> s = cumulative_arclength(line);
   const double near = options_.marker_end_fraction * s.back();
   bool front = false, back = false;
   double at_front = 0, at_back = 0, off_front = 0, off_back = 0;

@@ -28,6 +28,9 @@ inline bool reject(TrackedFrame& out, TrackFailure failure, std::string detail) 
   return false;
 }
 
+// The arclength at each point of a polyline, from 0 at its first.
+std::vector<double> cumulative_arclength(const std::vector<cv::Point2d>& line);
+
 // Arclength along the polyline (cumulative lengths s) of the point nearest to q, and if asked
 // that point's distance from q.
 double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s,
