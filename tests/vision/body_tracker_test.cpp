@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include <filesystem>
 
@@ -59,6 +60,39 @@ TEST(BodyTracker, FollowsASwimmingBodyThroughALensAndPerspective) {
   }
   EXPECT_LT(worst_centre, 0.004);  // 0.4 % of L in the worst of 60 frames
   EXPECT_LT(worst_kappa, 0.10);    // 10 % of peak in the worst frame (medians: bench_track)
+}
+
+// A coarse camera (400 px/m: the body 10 px wide, as the high-Re plant's camera sees it) and a
+// gait that bends the tapered tail hard. The tether-cutting opening takes a longer piece of each
+// tip there, and the tail's tip turns with the body: both must come back as the body's own, or
+// the curve is short (a regression that made 1 trial in 7 invalid at high Re).
+TEST(BodyTracker, ACoarseCameraKeepsTheTipsOfABodyThatBendsHard) {
+  const CameraCalibration cal = ideal_camera(640, 480, 400, {320, 240});
+  SyntheticSwimmer swimmer;
+  swimmer.amplitude = 8.0 / 0.3;  // 8 / L: more than the high-Re optimum's tail bends
+  swimmer.waves = 0.8;
+  swimmer.start = {{0.0, 0.0}, 0.4};
+  const BodyAppearance body;
+  const SceneEffects effects;
+  std::mt19937 rng{5};
+  BodyTracker tracker(cal, TrackerOptions{});
+  tracker.set_background(render_background(cal, body, effects));
+  int valid = 0;
+  const int frames = 120;
+  for (int f = 0; f < frames; ++f) {
+    const double t = f / 60.0;
+    const auto truth = resample_by_arclength(swimmer.backbone(t), 50);
+    const TrackedFrame out = tracker.track(render_frame(cal, truth, body, effects, rng), f, t);
+    if (!out.valid) {
+      ADD_FAILURE() << "frame " << f << ": " << describe(out.failure) << " " << out.detail;
+      continue;
+    }
+    ++valid;
+    EXPECT_NEAR(out.length, 0.3, 0.015) << f;
+    EXPECT_LT(cv::norm(out.backbone.back() - truth.back()), 0.01) << "head end, frame " << f;
+    EXPECT_LT(cv::norm(out.backbone.front() - truth.front()), 0.015) << "tail end, frame " << f;
+  }
+  EXPECT_EQ(valid, frames);
 }
 
 TEST(BodyTracker, ReadsAVideoFileThroughTheFrameSource) {

@@ -96,6 +96,51 @@ double axis_angle(double a, double b) {
   return std::min(d, CV_PI - d);
 }
 
+// The turn from axis b to axis a (radians, modulo pi), in (-pi/2, pi/2].
+double axis_turn(double a, double b) {
+  double d = std::fmod(a - b, CV_PI);
+  if (d > CV_PI / 2) d -= CV_PI;
+  if (d <= -CV_PI / 2) d += CV_PI;
+  return d;
+}
+
+cv::Point2d centroid(const cv::Mat& mask) {
+  const cv::Moments m = cv::moments(mask, true);
+  return m.m00 > 0 ? cv::Point2d(m.m10 / m.m00, m.m01 / m.m00) : cv::Point2d(-1, -1);
+}
+
+// The body's axis where a piece joins it at `joint`, carried on to `at` with the body's own
+// turning there (measured over two disks of radius r, the second one radius further in): a
+// tapered tail bends with the body, and at a high-Re gait's tail the bend between the body's
+// last disk and the tip is larger than any fixed allowance for noise. Only where the piece joins
+// the body's end (the body lies ahead of the joint along its axis, not beside it): a tether's
+// stub leaving the side of a bent body must not have the bend counted in its favour.
+// `elongated` is false where the body near the joint is too round to have an axis.
+double body_axis_at(const cv::Mat& body, cv::Point2d joint, cv::Point2d at, double r,
+                    bool& elongated) {
+  auto disk_axis = [&](cv::Point2d c, cv::Point2d& mid, double& elongation) {
+    cv::Mat disk = cv::Mat::zeros(body.size(), CV_8U);
+    cv::circle(disk, cv::Point(static_cast<int>(c.x), static_cast<int>(c.y)),
+               static_cast<int>(std::ceil(r)), cv::Scalar(255), cv::FILLED);
+    disk &= body;
+    mid = centroid(disk);
+    return principal_axis(disk, elongation);
+  };
+  cv::Point2d c1, c2;
+  double e1 = 1, e2 = 1;
+  const double a1 = disk_axis(joint, c1, e1);
+  elongated = e1 >= 1.5;
+  const cv::Point2d in = c1 - joint;
+  const double depth = std::hypot(in.x, in.y);
+  if (!elongated || depth < 1 || axis_angle(std::atan2(in.y, in.x), a1) > CV_PI / 4) return a1;
+  const double a2 = disk_axis(joint + in * (r / depth), c2, e2);
+  const double apart = std::hypot(c1.x - c2.x, c1.y - c2.y);
+  if (e2 < 1.5 || apart < 1) return a1;
+  const double ahead = std::hypot(at.x - c1.x, at.y - c1.y);
+  const double turn = std::clamp(axis_turn(a1, a2) * ahead / apart, -CV_PI / 4, CV_PI / 4);
+  return a1 + turn;
+}
+
 }  // namespace
 
 // Keeps only the bright regions that could be (part of) the head marker: no larger than it,
@@ -149,10 +194,18 @@ void BodyTracker::keep_marker_like(cv::Mat& bright) const {
 // body's axis there; a tether's stub leaves at an angle, or beside a wide part of the body.
 bool BodyTracker::is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept,
                          const cv::Mat& dist, double r) const {
-  if (std::max(box.width, box.height) > options_.max_tip_fraction * length_px_) return false;
+  // The disk's radius has a floor of a few pixels: on a coarse camera it is more than
+  // thin_fraction of the body, and takes a longer piece of a rounded tip (whose width grows as
+  // the square root of the distance from its end: the length by the square of the radius), and
+  // the body is wider where that piece joins it.
+  const double nominal = 0.5 * (options_.thin_fraction * width_px_ + 1);
+  const double coarse = std::max(1.0, (r / nominal) * (r / nominal));
+  if (std::max(box.width, box.height) > options_.max_tip_fraction * coarse * length_px_)
+    return false;
   const int reach = static_cast<int>(std::ceil(2 * r));
-  // Everything below happens near the piece: its box grown by what the tests reach.
-  const int grow = reach + static_cast<int>(std::ceil(width_px_)) + 1;
+  // Everything below happens near the piece: its box grown by what the tests reach (the body's
+  // axis is measured up to two body widths in from the joint).
+  const int grow = reach + 3 * static_cast<int>(std::ceil(width_px_)) + 1;
   const cv::Rect near_box = (box - cv::Point(grow, grow) + cv::Size(2 * grow, 2 * grow)) &
                             cv::Rect(0, 0, labels.cols, labels.rows);
   const cv::Mat piece = labels(near_box) == id, body = kept(near_box);
@@ -161,8 +214,8 @@ bool BodyTracker::is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::
              cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach + 1, 2 * reach + 1}));
   double widest_near = 0;
   cv::minMaxLoc(dist(near_box), nullptr, &widest_near, nullptr, nullptr, near & body);
-  if (widest_near > 1.8 * r) return false;
-  double piece_elongation = 1, body_elongation = 1;
+  if (widest_near > 1.8 * r * coarse) return false;
+  double piece_elongation = 1;
   const double piece_axis = principal_axis(piece, piece_elongation);
   // Too short or round to have a direction: harmless either way.
   if (piece_elongation < 3 || std::max(box.width, box.height) < 2 * reach) return true;
@@ -171,11 +224,10 @@ bool BodyTracker::is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::
   joint &= body;
   const cv::Moments j = cv::moments(joint, true);
   if (j.m00 == 0) return true;  // not joined to the body: the largest part is kept anyway
-  cv::Mat around = cv::Mat::zeros(body.size(), CV_8U);
-  cv::circle(around, cv::Point(static_cast<int>(j.m10 / j.m00), static_cast<int>(j.m01 / j.m00)),
-             static_cast<int>(std::ceil(width_px_)), cv::Scalar(255), cv::FILLED);
-  const double body_axis = principal_axis(around & body, body_elongation);
-  return body_elongation < 1.5 || axis_angle(piece_axis, body_axis) <= options_.max_tip_turn;
+  bool elongated = true;
+  const double body_axis = body_axis_at(body, cv::Point2d(j.m10 / j.m00, j.m01 / j.m00),
+                                        centroid(piece), width_px_, elongated);
+  return !elongated || axis_angle(piece_axis, body_axis) <= options_.max_tip_turn;
 }
 
 // A silhouette wider than the body is something else (the body merged with an object). Parts

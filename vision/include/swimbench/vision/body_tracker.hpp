@@ -39,10 +39,13 @@ struct TrackerOptions {
   double marker_end_fraction = 0.2;       // of the body length: the marker sits this near its end
   double marker_offset_tolerance = 0.02;  // of the body length (at least a marker radius, 3 px)
   double min_marker_fraction = 0.25;  // of the marker's disk area: smaller bright specks are not it
-  double thin_fraction = 0.25;    // of the body's widest width: thinner parts (a tether) are cut
-  double max_tip_fraction = 0.1;  // of the body length: a thin part longer is not a tip
-  // Radians: a thin part leaving the body's axis by more is not a tip (the body's own tip bends
-  // with it: 22 degrees over the tail's thin last 1.8 cm at 21 /m, the benchmark swimmer's peak).
+  double thin_fraction = 0.25;  // of the body's widest width: thinner parts (a tether) are cut
+  // Of the body length: a thin part longer is not a tip (on a coarse camera, where the cut's
+  // few-pixel floor is more than thin_fraction of the body, longer by the square of the ratio).
+  double max_tip_fraction = 0.1;
+  // Radians: a thin part leaving the body's axis by more is not a tip. The axis is carried on to
+  // the part with the body's own bend near it, so this is for noise: a tip bends with the body
+  // (22 degrees over the tail's thin last 1.8 cm at 21 /m, and more at a high-Re gait's tail).
   double max_tip_turn = CV_PI / 6;
   double max_width_ratio = 1.5;  // of the body's widest width: a wider silhouette is not the body
   double min_inside_fraction = 0.95;  // of the midline that must lie on the silhouette
