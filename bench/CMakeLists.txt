@@ -100,7 +100,8 @@ target_link_libraries(swimbench_plant PUBLIC swimbench::optimizer swimbench::dri
 add_library(swimbench_trial STATIC src/trial/simulated_trial.cpp src/trial/trial_sequencer.cpp src/trial/experiment_lock.cpp src/trial/plant_grader.cpp src/trial/trial_store.cpp
                                    src/trial/actuator_identification.cpp src/trial/command_planner.cpp
                                    src/trial/frequency_response.cpp src/trial/response_planner.cpp
-                                   src/trial/gait_refiner.cpp src/trial/bayes_refiner.cpp src/trial/experiment.cpp
+                                   src/trial/gait_refiner.cpp src/trial/bayes_refiner.cpp
+                                   src/trial/constrained_refiner.cpp src/trial/experiment.cpp
                                    src/trial/trial_measurement.cpp)
 add_library(swimbench::trial ALIAS swimbench_trial)
 target_include_directories(swimbench_trial PUBLIC include)

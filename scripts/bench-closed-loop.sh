@@ -6,19 +6,20 @@
 # the final fraction, whether the grade held, and the wall time. Each plant's camera is first
 # calibrated the tank's way (`calibrate views`, then `calibrate intrinsics` and `calibrate tank`),
 # and the lab's model of the robot is the plant's -actuate.yaml, never the plant file.
-#   [REFINER=bobyqa|bayes] scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
+#   [REFINER=bobyqa|bayes|cobyla] [KEEP=1] scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
 trials=${2:-20}
-refiner=${REFINER:-bobyqa}  # the experiment's default
+refiner=${REFINER:-}  # empty: the experiment's default (bobyqa under geometric, bayes under energy)
 shift $(( $# > 2 ? 2 : $# ))
 plants=("$@")
 [ ${#plants[@]} -gt 0 ] || plants=(elastic-plant elastic-plant-high-re elastic-four-segments elastic-tapered
                                     elastic-stiff-pair elastic-soft-triple)
 dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-echo "measured steps: $refiner"
+# KEEP=1 keeps every case's experiment directory (its trial store) for a look afterwards.
+if [ -n "${KEEP:-}" ]; then echo "experiments kept in $dir" >&2; else trap 'rm -rf "$dir"' EXIT; fi
+echo "measured steps: ${refiner:-the default for each objective}"
 echo "| plant | objective | open loop / optimum | trials to 95 % | final / optimum | grade (tolerance) | valid trials | wall time |"
 echo "|---|---|---|---|---|---|---|---|"
 for plant in "${plants[@]}"; do
@@ -42,8 +43,8 @@ settle_cycles: $settle
 identify: true
 grade: true
 objective: $objective
-refiner: $refiner
 YAML
+    [ -z "$refiner" ] || echo "refiner: $refiner" >> "$dir/$plant-$objective.yaml"
     start=$(date +%s.%N)
     "$build/swimbench" run "$dir/$plant-$objective.yaml" --out "$dir/$plant-$objective" > /dev/null 2>&1 || true
     end=$(date +%s.%N)

@@ -129,6 +129,50 @@ TEST(Experiment, AnEstopStopsTheExperimentAndResumeFinishesIt) {
   EXPECT_THROW(run_experiment(cfg, tmp.path / "run", false), ExperimentError);
 }
 
+// `refiner: cobyla` keeps the displacement floor as a constraint; like every search of the loop
+// it must be a function of the stored trials, so that a run stopped in a refinement trial and
+// resumed asks for the same trials as one that lost that trial another way and went straight on.
+// Without the key, the refiner is the table's choice for the objective.
+TEST(Experiment, TheConstrainedStepsResumeWhereTheyStopped) {
+  TempDir tmp;
+  const std::string ex = SWIMBENCH_EXAMPLES_DIR;
+  const fs::path cfg = tmp.path / "energy.yaml";
+  std::ofstream(cfg) << "plant: " << ex << "/elastic-plant.yaml\nactuate: " << ex
+                     << "/elastic-plant-actuate.yaml\ngait: " << ex
+                     << "/two_mode_low_re.json\ntrials: 10\nobjective: energy\ngrade: false\n";
+  EXPECT_EQ(read_experiment_config(cfg.string()).refiner, "bayes");
+  std::ofstream(cfg, std::ios::app) << "refiner: cobyla\n";
+  ASSERT_EQ(read_experiment_config(cfg.string()).refiner, "cobyla");
+  EXPECT_EQ(read_experiment_config(write_config(tmp.path, 3, false)).refiner, "bobyqa");
+  constexpr int kLost = 7;
+  // Straight on: trial 8 loses its camera (invalid).
+  ExperimentHooks dark;
+  dark.faults = [](int index) {
+    SimulatedFaults f;
+    if (index == kLost) f.camera_dark_at_s = 0.0;
+    return f;
+  };
+  run_experiment(cfg.string(), tmp.path / "straight", false, dark);
+  // Stopped: an e-stop in trial 8, then --resume.
+  ExperimentHooks stop;
+  int done = 0;
+  stop.progress = [&done](const TrialProgress& p) { done = p.index + 1; };
+  stop.abort_requested = [&done]() -> std::string { return done == kLost ? "e-stop (test)" : ""; };
+  EXPECT_TRUE(run_experiment(cfg.string(), tmp.path / "stopped", false, stop).stopped);
+  EXPECT_FALSE(run_experiment(cfg.string(), tmp.path / "stopped", true).stopped);
+  const auto a = TrialStore((tmp.path / "straight/trials.sqlite").string()).trials();
+  const auto b = TrialStore((tmp.path / "stopped/trials.sqlite").string()).trials();
+  ASSERT_EQ(a.size(), 10u);
+  ASSERT_EQ(b.size(), 10u);
+  EXPECT_FALSE(a[kLost].valid || b[kLost].valid);
+  EXPECT_EQ(b[kLost].reason, "e-stop (test)");
+  for (std::size_t i = kLost + 1; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].kind, TrialKind::kRefine) << i;
+    EXPECT_EQ(a[i].parameters, b[i].parameters) << "trial " << i + 1;
+    EXPECT_TRUE(a[i].valid && b[i].valid) << i;
+  }
+}
+
 // The robot gone (its board never boots, as after a power cut or a killed plant): two trials in
 // a row cannot start, and the experiment stops there, recorded, failed and resumable, instead of
 // spending its budget; once the robot is back, --resume finishes with no trial lost or repeated.

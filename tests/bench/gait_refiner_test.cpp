@@ -183,5 +183,67 @@ TEST(GaitRefiner, BothSearchesClimbInTheSubspaceOfThreeVariables) {
   EXPECT_GT(b.best_efficiency, start);
 }
 
+// The energy objective's shape: a smaller first amplitude always costs less per metre, but
+// swims less, so the best command swims just the floor. Efficiency (towards -x)
+// -(0.4 - 0.1 p0 - 0.5 (p1 - 0.9)^2 - (p2 - 0.05)^2), displacement -0.02 p0, floor 0.018: by
+// hand the constrained top is p = (0.9, 0.9, 0.05), efficiency -0.31. The floored score of
+// refine_gait has its top on the same point, as a kink.
+RefineStep energy_like(const std::vector<double>& p) {
+  RefineStep s;
+  s.valid = true;
+  s.efficiency = -(0.4 - 0.1 * p[0] - 0.5 * std::pow(p[1] - 0.9, 2) - std::pow(p[2] - 0.05, 2));
+  s.displacement = -0.02 * p[0];
+  return s;
+}
+
+TEST(GaitRefiner, TheConstrainedSearchWalksAlongTheFloorToItsTop) {
+  const double floor = 0.018;
+  std::vector<std::vector<double>> asked;
+  const auto [lo, hi] = refine_bounds(2);
+  auto trial = [&](const std::vector<double>& p) {
+    asked.push_back(p);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      EXPECT_GE(p[i], lo[i] - 1e-12);
+      EXPECT_LE(p[i], hi[i] + 1e-12);
+    }
+    return energy_like(p);
+  };
+  const RefineStep known = energy_like({1.0, 1.0, 0.0});
+  const RefineResult r = refine_gait_constrained(two_variable_gait(), 20, trial, floor, &known);
+  EXPECT_LE(r.trials, 20);
+  EXPECT_EQ(static_cast<int>(asked.size()), r.trials);  // the known start cost no trial
+  ASSERT_FALSE(asked.empty());
+  EXPECT_NE(asked[0], (std::vector<double>{1.0, 1.0, 0.0}));
+  // The best swam the floor, and is near the hand-derived top.
+  EXPECT_GE(std::abs(energy_like(r.best).displacement), floor * (1 - 1e-9));
+  EXPECT_NEAR(r.best[0], 0.9, 0.02);
+  EXPECT_NEAR(r.best[1], 0.9, 0.05);
+  EXPECT_NEAR(r.best[2], 0.05, 0.03);
+  EXPECT_LT(r.best_efficiency, -0.305);
+  // Repeatable (resume), and a trial that did not swim the floor is never the best.
+  std::vector<std::vector<double>> again;
+  const RefineResult r2 = refine_gait_constrained(
+      two_variable_gait(), 20,
+      [&](const std::vector<double>& p) {
+        again.push_back(p);
+        return energy_like(p);
+      },
+      floor, &known);
+  EXPECT_EQ(asked, again);
+  EXPECT_EQ(r.best, r2.best);
+}
+
+TEST(GaitRefiner, TheConstrainedSearchNeverTakesAnInvalidTrial) {
+  auto with_hole = [](const std::vector<double>& p) {
+    RefineStep s = energy_like(p);
+    if (p[0] < 0.95) s.valid = false;  // an aborted trial: its numbers must not be used
+    s.efficiency = s.valid ? s.efficiency : -99.0;
+    return s;
+  };
+  const RefineResult r = refine_gait_constrained(two_variable_gait(), 20, with_hole, 0.018);
+  EXPECT_GE(r.best[0], 0.95);
+  EXPECT_GT(r.best_efficiency, -1.0);
+}
+
 }  // namespace
 }  // namespace swimbench::bench

@@ -115,6 +115,7 @@ class TrialRunner {
       if (i == 0) set_floor(t.displacement);
       if (ranking_.offer(t.efficiency, score(t))) {
         best_ = t.efficiency;
+        best_displacement_ = t.displacement;
         best_index_ = i;
         best_command_ = command;
       }
@@ -173,6 +174,7 @@ class TrialRunner {
   const std::string& stop_reason() const { return estop_; }
   int best_index() const { return best_index_; }
   double best() const { return best_; }
+  double best_displacement() const { return best_displacement_; }
   double best_score() const { return ranking_.score(); }
   double sign() const { return ranking_.sign(); }
   const opt::GaitFile& best_command() const { return best_command_; }
@@ -189,7 +191,7 @@ class TrialRunner {
   int next_ = 0, ran_ = 0, best_index_ = -1, unready_in_a_row_ = 0;
   bool rig_lost_ = false;
   BestTrial ranking_;
-  double best_ = 0.0;
+  double best_ = 0.0, best_displacement_ = 0.0;
   opt::GaitFile best_command_;
   std::string estop_;
   std::optional<vision::CameraCalibration> tracking_;  // the lab's calibration; none: exact
@@ -565,7 +567,11 @@ ExperimentConfig read_experiment_config(const std::string& path) {
   c.trials = static_cast<int>(r.number(root["trials"], "trials", 20, 1, 1000));
   c.measure_cycles = static_cast<int>(r.number(root["measure_cycles"], "measure_cycles", 3, 1, 50));
   c.settle_cycles = static_cast<int>(r.number(root["settle_cycles"], "settle_cycles", 1, 0, 50));
-  c.refiner = r.text(root["refiner"], "refiner", "bobyqa", {"bobyqa", "bayes"});
+  // By the closed-loop table (README): under `energy` the Gaussian process meets one target
+  // more than BOBYQA; under `geometric` the two are level and BOBYQA stays.
+  c.refiner =
+      r.text(root["refiner"], "refiner", c.objective == Objective::Energy ? "bayes" : "bobyqa",
+             {"bobyqa", "bayes", "cobyla"});
   if (root["min_displacement"])
     c.min_displacement = r.number(root["min_displacement"], "min_displacement", 0.0, 0.0, 1.0);
   for (const char* key : {"identify", "grade"}) {
@@ -645,18 +651,27 @@ void refine_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt
                   TrialRunner& runner) {
   const int left = cfg.trials - runner.next();
   if (runner.stopped() || left <= 0 || runner.best_index() < 0) return;
-  const opt::GaitFile around =
-      setpoint_gait(host, sent_setpoints(host, runner.best_command()), 40, fluid);
-  const RefineStep known{true, runner.best_score()};
+  // The best command as asked, not as the envelope clamped it: at the start point the robot
+  // gets the same setpoints either way, but a smaller amplitude then takes a smaller wave, not a
+  // clamped wave's flat top scaled down (the high-Re plant's serpenoid asks for more than 1).
+  const opt::GaitFile around = setpoint_gait(
+      host, command_setpoints(host, runner.best_command(), kSetpointSamples), 40, fluid);
+  // The known start's measured numbers: its score for the searches that are floored, its
+  // efficiency and displacement for the one that keeps the floor as a constraint.
+  const bool constrained = cfg.refiner == "cobyla";
+  const RefineStep known{true, constrained ? runner.best() : runner.best_score(), 0.0,
+                         runner.best_displacement()};
   const auto step = [&](const std::vector<double>& p) {
     const StoredTrial t = runner.run(TrialKind::kRefine, gait_at(around, p), {{"subspace", p}});
     if (runner.stopped()) throw RefineStop{};
     if (!t.valid) return RefineStep{false, 0.0, 0.0};
-    const double v = runner.score(t);
-    return RefineStep{true, v, relative_spread(t) * std::abs(v)};
+    const double v = constrained ? t.efficiency : runner.score(t);
+    return RefineStep{true, v, relative_spread(t) * std::abs(v), t.displacement};
   };
   if (cfg.refiner == "bayes")
     refine_gait_bayes(around, left, step, &known);
+  else if (constrained)
+    refine_gait_constrained(around, left, step, runner.floor(), &known);
   else
     refine_gait(around, left, step, &known);
 }

@@ -1,5 +1,7 @@
 #include "swimbench/bench/trial/gait_refiner.hpp"
 
+#include "nlopt_trials.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -66,14 +68,7 @@ RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
     if (first && known_start) {
       s = *known_start;
     } else {
-      try {
-        s = trial(x);
-      } catch (const RefineStop&) {
-        throw nlopt::forced_stop();
-      } catch (...) {
-        failure = std::current_exception();
-        throw nlopt::forced_stop();
-      }
+      s = detail::trial_in_search(trial, x, failure);
       ++out.trials;
     }
     first = false;
@@ -107,15 +102,7 @@ RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
         return self->f(std::vector<double>(x, x + self->n));
       },
       &data);
-  std::vector<double> x = x0;
-  double value = 0.0;
-  try {
-    opt.optimize(x, value);
-  } catch (const nlopt::roundoff_limited&) {
-    // BOBYQA stops so when measurements are noisier than its steps: the best so far stands.
-  } catch (const nlopt::forced_stop&) {
-    if (failure) std::rethrow_exception(failure);
-  }
+  detail::run_search(opt, x0, failure);
   return out;
 }
 

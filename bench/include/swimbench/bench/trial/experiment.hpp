@@ -36,9 +36,10 @@ struct ExperimentConfig {
   // (floored_efficiency); absent: under `energy` half the open-loop trial's and at least 0.01,
   // under `geometric` none.
   std::optional<double> min_displacement;
-  // The measured steps: `bobyqa` (NLopt's, trusting each measurement; the default, by the
-  // closed-loop table) or `bayes` (a Gaussian process surrogate with each trial's measured spread
-  // as its noise).
+  // The measured steps: `bobyqa` (NLopt's, trusting each measurement, the score floored),
+  // `bayes` (a Gaussian process surrogate with each trial's measured spread as its noise) or
+  // `cobyla` (NLopt's, the displacement floor a constraint). The reader's default, by the
+  // closed-loop table: `bayes` under `energy`, `bobyqa` under `geometric`.
   std::string refiner = "bobyqa";
   bool identify = true;  // identification and re-optimisation before the measured steps
   bool grade = true;     // also measure the plant's own optimum (simulation only, not counted)

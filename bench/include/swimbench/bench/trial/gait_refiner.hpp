@@ -20,8 +20,9 @@ std::vector<double> open_loop_point(const optimizer::GaitFile& start);
 
 struct RefineStep {
   bool valid = false;
-  double efficiency = 0.0;  // measured, signed
-  double spread = 0.0;      // its standard error, from the trial's cycles (0: not known)
+  double efficiency = 0.0;    // measured, signed
+  double spread = 0.0;        // its standard error, from the trial's cycles (0: not known)
+  double displacement = 0.0;  // measured per cycle, signed (what the floor is compared with)
 };
 
 struct RefineResult {
@@ -47,6 +48,15 @@ RefineResult refine_gait(const optimizer::GaitFile& start, int budget,
 RefineResult refine_gait_bayes(
     const optimizer::GaitFile& start, int budget,
     const std::function<RefineStep(const std::vector<double>& point)>& trial,
+    const RefineStep* known_start = nullptr);
+
+// The same subspace and bounds by COBYLA, with the displacement floor a constraint on each
+// trial's measured displacement instead of a penalty on its efficiency (floor <= 0: none): the
+// best is the most efficient valid trial that swam the floor. Deterministic in the measurements
+// (resumable like refine_gait).
+RefineResult refine_gait_constrained(
+    const optimizer::GaitFile& start, int budget,
+    const std::function<RefineStep(const std::vector<double>& point)>& trial, double floor,
     const RefineStep* known_start = nullptr);
 
 // The subspace's bounds (lower, upper): each amplitude scale 0.5 to 1.5, each phase +-0.15 cycle.
