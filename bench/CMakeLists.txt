@@ -9,18 +9,22 @@ add_library(swimbench_cli STATIC
   src/cli/can_command.cpp
   src/cli/evaluate_command.cpp
   src/cli/examples_command.cpp
-  src/cli/report_format.cpp
+  src/cli/evaluation_output.cpp
   src/cli/optimize_command.cpp
   src/cli/optimize_support.cpp
   src/cli/run_command.cpp
   src/nodes/actuate_node.cpp
+  src/cli/actuate_command.cpp
   src/nodes/gait_plan_message.cpp
-  src/nodes/launch_command.cpp
+  src/nodes/launcher.cpp
+  src/cli/launch_command.cpp
   src/nodes/lcm_frame_source.cpp
   src/nodes/lcm_log.cpp
   src/nodes/lcm_trial.cpp
-  src/nodes/replay_command.cpp
+  src/nodes/log_replay.cpp
+  src/cli/replay_command.cpp
   src/nodes/plant_node.cpp
+  src/cli/plant_command.cpp
   src/cli/estop_command.cpp
   src/cli/lcm_estop.cpp
 )
@@ -37,6 +41,8 @@ target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drive
 add_library(swimbench_cli_imaging STATIC
   src/cli/calibrate_command.cpp
   src/cli/track_command.cpp
+  src/cli/render_command.cpp
+  src/nodes/track_node.cpp
   src/cli/reproduce_command.cpp
   src/cli/report_command.cpp
   src/cli/demo_command.cpp

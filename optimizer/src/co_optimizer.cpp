@@ -70,8 +70,8 @@ class Problem {
     p.d_cost.setZero(n);
     p.d_collision.setZero(n);
     std::vector<double> schedule;
-    const bool bracket = opt_.gradient == "lie-bracket";
-    const bool exact = opt_.gradient == "exact" || bracket;
+    const bool bracket = opt_.gradient == GradientKind::kLieBracket;
+    const bool exact = opt_.gradient == GradientKind::kExact || bracket;
     if (exact) {
       GradientOptions go;
       go.segments = opt_.segments;
@@ -331,10 +331,11 @@ void bound_the_gait(nlopt::opt& opt, const DesignVariables& vars, double bound,
   opt.set_upper_bounds(hi);
 }
 
-std::string gradient_description(const std::string& gradient, Regime re) {
-  if (gradient == "lie-bracket")
+std::string gradient_description(GradientKind gradient, Regime re) {
+  if (gradient == GradientKind::kLieBracket)
     return "lie-bracket (displacement from the Lie-bracket estimate; cost as exact)";
-  if (gradient != "exact") return "central differences on a frozen integration schedule";
+  if (gradient == GradientKind::kDifferences)
+    return "central differences on a frozen integration schedule";
   return re == Regime::Low
              ? "exact (SE(2) variation of the displacement, derivative of the cost; adjoint of "
                "the body quadrature)"
@@ -364,6 +365,26 @@ OptimizationResult result_at(const DesignVariables& vars, const OptimizeOptions&
 }
 
 }  // namespace
+
+const char* describe(GradientKind kind) {
+  switch (kind) {
+    case GradientKind::kExact:
+      return "exact";
+    case GradientKind::kLieBracket:
+      return "lie-bracket";
+    case GradientKind::kDifferences:
+      return "differences";
+  }
+  return "exact";
+}
+
+GradientKind parse_gradient_kind(const std::string& text) {
+  for (GradientKind k :
+       {GradientKind::kExact, GradientKind::kLieBracket, GradientKind::kDifferences})
+    if (text == describe(k)) return k;
+  throw std::invalid_argument("unknown gradient '" + text +
+                              "' (expected exact, lie-bracket or differences)");
+}
 
 void check_algorithm(const std::string& name) {
   (void)algorithm_of(name);
@@ -399,10 +420,6 @@ OptimizationResult co_optimize(const DesignVariables& vars, const OptimizeOption
   if (options.straight)
     for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
       if (d != options.direction) others.push_back({&ctx, d});
-  if (options.gradient != "exact" && options.gradient != "lie-bracket" &&
-      options.gradient != "differences")
-    throw std::invalid_argument("unknown gradient '" + options.gradient +
-                                "' (expected exact, lie-bracket or differences)");
   if ((!scales.empty() || !others.empty()) && !equality_ok)
     throw std::invalid_argument(
         "algorithm '" + options.algorithm +

@@ -116,7 +116,7 @@ TEST(ElasticPlant, BadKeysAreRefusedByName) {
     try {
       read_plant_config(path.string());
       ADD_FAILURE() << "accepted " << c.to;
-    } catch (const PlantConfigError& e) {
+    } catch (const ConfigError& e) {
       EXPECT_EQ(e.key(), c.key) << e.what();
     }
   }
@@ -128,7 +128,7 @@ TEST(ElasticPlant, BadKeysAreRefusedByName) {
   try {
     read_plant_config(path.string());
     ADD_FAILURE() << "accepted a footprint past the head";
-  } catch (const PlantConfigError& e) {
+  } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "actuators.footprints[1][1]") << e.what();
   }
   std::filesystem::remove(path);
@@ -157,7 +157,7 @@ TEST(ElasticPlant, TheLabsActuateFileNamesAMistypedKey) {
     try {
       read_actuate_config(path.string());
       ADD_FAILURE() << "accepted " << c.to;
-    } catch (const PlantConfigError& e) {
+    } catch (const ConfigError& e) {
       EXPECT_EQ(e.key(), c.key) << e.what();
     }
   }

@@ -140,10 +140,10 @@ TEST(Experiment, TheConstrainedStepsResumeWhereTheyStopped) {
   std::ofstream(cfg) << "plant: " << ex << "/elastic-plant.yaml\nactuate: " << ex
                      << "/elastic-plant-actuate.yaml\ngait: " << ex
                      << "/two_mode_low_re.json\ntrials: 10\nobjective: energy\ngrade: false\n";
-  EXPECT_EQ(read_experiment_config(cfg.string()).refiner, "bayes");
+  EXPECT_EQ(read_experiment_config(cfg.string()).refiner, Refiner::kBayes);
   std::ofstream(cfg, std::ios::app) << "refiner: cobyla\n";
-  ASSERT_EQ(read_experiment_config(cfg.string()).refiner, "cobyla");
-  EXPECT_EQ(read_experiment_config(write_config(tmp.path, 3, false)).refiner, "bobyqa");
+  ASSERT_EQ(read_experiment_config(cfg.string()).refiner, Refiner::kCobyla);
+  EXPECT_EQ(read_experiment_config(write_config(tmp.path, 3, false)).refiner, Refiner::kBobyqa);
   constexpr int kLost = 7;
   // Straight on: trial 8 loses its camera (invalid).
   ExperimentHooks dark;
@@ -265,7 +265,7 @@ TEST(Experiment, BadObjectiveAndActuateKeysAreRefusedByName) {
     try {
       run_experiment(write(c.extra, c.plant, c.actuate), tmp.path / ("run-" + c.key), false);
       ADD_FAILURE() << "accepted " << c.extra;
-    } catch (const PlantConfigError& e) {
+    } catch (const ConfigError& e) {
       EXPECT_EQ(e.key(), c.key) << e.what();
     }
   }

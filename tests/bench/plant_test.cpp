@@ -215,7 +215,7 @@ TEST(Plant, ExampleConfigurationAndBadKeysNamed) {
     try {
       read_plant_config(path.string());
       ADD_FAILURE() << "accepted " << c.to;
-    } catch (const PlantConfigError& e) {
+    } catch (const ConfigError& e) {
       EXPECT_EQ(e.key(), c.key) << e.what();
     }
   }
@@ -255,7 +255,7 @@ TEST(Plant, TheTankArtefactsAreReadAndTheirKeysNamed) {
     try {
       read_plant_config(path.string());
       ADD_FAILURE() << "accepted " << c[0].second;
-    } catch (const PlantConfigError& e) {
+    } catch (const ConfigError& e) {
       EXPECT_EQ(e.key(), c[1].first) << e.what();
     }
   }

@@ -74,9 +74,9 @@ TEST(CoOptimizer, LieBracketGradientClimbsTheExactEfficiency) {
   const auto kind = parse_swimmer("serpenoid");
   const GaitFile start = starting_design(kind, low_re(), 10);
   OptimizeOptions o = quick(40);
-  o.gradient = "lie-bracket";
+  o.gradient = GradientKind::kLieBracket;
   const auto bracket = co_optimize(DesignVariables(start, free_modes(kind)), o);
-  o.gradient = "exact";
+  o.gradient = GradientKind::kExact;
   const auto exact = co_optimize(DesignVariables(start, free_modes(kind)), o);
   const double again =
       evaluate(SwimmerModel(bracket.file.modes, bracket.file.fluid, 40), bracket.file.make_gait())
@@ -87,9 +87,16 @@ TEST(CoOptimizer, LieBracketGradientClimbsTheExactEfficiency) {
       evaluate(SwimmerModel(start.modes, start.fluid, 40), start.make_gait()).efficiency;
   EXPECT_GT(bracket.evaluation.efficiency, before);
   EXPECT_LE(bracket.evaluation.efficiency, exact.evaluation.efficiency * (1 + 1e-5));
-  OptimizeOptions bad = quick(5);
-  bad.gradient = "bracket";
-  EXPECT_THROW(co_optimize(DesignVariables(start, free_modes(kind)), bad), std::invalid_argument);
+  // The text forms, defined once, read back; anything else is refused naming the three.
+  for (GradientKind k :
+       {GradientKind::kExact, GradientKind::kLieBracket, GradientKind::kDifferences})
+    EXPECT_EQ(parse_gradient_kind(describe(k)), k);
+  try {
+    parse_gradient_kind("bracket");
+    ADD_FAILURE() << "accepted 'bracket'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lie-bracket"), std::string::npos) << e.what();
+  }
 }
 
 // Turning is best done by coiling up: without the constraint the search folds the body onto

@@ -1,7 +1,7 @@
 #include <iostream>
 #include <memory>
 
-#include "report_format.hpp"
+#include "evaluation_output.hpp"
 #include "swimbench/bench/commands.hpp"
 
 namespace swimbench::bench {

@@ -9,7 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "report_format.hpp"
+#include "evaluation_output.hpp"
 #include "swimbench/bench/commands.hpp"
 
 namespace swimbench::bench {

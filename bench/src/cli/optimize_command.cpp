@@ -57,7 +57,7 @@ int run_plant_optimum(const OptimizeArgs& a) {
               << plan.termination << ")\n";
     if (a.out.empty()) std::cout << doc.dump(2) << "\n";
     return 0;
-  } catch (const PlantConfigError& e) {
+  } catch (const ConfigError& e) {
     std::cerr << "swimbench optimize: " << e.what() << "\n";
     return 2;
   } catch (const GaitFileError& e) {
@@ -99,7 +99,9 @@ void add_optimize_command(CLI::App& app, int& status) {
   cmd->add_option("--gradient", a->gradient,
                   "exact, lie-bracket (the paper's: the displacement's gradient from the "
                   "Lie-bracket estimate) or differences")
-      ->check(CLI::IsMember({"exact", "lie-bracket", "differences"}));
+      ->check(CLI::IsMember(std::vector<std::string>{describe(GradientKind::kExact),
+                                                     describe(GradientKind::kLieBracket),
+                                                     describe(GradientKind::kDifferences)}));
   cmd->add_option("--threads", a->threads, "threads for gradients taken by differences")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--straight", a->straight, "hold the net motion in the other directions at zero");
@@ -122,7 +124,7 @@ void add_optimize_command(CLI::App& app, int& status) {
     req.control_points = a->control_points;
     req.options.direction = parse_direction(a->direction);
     req.options.algorithm = a->algorithm;
-    req.options.gradient = a->gradient;
+    req.options.gradient = parse_gradient_kind(a->gradient);
     req.options.threads = a->threads;
     req.options.segments = a->segments;
     req.options.clearance = a->clearance;

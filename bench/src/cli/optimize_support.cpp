@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "report_format.hpp"
+#include "evaluation_output.hpp"
 
 namespace swimbench::bench {
 

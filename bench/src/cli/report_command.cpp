@@ -246,7 +246,7 @@ void add_trajectory_figure(const ReportData& d, const fs::path& dir, const fs::p
   if (fs::exists(dir / "plant.yaml")) {
     try {
       tank = read_plant_config((dir / "plant.yaml").string()).plant.tank;
-    } catch (const PlantConfigError&) {
+    } catch (const ConfigError&) {
     }
   }
   std::vector<TrajectoryTrace> traces;

@@ -59,7 +59,7 @@ template <class F>
 int guarded_run(const char* who, F&& f) {
   try {
     return f();
-  } catch (const PlantConfigError& e) {
+  } catch (const ConfigError& e) {
     std::cerr << who << ": " << e.what() << "\n";
     return 2;
   } catch (const optimizer::GaitFileError& e) {

@@ -19,7 +19,7 @@
 #include "../plant/yaml_reader.hpp"
 #include "gait_plan_message.hpp"
 #include "node_support.hpp"
-#include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/actuate_node.hpp"
 #include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
@@ -171,10 +171,7 @@ class Actuate {
   std::string last_rejection_;
 };
 
-struct ActuateOptions {
-  std::string can, config, lcm_url;
-  double seconds = 0;
-};
+}  // namespace
 
 int run_actuate(const ActuateOptions& o) {
   Actuate a(read_actuate_config(o.config));
@@ -257,13 +254,6 @@ int run_actuate(const ActuateOptions& o) {
   return 0;
 }
 
-struct PlanOptions {
-  std::string file, lcm_url;
-  double period = 1.0;
-  int cycles = 0;
-  std::int64_t id = 1;
-};
-
 int run_plan(const PlanOptions& o) {
   const optimizer::GaitFile f = optimizer::read_gait_file(o.file);
   GaitPlan p;
@@ -286,49 +276,6 @@ int run_plan(const PlanOptions& o) {
                               : std::to_string(o.cycles) + " cycles")
             << "\n";
   return 0;
-}
-
-}  // namespace
-
-void add_actuate_command(CLI::App& app, int& status) {
-  auto o = std::make_shared<ActuateOptions>();
-  CLI::App* c =
-      app.add_subcommand("actuate", "Run gait plans on the robot over CAN (LCM in, CAN out)");
-  c->add_option("--can", o->can, "socketcan:IFACE or udp:HOST:PORT@LOCALPORT")->required();
-  c->add_option("--config", o->config, "actuator map and envelope (examples/actuate.yaml)")
-      ->required();
-  c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
-  c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
-  c->callback([o, &status] {
-    try {
-      status = run_actuate(*o);
-    } catch (const PlantConfigError& e) {
-      std::cerr << "swimbench actuate: " << e.what() << "\n";
-      status = 2;
-    } catch (const drv::TransportError& e) {
-      std::cerr << "swimbench actuate: " << e.what() << "\n";
-      status = 2;
-    }
-  });
-  auto p = std::make_shared<PlanOptions>();
-  CLI::App* pc = app.add_subcommand("plan", "Publish a gait file as a GAIT_PLAN");
-  pc->add_option("file", p->file, "gait file (formats.md)")->required()->check(CLI::ExistingFile);
-  pc->add_option("--period", p->period, "gait period, seconds")->check(CLI::Range(0.05, 600.0));
-  pc->add_option("--cycles", p->cycles, "cycles to run (0: until replaced)")
-      ->check(CLI::NonNegativeNumber);
-  pc->add_option("--id", p->id, "plan id");
-  pc->add_option("--lcm-url", p->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
-  pc->callback([p, &status] {
-    try {
-      status = run_plan(*p);
-    } catch (const optimizer::GaitFileError& e) {
-      std::cerr << "swimbench plan: " << e.what() << "\n";
-      status = 2;
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "swimbench plan: " << e.what() << "\n";
-      status = 2;
-    }
-  });
 }
 
 }  // namespace swimbench::bench

@@ -23,7 +23,7 @@
 #include <thread>
 
 #include "node_support.hpp"
-#include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/plant_node.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/drivers/actuator_protocol.hpp"
 #include "swimbench/drivers/can_transport.hpp"
@@ -34,11 +34,6 @@ namespace swimbench::bench {
 namespace {
 
 namespace drv = swimbench::drivers;
-
-struct PlantNodeOptions {
-  std::string can, config, lcm_url, calib_out;
-  double seconds = 0;
-};
 
 // Arrival times (the kernel's receive stamps) of the first command frame of each host tick: how
 // evenly the command stream reaches the robot, the host's loop and the transport in all. The
@@ -246,6 +241,8 @@ std::uint64_t next_tick(std::uint64_t due, std::uint64_t now, std::uint64_t peri
   return now > next + stall ? now + period : next;
 }
 
+}  // namespace
+
 int run_plant(const PlantNodeOptions& o) {
   const PlantSetup setup = read_plant_config(o.config);
   SimulatedPlant plant(setup.plant);
@@ -337,42 +334,6 @@ int run_reset(const std::vector<double>& pose, const std::string& lcm_url) {
   m.to_centre = pose.empty();
   for (std::size_t i = 0; i < 3; ++i) m.pose[i] = pose.empty() ? 0.0 : pose[i];
   return lcm.publish("PLANT_RESET", &m) == 0 ? 0 : 1;
-}
-
-}  // namespace
-
-void add_plant_command(CLI::App& app, int& status) {
-  auto o = std::make_shared<PlantNodeOptions>();
-  CLI::App* c =
-      app.add_subcommand("plant", "Run the simulated robot (controller, actuators, body, camera)");
-  c->add_option("--can", o->can,
-                "CAN transport the host reaches the robot on (udp:HOST:PORT@LOCALPORT)")
-      ->required();
-  c->add_option("--config", o->config, "plant configuration (examples/plant.yaml)")->required();
-  c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
-  c->add_option("--write-calibration", o->calib_out, "write the camera's calibration file here");
-  c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
-  auto pose = std::make_shared<std::vector<double>>();
-  auto reset_url = std::make_shared<std::string>();
-  CLI::App* rc = app.add_subcommand(
-      "plant-reset",
-      "Put the simulated robot back in the tank (PLANT_RESET), at the centre or a pose");
-  rc->add_option("--pose", *pose, "X Y THETA: metres and radians, the body's reported frame")
-      ->expected(3);
-  rc->add_option("--lcm-url", *reset_url, "LCM provider (default: LCM_DEFAULT_URL)");
-  rc->callback([pose, reset_url, &status] { status = run_reset(*pose, *reset_url); });
-
-  c->callback([o, &status] {
-    try {
-      status = run_plant(*o);
-    } catch (const PlantConfigError& e) {
-      std::cerr << "swimbench plant: " << e.what() << "\n";
-      status = 2;
-    } catch (const drv::TransportError& e) {
-      std::cerr << "swimbench plant: " << e.what() << "\n";
-      status = 2;
-    }
-  });
 }
 
 }  // namespace swimbench::bench

@@ -1,5 +1,6 @@
 #include "swimbench/bench/plant/actuate_config.hpp"
 
+#include "swimbench/bench/plant/plant_config.hpp"
 #include "yaml_reader.hpp"
 
 namespace swimbench::bench {
@@ -24,11 +25,11 @@ ActuateConfig read_actuate_config(const std::string& path) {
   const std::string kind = r.text(act["shapes"], "actuators.shapes",
                                   count == 2 ? "serpenoid" : "segments", {"serpenoid", "segments"});
   if (kind == "serpenoid" && count != 2)
-    throw PlantConfigError(path, "actuators.shapes", "'segments' unless count is 2");
+    throw ConfigError(path, "actuators.shapes", "'segments' unless count is 2");
   const double amplitude = r.number(act["amplitude"], "actuators.amplitude", 6.5, 0.01, 100);
   if (act && act["footprints"] && kind != "segments")
-    throw PlantConfigError(path, "actuators.footprints",
-                           "no such key unless actuators.shapes is segments");
+    throw ConfigError(path, "actuators.footprints",
+                      "no such key unless actuators.shapes is segments");
   c.shapes = act && act["footprints"] ? footprint_shapes(r, act["footprints"], count, amplitude)
                                       : nominal_actuator_shapes(count, kind, amplitude);
   c.gains.assign(static_cast<std::size_t>(count),

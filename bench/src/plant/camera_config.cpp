@@ -6,7 +6,7 @@ namespace swimbench::bench {
 namespace {
 
 cv::Point2d point(const YamlReader& r, const YAML::Node& n, const std::string& key, double lim) {
-  if (!n.IsSequence() || n.size() != 2) throw PlantConfigError(r.file, key, "[x, y] in metres");
+  if (!n.IsSequence() || n.size() != 2) throw ConfigError(r.file, key, "[x, y] in metres");
   return {r.number(n[0], key + "[0]", 0, -lim, lim), r.number(n[1], key + "[1]", 0, -lim, lim)};
 }
 
@@ -14,7 +14,7 @@ void read_lens(const YamlReader& r, const YAML::Node& cam, CameraConfig& c) {
   if (cam && cam["distortion"]) {
     const YAML::Node d = cam["distortion"];
     if (!d.IsSequence() || d.size() != 5)
-      throw PlantConfigError(r.file, "camera.distortion", "five numbers: k1 k2 p1 p2 k3");
+      throw ConfigError(r.file, "camera.distortion", "five numbers: k1 k2 p1 p2 k3");
     for (std::size_t i = 0; i < 5; ++i) {
       c.lens.distortion.push_back(r.number(d[i], "camera.distortion[" + std::to_string(i) + "]", 0,
                                            i < 2 || i == 4 ? -1 : -0.05,
@@ -26,7 +26,7 @@ void read_lens(const YamlReader& r, const YAML::Node& cam, CameraConfig& c) {
 
 void read_glare(const YamlReader& r, const YAML::Node& g, vision::TankArtefacts& a) {
   if (!g) return;
-  if (!g.IsSequence()) throw PlantConfigError(r.file, "camera.glare", "a list of patches");
+  if (!g.IsSequence()) throw ConfigError(r.file, "camera.glare", "a list of patches");
   for (std::size_t i = 0; i < g.size(); ++i) {
     const std::string key = "camera.glare[" + std::to_string(i) + "]";
     r.only(g[i], key, {"centre", "sweep", "period", "radius", "level"});

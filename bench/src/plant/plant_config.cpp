@@ -32,17 +32,15 @@ void check_timing(const YamlReader& r, const PlantSetup& s) {
   const double watchdog = s.plant.controller.watchdog_timeout_us * 1e-6;
   for (std::size_t i = 0; i < s.plant.actuators.size(); ++i) {
     if (s.plant.actuators[i].dead_time >= watchdog)
-      throw PlantConfigError(
-          r.file, "actuators.dead_time",
-          "less than controller.watchdog_ms (" + std::to_string(watchdog) + " s)");
+      throw ConfigError(r.file, "actuators.dead_time",
+                        "less than controller.watchdog_ms (" + std::to_string(watchdog) + " s)");
   }
   if (s.plant.body_model != BodyModel::Elastic) return;
   const double limit = elastic_step_limit(s.plant.elastic);
   if (s.plant.elastic.time_step > limit)
-    throw PlantConfigError(
-        r.file, "body.time_step",
-        "at most 2 body.damping / body.stiffness = " + std::to_string(limit) +
-            " s (the step's stability limit; raise the damping or shorten the step)");
+    throw ConfigError(r.file, "body.time_step",
+                      "at most 2 body.damping / body.stiffness = " + std::to_string(limit) +
+                          " s (the step's stability limit; raise the damping or shorten the step)");
 }
 
 }  // namespace
@@ -70,14 +68,14 @@ std::vector<double> profile(const YamlReader& r, const YAML::Node& n, const std:
   std::vector<double> out;
   if (n.IsSequence()) {
     if (n.size() < 2 || n.size() > 100)
-      throw PlantConfigError(r.file, key, "one number or a list of 2 to 100 numbers");
+      throw ConfigError(r.file, key, "one number or a list of 2 to 100 numbers");
     for (std::size_t i = 0; i < n.size(); ++i)
       out.push_back(r.number(n[i], key + "[" + std::to_string(i) + "]", 0, lo, hi));
   } else {
     out.push_back(r.number(n, key, fallback, lo, hi));
   }
   for (double v : out)
-    if (v <= lo) throw PlantConfigError(r.file, key, "greater than " + std::to_string(lo));
+    if (v <= lo) throw ConfigError(r.file, key, "greater than " + std::to_string(lo));
   return out;
 }
 
@@ -96,8 +94,8 @@ void read_body(const YamlReader& r, const YAML::Node& body, PlantSetup& s) {
   if (!elastic) {
     for (const char* k : {"stiffness", "damping", "mass_per_length", "time_step"})
       if (body && body[k])
-        throw PlantConfigError(r.file, std::string("body.") + k,
-                               "no such key unless body.model is elastic");
+        throw ConfigError(r.file, std::string("body.") + k,
+                          "no such key unless body.model is elastic");
     return;
   }
   ElasticBodyParams& e = s.plant.elastic;
@@ -119,13 +117,12 @@ void read_elastic_water(const YamlReader& r, const YAML::Node& fluid, PlantSetup
   const double a = s.max_half_width, len = s.plant.body_length;
   for (const char* k : {"drag_ratio", "slenderness"})
     if (fluid && fluid[k])
-      throw PlantConfigError(r.file, std::string("fluid.") + k,
-                             "no such key for body.model elastic (its water is given in SI units)");
+      throw ConfigError(r.file, std::string("fluid.") + k,
+                        "no such key for body.model elastic (its water is given in SI units)");
   if (!w.high_re) {
     const double mu = r.number(fluid["viscosity"], "fluid.viscosity", 100, 1e-4, 1e6);
     const double lg = std::log(len / a);
-    if (lg <= 0.5)
-      throw PlantConfigError(r.file, "body.max_half_width", "less than body.length / 1.65");
+    if (lg <= 0.5) throw ConfigError(r.file, "body.max_half_width", "less than body.length / 1.65");
     w.normal_drag =
         r.number(fluid["normal_drag"], "fluid.normal_drag", 4 * M_PI * mu / (lg + 0.5), 1e-9, 1e9);
     w.tangential_drag = r.number(fluid["tangential_drag"], "fluid.tangential_drag",
@@ -160,8 +157,8 @@ void read_fluid(const YamlReader& r, const YAML::Node& fluid, PlantSetup& s) {
        {"viscosity", "normal_drag", "tangential_drag", "density", "added_mass_coefficient",
         "normal_drag_coefficient", "tangential_drag_coefficient", "trailing_edge"})
     if (fluid && fluid[k])
-      throw PlantConfigError(r.file, std::string("fluid.") + k,
-                             "no such key unless body.model is elastic");
+      throw ConfigError(r.file, std::string("fluid.") + k,
+                        "no such key unless body.model is elastic");
   s.plant.fluid.drag_ratio = r.number(fluid["drag_ratio"], "fluid.drag_ratio", 2.0, 1.0, 100.0);
   s.plant.fluid.slenderness =
       r.number(fluid["slenderness"], "fluid.slenderness", 100.0, 2.0, 10000.0);
@@ -176,7 +173,7 @@ std::vector<double> per_actuator(const YamlReader& r, const YAML::Node& n, const
     return v;
   }
   if (static_cast<int>(n.size()) != count)
-    throw PlantConfigError(r.file, key, "one number or " + std::to_string(count) + " numbers");
+    throw ConfigError(r.file, key, "one number or " + std::to_string(count) + " numbers");
   for (int i = 0; i < count; ++i)
     v[static_cast<std::size_t>(i)] =
         r.number(n[i], key + "[" + std::to_string(i) + "]", fallback, lo, hi);
@@ -194,10 +191,10 @@ void read_actuators(const YamlReader& r, const YAML::Node& act, PlantSetup& s) {
              {"serpenoid", "segments"});
   const double amplitude = r.number(act["amplitude"], "actuators.amplitude", 6.5, 0.01, 100);
   if (shapes == "serpenoid" && count != 2)
-    throw PlantConfigError(r.file, "actuators.shapes", "'segments' unless actuators.count is 2");
+    throw ConfigError(r.file, "actuators.shapes", "'segments' unless actuators.count is 2");
   if (act && act["footprints"] && shapes != "segments")
-    throw PlantConfigError(r.file, "actuators.footprints",
-                           "no such key unless actuators.shapes is segments");
+    throw ConfigError(r.file, "actuators.footprints",
+                      "no such key unless actuators.shapes is segments");
   s.plant.actuator_shapes = act && act["footprints"]
                                 ? footprint_shapes(r, act["footprints"], count, amplitude)
                                 : nominal_actuator_shapes(count, shapes, amplitude);
@@ -225,17 +222,16 @@ void read_actuators(const YamlReader& r, const YAML::Node& act, PlantSetup& s) {
 optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& n, int count,
                                    double amplitude) {
   if (!n.IsSequence() || static_cast<int>(n.size()) != count)
-    throw PlantConfigError(r.file, "actuators.footprints",
-                           std::to_string(count) + " pairs [start, end]");
+    throw ConfigError(r.file, "actuators.footprints",
+                      std::to_string(count) + " pairs [start, end]");
   optimizer::Design d;
   for (int i = 0; i < count; ++i) {
     const std::string key = "actuators.footprints[" + std::to_string(i) + "]";
     if (!n[i].IsSequence() || n[i].size() != 2)
-      throw PlantConfigError(r.file, key, "a pair [start, end]");
+      throw ConfigError(r.file, key, "a pair [start, end]");
     const double a = r.number(n[i][0], key + "[0]", 0, 0, 1),
                  b = r.number(n[i][1], key + "[1]", 0, 0, 1);
-    if (b - a < 0.1)
-      throw PlantConfigError(r.file, key, "end at least 0.1 past start, within [0, 1]");
+    if (b - a < 0.1) throw ConfigError(r.file, key, "end at least 0.1 past start, within [0, 1]");
     d.push_back(bump(0.5 * (a + b), 0.5 * (b - a), amplitude));
   }
   return d;
@@ -275,9 +271,9 @@ PlantSetup read_plant_config(const std::string& path) {
   s.plant.tank.y_max = r.number(tank["y_max"], "tank.y_max", 0.4, -100, 100);
   s.wall_margin = r.number(tank["wall_margin"], "tank.wall_margin", 0.05, 0, 10);
   if (s.plant.tank.x_max <= s.plant.tank.x_min)
-    throw PlantConfigError(path, "tank.x_max", "greater than tank.x_min");
+    throw ConfigError(path, "tank.x_max", "greater than tank.x_min");
   if (s.plant.tank.y_max <= s.plant.tank.y_min)
-    throw PlantConfigError(path, "tank.y_max", "greater than tank.y_min");
+    throw ConfigError(path, "tank.y_max", "greater than tank.y_min");
   return s;
 }
 

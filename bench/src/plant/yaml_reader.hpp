@@ -7,7 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/bench/plant/config_error.hpp"
 
 namespace swimbench::bench {
 
@@ -19,21 +19,21 @@ struct YamlReader {
     try {
       return YAML::LoadFile(file);
     } catch (const YAML::BadFile&) {
-      throw PlantConfigError(file, "file", "a readable YAML file");
+      throw ConfigError(file, "file", "a readable YAML file");
     } catch (const YAML::Exception& e) {
-      throw PlantConfigError(file, "file", std::string("valid YAML (") + e.what() + ")");
+      throw ConfigError(file, "file", std::string("valid YAML (") + e.what() + ")");
     }
   }
 
   void only(const YAML::Node& n, const std::string& at, const std::set<std::string>& keys) const {
-    if (!n.IsMap()) throw PlantConfigError(file, at.empty() ? "(top)" : at, "a mapping");
+    if (!n.IsMap()) throw ConfigError(file, at.empty() ? "(top)" : at, "a mapping");
     for (const auto& kv : n) {
       const std::string k = kv.first.as<std::string>();
       if (!keys.count(k)) {
         std::string list;
         for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
-        throw PlantConfigError(file, (at.empty() ? "" : at + ".") + k,
-                               "one of the known keys (" + list + ")");
+        throw ConfigError(file, (at.empty() ? "" : at + ".") + k,
+                          "one of the known keys (" + list + ")");
       }
     }
   }
@@ -44,11 +44,11 @@ struct YamlReader {
     try {
       v = n.as<double>();
     } catch (const YAML::Exception&) {
-      throw PlantConfigError(file, key, "a number");
+      throw ConfigError(file, key, "a number");
     }
     if (!std::isfinite(v) || v < lo || v > hi) {
-      throw PlantConfigError(
-          file, key, "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      throw ConfigError(file, key,
+                        "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     }
     return v;
   }
@@ -57,7 +57,7 @@ struct YamlReader {
     try {
       return n.as<bool>();
     } catch (const YAML::Exception&) {
-      throw PlantConfigError(file, key, "true or false");
+      throw ConfigError(file, key, "true or false");
     }
   }
   std::string text(const YAML::Node& n, const std::string& key, const std::string& fallback,
@@ -67,12 +67,12 @@ struct YamlReader {
     try {
       v = n.as<std::string>();
     } catch (const YAML::Exception&) {
-      throw PlantConfigError(file, key, "a string");
+      throw ConfigError(file, key, "a string");
     }
     if (!allowed.count(v)) {
       std::string list;
       for (const auto& x : allowed) list += (list.empty() ? "" : " | ") + x;
-      throw PlantConfigError(file, key, list);
+      throw ConfigError(file, key, list);
     }
     return v;
   }

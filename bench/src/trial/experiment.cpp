@@ -524,6 +524,18 @@ const char* describe(Objective o) {
   return o == Objective::Energy ? "energy" : "geometric";
 }
 
+const char* describe(Refiner r) {
+  switch (r) {
+    case Refiner::kBayes:
+      return "bayes";
+    case Refiner::kCobyla:
+      return "cobyla";
+    case Refiner::kBobyqa:
+      return "bobyqa";
+  }
+  return "bobyqa";
+}
+
 ExperimentConfig read_experiment_config(const std::string& path) {
   const YamlReader r{path};
   const YAML::Node root = r.load();
@@ -538,28 +550,28 @@ ExperimentConfig read_experiment_config(const std::string& path) {
   const fs::path here = fs::path(path).parent_path();
   for (const char* key : {"plant", "gait"}) {
     if (!root[key] || !root[key].IsScalar())
-      throw PlantConfigError(path, key, "a file name (relative to this file)");
+      throw ConfigError(path, key, "a file name (relative to this file)");
     const fs::path p = here / root[key].as<std::string>();
-    if (!fs::exists(p)) throw PlantConfigError(path, key, "an existing file (" + p.string() + ")");
+    if (!fs::exists(p)) throw ConfigError(path, key, "an existing file (" + p.string() + ")");
     (std::string(key) == "plant" ? c.plant : c.gait) = p;
   }
   // The lab's model of the robot comes from the actuate node's configuration, never from the
   // plant's file (a tank has no plant file to read it from).
   if (!root["actuate"] || !root["actuate"].IsScalar())
-    throw PlantConfigError(path, "actuate",
-                           "a file name (relative to this file): the actuate node's configuration, "
-                           "the lab's model of the robot (actuator count, shapes, amplitude)");
+    throw ConfigError(path, "actuate",
+                      "a file name (relative to this file): the actuate node's configuration, "
+                      "the lab's model of the robot (actuator count, shapes, amplitude)");
   const fs::path act = here / root["actuate"].as<std::string>();
   if (!fs::exists(act))
-    throw PlantConfigError(path, "actuate", "an existing file (" + act.string() + ")");
+    throw ConfigError(path, "actuate", "an existing file (" + act.string() + ")");
   c.actuate = act;
   if (root["calibration"]) {
     const fs::path cal = here / root["calibration"].as<std::string>("");
     try {
       vision::read_calibration(cal.string());
     } catch (const std::exception& e) {
-      throw PlantConfigError(path, "calibration",
-                             "a readable camera calibration file (" + std::string(e.what()) + ")");
+      throw ConfigError(path, "calibration",
+                        "a readable camera calibration file (" + std::string(e.what()) + ")");
     }
     c.calibration = cal;
   }
@@ -569,9 +581,12 @@ ExperimentConfig read_experiment_config(const std::string& path) {
   c.settle_cycles = static_cast<int>(r.number(root["settle_cycles"], "settle_cycles", 1, 0, 50));
   // By the closed-loop table (README): under `energy` the Gaussian process meets one target
   // more than BOBYQA; under `geometric` the two are level and BOBYQA stays.
-  c.refiner =
-      r.text(root["refiner"], "refiner", c.objective == Objective::Energy ? "bayes" : "bobyqa",
-             {"bobyqa", "bayes", "cobyla"});
+  const Refiner by_table = c.objective == Objective::Energy ? Refiner::kBayes : Refiner::kBobyqa;
+  const std::string refiner =
+      r.text(root["refiner"], "refiner", describe(by_table),
+             {describe(Refiner::kBobyqa), describe(Refiner::kBayes), describe(Refiner::kCobyla)});
+  for (Refiner k : {Refiner::kBobyqa, Refiner::kBayes, Refiner::kCobyla})
+    if (refiner == describe(k)) c.refiner = k;
   if (root["min_displacement"])
     c.min_displacement = r.number(root["min_displacement"], "min_displacement", 0.0, 0.0, 1.0);
   for (const char* key : {"identify", "grade"}) {
@@ -579,7 +594,7 @@ ExperimentConfig read_experiment_config(const std::string& path) {
     bool v = true;
     if (n) {
       if (!n.IsScalar() || (n.as<std::string>() != "true" && n.as<std::string>() != "false"))
-        throw PlantConfigError(path, key, "true or false");
+        throw ConfigError(path, key, "true or false");
       v = n.as<std::string>() == "true";
     }
     (std::string(key) == "identify" ? c.identify : c.grade) = v;
@@ -593,7 +608,7 @@ PlantSetup host_view(const ExperimentConfig& cfg, const PlantSetup& plant) {
   const ActuateConfig a = read_actuate_config(cfg.actuate->string());
   const std::size_t n = plant.plant.actuators.size();
   if (a.shapes.size() != n)
-    throw PlantConfigError(
+    throw ConfigError(
         cfg.actuate->string(), "actuators.count",
         std::to_string(n) + ": the robot's status frames carry " + std::to_string(n) + " channels");
   host.plant.actuator_shapes = a.shapes;
@@ -635,9 +650,9 @@ void record_inputs(const std::string& config_path, const fs::path& dir, const Ex
       cfg.calibration ? vision::read_calibration(cfg.calibration->string())
                       : vision::lens_camera(cam.width, cam.height, cam.pixels_per_metre, cam.lens);
   if (cal.image_width != cam.width || cal.image_height != cam.height)
-    throw PlantConfigError(config_path, "calibration",
-                           "a calibration of the plant's " + std::to_string(cam.width) + "x" +
-                               std::to_string(cam.height) + " camera");
+    throw ConfigError(config_path, "calibration",
+                      "a calibration of the plant's " + std::to_string(cam.width) + "x" +
+                          std::to_string(cam.height) + " camera");
   vision::write_calibration((dir / "calibration.yaml").string(), cal);
   store.set_meta("version", SWIMBENCH_VERSION);
   store.set_meta("config", fs::absolute(config_path).string());
@@ -658,7 +673,7 @@ void refine_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt
       host, command_setpoints(host, runner.best_command(), kSetpointSamples), 40, fluid);
   // The known start's measured numbers: its score for the searches that are floored, its
   // efficiency and displacement for the one that keeps the floor as a constraint.
-  const bool constrained = cfg.refiner == "cobyla";
+  const bool constrained = cfg.refiner == Refiner::kCobyla;
   const RefineStep known{true, constrained ? runner.best() : runner.best_score(), 0.0,
                          runner.best_displacement()};
   const auto step = [&](const std::vector<double>& p) {
@@ -668,7 +683,7 @@ void refine_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt
     const double v = constrained ? t.efficiency : runner.score(t);
     return RefineStep{true, v, relative_spread(t) * std::abs(v), t.displacement};
   };
-  if (cfg.refiner == "bayes")
+  if (cfg.refiner == Refiner::kBayes)
     refine_gait_bayes(around, left, step, &known);
   else if (constrained)
     refine_gait_constrained(around, left, step, runner.floor(), &known);
@@ -798,9 +813,9 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
   const opt::GaitFile start = opt::read_gait_file(cfg.gait);
   if (cfg.objective == Objective::Energy && !hooks.run_trial &&
       plant.plant.body_model != BodyModel::Elastic)
-    throw PlantConfigError(config_path, "objective",
-                           "geometric: this plant's board reports no actuator power (body.model "
-                           "kinematic); the energy objective needs body.model elastic");
+    throw ConfigError(config_path, "objective",
+                      "geometric: this plant's board reports no actuator power (body.model "
+                      "kinematic); the energy objective needs body.model elastic");
   TrialStore store(store_path.string());
   if (!resume)
     record_inputs(config_path, dir, cfg, plant, start, store);

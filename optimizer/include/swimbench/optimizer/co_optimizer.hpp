@@ -10,6 +10,17 @@
 
 namespace swimbench::optimizer {
 
+// How the search's gradient is taken. kExact: the SE(2) variation of the displacement and the
+// derivative of the cost (efficiency_gradient.hpp). kLieBracket: the paper's, the displacement's
+// gradient from its Lie-bracket estimate (by central differences of the estimate), the cost's as
+// kExact, while the objective stays the exact efficiency. kDifferences: central differences on a
+// frozen integration schedule.
+enum class GradientKind { kExact, kLieBracket, kDifferences };
+// The text form ("exact", "lie-bracket", "differences"), the command line's and the output's.
+const char* describe(GradientKind kind);
+// Throws std::invalid_argument naming the text and the three accepted.
+GradientKind parse_gradient_kind(const std::string& text);
+
 struct OptimizeProgress {
   int iteration = 0;
   double efficiency = 0.0, best = 0.0, seconds = 0.0, min_distance = 0.0;
@@ -29,12 +40,7 @@ struct OptimizeOptions {
   int threads = 2;                          // for the gradient's finite differences
   // > 0: every gait control point stays within [-gait_bound, gait_bound] (an actuator's reach).
   double gait_bound = 0.0;
-  // "exact": the SE(2) variation of the displacement and the derivative of the cost (see
-  // efficiency_gradient.hpp); "lie-bracket": the paper's, the displacement's gradient from its
-  // Lie-bracket estimate (by central differences of the estimate), the cost's as "exact", while
-  // the objective stays the exact efficiency; "differences": central differences on a frozen
-  // integration schedule.
-  std::string gradient = "exact";
+  GradientKind gradient = GradientKind::kExact;
   std::function<void(const OptimizeProgress&)> progress;
 };
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swimbench/bench/plant/config_error.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
 #include "swimbench/optimizer/shape_mode.hpp"
 
@@ -18,7 +19,7 @@ struct ActuateConfig {
   std::uint64_t command_timeout_us = 500000;
 };
 
-// Every key checked; PlantConfigError names a bad one.
+// Every key checked; ConfigError names a bad one.
 ActuateConfig read_actuate_config(const std::string& path);
 
 }  // namespace swimbench::bench

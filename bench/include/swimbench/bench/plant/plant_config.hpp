@@ -6,20 +6,11 @@
 
 #include <yaml-cpp/node/node.h>
 
+#include "swimbench/bench/plant/config_error.hpp"
 #include "swimbench/bench/plant/simulated_plant.hpp"
 #include "swimbench/vision/frame_renderer.hpp"
 
 namespace swimbench::bench {
-
-class PlantConfigError : public std::runtime_error {
- public:
-  PlantConfigError(const std::string& file, const std::string& key, const std::string& expected)
-      : std::runtime_error(file + ": " + key + ": expected " + expected), key_(key) {}
-  const std::string& key() const { return key_; }
-
- private:
-  std::string key_;
-};
 
 struct CameraConfig {
   int width = 640, height = 480;

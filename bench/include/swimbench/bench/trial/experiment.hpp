@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "swimbench/bench/plant/config_error.hpp"
 #include "swimbench/bench/trial/objective.hpp"
 #include "swimbench/bench/trial/plant_grader.hpp"
 #include "swimbench/bench/trial/simulated_trial.hpp"
@@ -16,6 +17,10 @@
 #include "swimbench/optimizer/gait_file.hpp"
 
 namespace swimbench::bench {
+
+// The measured steps of an experiment (`refiner:`), by their text form in the file.
+enum class Refiner { kBobyqa, kBayes, kCobyla };
+const char* describe(Refiner r);  // "bobyqa", "bayes", "cobyla"
 
 struct ExperimentConfig {
   Objective objective = Objective::Geometric;
@@ -40,16 +45,16 @@ struct ExperimentConfig {
   // `bayes` (a Gaussian process surrogate with each trial's measured spread as its noise) or
   // `cobyla` (NLopt's, the displacement floor a constraint). The reader's default, by the
   // closed-loop table: `bayes` under `energy`, `bobyqa` under `geometric`.
-  std::string refiner = "bobyqa";
+  Refiner refiner = Refiner::kBobyqa;
   bool identify = true;  // identification and re-optimisation before the measured steps
   bool grade = true;     // also measure the plant's own optimum (simulation only, not counted)
 };
 
-// Reads the YAML; paths in it are relative to the file. PlantConfigError names a bad key.
+// Reads the YAML; paths in it are relative to the file. ConfigError names a bad key.
 ExperimentConfig read_experiment_config(const std::string& path);
 
 // The host's view of the robot: the plant's setup with the actuators' shapes the lab believes
-// (from cfg.actuate). PlantConfigError when its actuator count is not the robot's channel count.
+// (from cfg.actuate). ConfigError when its actuator count is not the robot's channel count.
 PlantSetup host_view(const ExperimentConfig& cfg, const PlantSetup& plant);
 
 struct TrialProgress {

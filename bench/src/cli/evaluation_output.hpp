@@ -1,5 +1,6 @@
 #pragma once
-// Shared printing of one evaluation, as a table or as the JSON object of formats.md.
+// One evaluation as the commands print it (evaluate, examples, optimize): a table, or the JSON
+// object of formats.md.
 #include <nlohmann/json.hpp>
 #include <ostream>
 

@@ -1,4 +1,4 @@
-#include "report_format.hpp"
+#include "evaluation_output.hpp"
 
 #include <cstdio>
 #include <string>

@@ -1,9 +1,8 @@
-// `swimbench launch FILE`: starts a set of nodes as child processes (the simulated set or the tank
-// set), prefixes every line they print with the node's name, restarts a node that dies with a
-// growing backoff, and shuts down in reverse order (SIGTERM, then SIGKILL after a grace period).
-// A node may start `delay` seconds after the others (a tracker after the camera that writes its
-// calibration).
-// Small, in the spirit of procman and roslaunch.
+// The launcher behind `swimbench launch FILE`: starts a set of nodes as child processes (the
+// simulated set or the tank set), prefixes every line they print with the node's name, restarts a
+// node that dies with a growing backoff, and shuts down in reverse order (SIGTERM, then SIGKILL
+// after a grace period). A node may start `delay` seconds after the others (a tracker after the
+// camera that writes its calibration). Small, in the spirit of procman and roslaunch.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -19,7 +18,7 @@
 #include <iostream>
 
 #include "node_support.hpp"
-#include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/launcher.hpp"
 
 namespace swimbench::bench {
 namespace {
@@ -124,6 +123,8 @@ void drain(Node& n, bool all) {
   std::cout.flush();
 }
 
+}  // namespace
+
 int run_launch(const std::string& path, double seconds) {
   std::vector<Node> nodes = read_launch_file(path);
   char self[4096];
@@ -191,26 +192,6 @@ int run_launch(const std::string& path, double seconds) {
     std::cout << "[launch] stopped " << n.name << std::endl;
   }
   return 0;
-}
-
-}  // namespace
-
-void add_launch_command(CLI::App& app, int& status) {
-  auto file = std::make_shared<std::string>();
-  auto seconds = std::make_shared<double>(0);
-  CLI::App* c = app.add_subcommand(
-      "launch", "Start a set of nodes (examples/sim.launch.yaml), restart, stop in order");
-  c->add_option("file", *file, "launch file")->required()->check(CLI::ExistingFile);
-  c->add_option("--seconds", *seconds, "stop everything after S seconds")
-      ->check(CLI::PositiveNumber);
-  c->callback([file, seconds, &status] {
-    try {
-      status = run_launch(*file, *seconds);
-    } catch (const std::runtime_error& e) {
-      std::cerr << "swimbench launch: " << e.what() << "\n";
-      status = 2;
-    }
-  });
 }
 
 }  // namespace swimbench::bench

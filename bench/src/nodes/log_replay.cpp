@@ -1,7 +1,8 @@
-// `swimbench replay LOG`: publishes a recorded session (an lcm-logger log) again, with its
-// original timing or scaled, optionally only some channels, so that any node can be fed from a
-// log: a tracker re-tracking recorded frames, a bench node re-scoring a trial. What is damaged in
-// the log is skipped and reported; every good event before and after it is still published.
+// The log replay behind `swimbench replay LOG`: publishes a recorded session (an lcm-logger log)
+// again, with its original timing or scaled, optionally only some channels, so that any node can be
+// fed from a log: a tracker re-tracking recorded frames, a bench node re-scoring a trial. What is
+// damaged in the log is skipped and reported; every good event before and after it is still
+// published.
 #include <lcm/lcm.h>
 #include <iostream>
 #include <map>
@@ -10,19 +11,11 @@
 #include <thread>
 
 #include "node_support.hpp"
-#include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/nodes/lcm_log.hpp"
+#include "swimbench/bench/nodes/log_replay.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 
 namespace swimbench::bench {
-namespace {
-
-struct ReplayOptions {
-  std::string log, lcm_url;
-  std::vector<std::string> channels;
-  double speed = 1.0;  // 0: as fast as the reader goes
-  double skip = 0;     // seconds of the log to skip at the start
-};
 
 int run_replay(const ReplayOptions& o) {
   LcmLogReader reader(o.log);
@@ -63,28 +56,6 @@ int run_replay(const ReplayOptions& o) {
   for (const auto& [ch, n] : published) std::cerr << ", " << ch << " " << n;
   std::cerr << "\n";
   return reader.truncated() || reader.skipped_bytes() > 0 ? 1 : 0;
-}
-
-}  // namespace
-
-void add_replay_command(CLI::App& app, int& status) {
-  auto o = std::make_shared<ReplayOptions>();
-  CLI::App* c = app.add_subcommand("replay", "Publish a recorded LCM session again");
-  c->add_option("log", o->log, "an lcm-logger log")->required()->check(CLI::ExistingFile);
-  c->add_option("--channel", o->channels, "only these channels (repeat for several)");
-  c->add_option("--speed", o->speed, "time scale: 1 as recorded, 2 twice as fast, 0 no waiting")
-      ->check(CLI::NonNegativeNumber);
-  c->add_option("--skip", o->skip, "skip the first S seconds of the log")
-      ->check(CLI::NonNegativeNumber);
-  c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
-  c->callback([o, &status] {
-    try {
-      status = run_replay(*o);
-    } catch (const LcmLogError& e) {
-      std::cerr << "swimbench replay: " << e.what() << "\n";
-      status = 2;
-    }
-  });
 }
 
 }  // namespace swimbench::bench

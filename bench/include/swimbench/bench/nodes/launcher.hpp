@@ -1,0 +1,12 @@
+#pragma once
+// The launcher: a set of nodes from a launch file (examples/sim.launch.yaml) as child processes,
+// their output prefixed, restarted with a growing backoff when they die, stopped in reverse order.
+#include <string>
+
+namespace swimbench::bench {
+
+// Runs until SIGINT/SIGTERM, or for `seconds` (> 0). Throws std::runtime_error for a launch file
+// it cannot use, naming what is wrong; returns the exit status otherwise.
+int run_launch(const std::string& path, double seconds);
+
+}  // namespace swimbench::bench
