@@ -17,6 +17,7 @@ add_library(swimbench_cli STATIC
   src/cli/actuate_command.cpp
   src/nodes/gait_plan_message.cpp
   src/nodes/launcher.cpp
+  src/nodes/launch_file.cpp
   src/cli/launch_command.cpp
   src/nodes/lcm_frame_source.cpp
   src/nodes/lcm_log.cpp
@@ -56,7 +57,8 @@ target_link_libraries(swimbench_cli_imaging PUBLIC swimbench::cli swimbench::vis
                                             PRIVATE swimbench_flags swimbench_opencv_io
                                                     nlohmann_json::nlohmann_json)
 
-# LCM message types: C++11 headers and Python modules generated from the same .lcm files.
+# LCM message types: C++11 headers and Python modules generated from the same .lcm files; the
+# C++ decoders hardened against lengths and counts a message cannot hold (harden_decoders.cmake).
 file(GLOB SWIMBENCH_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcm/*.lcm)
 set(SWIMBENCH_LCM_OUT ${CMAKE_BINARY_DIR}/lcmtypes)
 set(SWIMBENCH_LCM_HEADERS "")
@@ -66,9 +68,13 @@ foreach(f ${SWIMBENCH_LCM_FILES})
 endforeach()
 add_custom_command(
   OUTPUT ${SWIMBENCH_LCM_HEADERS}
+  # lcm-gen skips a header newer than its .lcm file: removed first, so every one is hardened once.
+  COMMAND ${CMAKE_COMMAND} -E rm -f ${SWIMBENCH_LCM_HEADERS}
   COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${SWIMBENCH_LCM_OUT}
           --python --ppath ${SWIMBENCH_LCM_OUT}/python ${SWIMBENCH_LCM_FILES}
-  DEPENDS ${SWIMBENCH_LCM_FILES}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${SWIMBENCH_LCM_OUT}/swimbench_lcm
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lcm/harden_decoders.cmake
+  DEPENDS ${SWIMBENCH_LCM_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/lcm/harden_decoders.cmake
   COMMENT "lcm-gen: C++ and Python message types")
 add_custom_target(swimbench_lcm_generate DEPENDS ${SWIMBENCH_LCM_HEADERS})
 add_library(swimbench_lcmtypes INTERFACE)
@@ -108,6 +114,7 @@ add_library(swimbench_trial STATIC src/trial/simulated_trial.cpp src/trial/trial
                                    src/trial/frequency_response.cpp src/trial/response_planner.cpp
                                    src/trial/gait_refiner.cpp src/trial/bayes_refiner.cpp
                                    src/trial/constrained_refiner.cpp src/trial/experiment.cpp
+                                   src/trial/experiment_config.cpp
                                    src/trial/trial_measurement.cpp)
 add_library(swimbench::trial ALIAS swimbench_trial)
 target_include_directories(swimbench_trial PUBLIC include)

@@ -5,6 +5,7 @@ add_library(swimbench_vision STATIC
   src/calibration_views.cpp
   src/body_curve.cpp
   src/body_tracker.cpp
+  src/calibration_file.cpp
   src/camera_calibration.cpp
   src/cycle_analysis.cpp
   src/frame_renderer.cpp
@@ -15,7 +16,8 @@ add_library(swimbench_vision STATIC
 )
 add_library(swimbench::vision ALIAS swimbench_vision)
 target_include_directories(swimbench_vision PUBLIC include)
-target_link_libraries(swimbench_vision PUBLIC swimbench_opencv_vision PRIVATE nlohmann_json::nlohmann_json swimbench_flags)
+target_link_libraries(swimbench_vision PUBLIC swimbench_opencv_vision PRIVATE nlohmann_json::nlohmann_json
+                                              PkgConfig::YAML_CPP swimbench_flags)
 
 # Cameras, video files and image files: the codecs, video and window modules of OpenCV bring
 # about 250 shared libraries (GDAL, FFmpeg, GStreamer, Qt), so only what reads or shows images

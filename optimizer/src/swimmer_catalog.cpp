@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "swimbench/optimizer/evaluation.hpp"
+
 namespace swimbench::optimizer {
 
 namespace {
@@ -124,6 +126,17 @@ void check_fits(const SwimmerKind& kind, const GaitFile& init) {
     if ((kind.family == F::Modes || kind.family == F::Flexible) && mode.type() != ModeType::Spline)
       throw std::invalid_argument(kind.name + " needs spline modes in the init file");
   }
+}
+
+GaitFile start_from_init(const SwimmerKind& kind, const FluidModel& fluid, int control_points,
+                         GaitFile init, int segments) {
+  init.fluid = fluid;
+  require_body_shapes(SwimmerModel(init.modes, init.fluid, segments), init.make_gait());
+  // A lower-order optimum seeds a higher-order swimmer; one with the same modes continues.
+  if (kind.design_is_free() || kind.family == SwimmerKind::Family::Flexible)
+    return starting_design(kind, fluid, control_points, init);
+  check_fits(kind, init);
+  return init;
 }
 
 }  // namespace swimbench::optimizer

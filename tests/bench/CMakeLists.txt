@@ -112,3 +112,14 @@ add_test(NAME lean_command_line
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lean_command_line_test.sh $<TARGET_FILE:swimbench>
                  $<TARGET_FILE:swimbench-imaging>)
 set_tests_properties(lean_command_line PROPERTIES LABELS integration TIMEOUT 60)
+
+# libFuzzer: the plant, actuate, experiment and launch files, the calibration, and LCM messages
+# into their consumers, 20 s each (clang, its own ASan + UBSan: once, in the non-sanitizer build).
+# A longer run: tests/fuzz/run_fuzzers.sh tests/bench/fuzz/fuzzers.list 600 DIR build/lcmtypes
+if(NOT SWIMBENCH_SANITIZE)
+  add_test(NAME bench_fuzz
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzzers.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzzers.list 20 ${CMAKE_CURRENT_BINARY_DIR}/fuzz
+                   ${CMAKE_BINARY_DIR}/lcmtypes)
+  set_tests_properties(bench_fuzz PROPERTIES LABELS slow TIMEOUT 900)
+endif()

@@ -57,4 +57,29 @@ TEST(Launch, RestartsCrashedNodesAndStopsInReverseOrder) {
   fs::remove(file);
 }
 
+// A launch file of the wrong shape is bad input: exit 2, the file and the entry named, nothing
+// started (found by tests/bench/fuzz: a top-level list and an entry that is no mapping escaped
+// as yaml-cpp's own exceptions).
+TEST(Launch, FilesOfTheWrongShapeExitWithStatusTwoNamingTheEntry) {
+  const fs::path file =
+      fs::temp_directory_path() / ("sb-launch-bad-" + std::to_string(::getpid()) + ".yaml");
+  struct Case {
+    const char* text;
+    const char* names;
+  };
+  for (const Case& c :
+       {Case{"- a\n- b\n", ": nodes:"}, Case{"nodes:\n  - just-a-name\n", "nodes[0]"},
+        Case{"nodes:\n  - {name: a, command: [true]}\n  - {name: b, command: [[x]]}\n",
+             "nodes[1].command"},
+        Case{"nodes: [{name: a, command: [true], restart: maybe}]\n", "nodes[0]"}}) {
+    std::ofstream(file) << c.text;
+    const auto r = run("launch " + file.string() + " --seconds 1");
+    EXPECT_EQ(r.status, 2) << c.text << r.err;
+    EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.text << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  fs::remove(file);
+}
+
 }  // namespace

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../drivers/sim_bus.hpp"
+#include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/bench/plant/simulated_plant.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
@@ -220,6 +221,42 @@ TEST(Plant, ExampleConfigurationAndBadKeysNamed) {
     }
   }
   std::filesystem::remove(path);
+}
+
+// Every section is optional (formats.md): an absent one takes its defaults, and a section or a
+// key that is not what the reader expects is a ConfigError naming it, never yaml-cpp's own
+// exception (found by tests/bench/fuzz: an absent `body:` or `controller:` threw InvalidNode).
+TEST(Plant, AbsentSectionsTakeTheirDefaultsAndOddShapesAreNamed) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("sb-plant-sections-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const PlantSetup s = read_plant_config(write("seed.yaml", "seed: 3\n"));
+  EXPECT_EQ(s.seed, 3u);
+  EXPECT_DOUBLE_EQ(s.plant.body_length, 0.3);  // body.length's default
+  EXPECT_EQ(s.plant.actuators.size(), 2u);
+  EXPECT_EQ(s.camera.width, 640);
+  const ActuateConfig a = read_actuate_config(write("actuate.yaml", "rate_hz: 100\n"));
+  EXPECT_EQ(a.client.protocol.node_id, 1);
+  EXPECT_EQ(a.shapes.size(), 2u);
+  struct Case {
+    const char* text;
+    const char* key;
+  };
+  for (const Case& c : {Case{"body: 3\n", "body"}, Case{"? [a, b]\n: 1\n", "(top)"},
+                        Case{"tank:\n  ? {x: 1}\n  : 2\n", "tank"}}) {
+    const std::string path = write("odd.yaml", c.text);
+    try {
+      read_plant_config(path);
+      ADD_FAILURE() << "accepted " << c.text;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Plant, TheTankArtefactsAreReadAndTheirKeysNamed) {

@@ -29,7 +29,7 @@ endif()
 # they run once, in the non-sanitizer build.
 if(NOT SWIMBENCH_SANITIZE)
   add_test(NAME drivers_fuzz
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR} 20
-                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzzers.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzzers.list 20 ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
   set_tests_properties(drivers_fuzz PROPERTIES LABELS slow TIMEOUT 300)
 endif()

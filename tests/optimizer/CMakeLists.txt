@@ -22,10 +22,11 @@ swimbench_test(optimizer_gradient_tests integration gradient_test.cpp)
 swimbench_test(optimizer_search_tests slow co_optimizer_test.cpp)
 
 # libFuzzer: gait file -> reader -> evaluation, 20 s (clang, its own ASan + UBSan: once, in the
-# non-sanitizer build). A longer run: tests/optimizer/fuzz/run_fuzzers.sh SRC 600 DIR.
+# non-sanitizer build). A longer run:
+#   tests/fuzz/run_fuzzers.sh tests/optimizer/fuzz/fuzzers.list 600 DIR
 if(NOT SWIMBENCH_SANITIZE)
   add_test(NAME optimizer_fuzz
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR} 20
-                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzzers.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzzers.list 20 ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
   set_tests_properties(optimizer_fuzz PROPERTIES LABELS slow TIMEOUT 600)
 endif()

@@ -85,7 +85,7 @@ TEST(Calibration, LensCameraDistortionKeepsThePrincipalPointOnTheOrigin) {
 
 TEST(Calibration, MalformedFilesNameTheField) {
   struct Case {
-    const char* text;
+    std::string text;
     const char* field;
   };
   const Case cases[] = {
@@ -109,7 +109,31 @@ TEST(Calibration, MalformedFilesNameTheField) {
        "rows: 3\n  cols: 3\n  dt: d\n  data: [600,0,320,0,600,240,0,0,1]\ndistortion_coefficients: "
        "!!opencv-matrix\n  rows: 1\n  cols: 3\n  dt: d\n  data: [0,0,0]\n",
        "distortion_coefficients"},
-      {"this is not a calibration", "file"},
+      {"this is not a calibration", "(top)"},
+      // Found by fuzzing (tests/bench/fuzz): a top level that is a list, a matrix claiming
+      // 10^6 x 10^6 entries (OpenCV allocated them before reading), a deep nest (OpenCV's
+      // parser threw std::length_error), text and a NUL byte on which OpenCV's parser never
+      // returned.
+      {"%YAML:1.0\n- 1\n- 2\n", "(top)"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: "
+       "1000000\n  cols: 1000000\n  dt: d\n  data: [1]\n",
+       "tank_homography"},
+      {"%YAML:1.0\n---\nimage_width: 178\nimage_h:" + std::string(40, '[') + "{\n", "image_height"},
+      {"%YAML:1.--i\n   ws: 22\n0(--i\n   ws: 22\n   :YAML:t", "file"},
+      {std::string("%YAML:1.0\n---") + std::string(5, '\0') + ":x\n", "file"},
+      // A camera matrix whose last row is not 0 0 1, and a homography whose horizon crosses the
+      // image: both map pixels to no point (NaN or infinity) of the tank plane.
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: "
+       "3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,0,0,1]\ncamera_matrix: !!opencv-matrix\n  "
+       "rows: 3\n  cols: 3\n  dt: d\n  data: [600,0,320,0,600,240,0,0,0]\ndistortion_coefficients: "
+       "!!opencv-matrix\n  rows: 1\n  cols: 4\n  dt: d\n  data: [0,0,0,0]\n",
+       "camera_matrix"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: "
+       "3\n  cols: 3\n  dt: d\n  data: [1,0,0,0,1,0,-0.0025,0,1]\n",
+       "tank_homography"},
+      {"%YAML:1.0\nimage_width: 640\nimage_height: 480\ntank_homography: !!opencv-matrix\n  rows: "
+       "3\n  cols: 3\n  dt: d\n  data: [2e-3,0,-0.64,0,-2e303,0,0,0,1]\n",
+       "tank_homography"},
   };
   for (const Case& c : cases) {
     const fs::path p = temp("bad.yaml");

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -65,101 +63,6 @@ double CameraCalibration::metres_per_pixel() const {
                       static_cast<float>(image_height) * 0.5f);
   const auto t = pixels_to_tank({c, c + cv::Point2f(1, 0), c + cv::Point2f(0, 1)});
   return 0.5 * (cv::norm(t[1] - t[0]) + cv::norm(t[2] - t[0]));
-}
-
-namespace {
-
-cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const char* field, int rows,
-                    int cols) {
-  const cv::FileNode node = fs[field];
-  cv::Mat m;
-  try {
-    node >> m;
-  } catch (const cv::Exception&) {
-    throw CalibrationError(path, field, "a matrix");
-  }
-  if (m.empty()) throw CalibrationError(path, field, "a matrix");
-  if ((rows > 0 && m.rows != rows) || (cols > 0 && m.cols != cols)) {
-    throw CalibrationError(path, field,
-                           "a " + std::to_string(rows > 0 ? rows : 1) + "x" +
-                               (cols > 0 ? std::to_string(cols) : std::string("K")) + " matrix");
-  }
-  m.convertTo(m, CV_64F);
-  for (int i = 0; i < m.rows; ++i) {
-    for (int j = 0; j < m.cols; ++j) {
-      if (!std::isfinite(m.at<double>(i, j))) throw CalibrationError(path, field, "finite numbers");
-    }
-  }
-  return m;
-}
-
-int read_size(const cv::FileStorage& fs, const std::string& path, const char* field) {
-  const cv::FileNode node = fs[field];
-  if (!node.isInt() || static_cast<int>(node) <= 0) {
-    throw CalibrationError(path, field, "a positive integer");
-  }
-  return static_cast<int>(node);
-}
-
-}  // namespace
-
-CameraCalibration read_calibration(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ))
-      throw CalibrationError(path, "file", "a readable file");
-  } catch (const cv::Exception&) {
-    throw CalibrationError(path, "file", "OpenCV FileStorage YAML or JSON");
-  }
-  CameraCalibration c;
-  c.image_width = read_size(fs, path, "image_width");
-  c.image_height = read_size(fs, path, "image_height");
-  const cv::Mat h = read_matrix(fs, path, "tank_homography", 3, 3);
-  c.tank_homography = cv::Matx33d(h.ptr<double>());
-  if (std::abs(cv::determinant(h)) < 1e-15) {
-    throw CalibrationError(path, "tank_homography", "an invertible matrix");
-  }
-  const bool has_k = !fs["camera_matrix"].empty();
-  const bool has_d = !fs["distortion_coefficients"].empty();
-  if (has_k != has_d) {
-    throw CalibrationError(path, has_k ? "distortion_coefficients" : "camera_matrix",
-                           "both camera_matrix and distortion_coefficients, or neither");
-  }
-  if (has_k) {
-    const cv::Mat k = read_matrix(fs, path, "camera_matrix", 3, 3);
-    c.camera_matrix = cv::Matx33d(k.ptr<double>());
-    if (c.camera_matrix(0, 0) <= 0 || c.camera_matrix(1, 1) <= 0) {
-      throw CalibrationError(path, "camera_matrix", "positive focal lengths");
-    }
-    cv::Mat d = read_matrix(fs, path, "distortion_coefficients", 0, 0);
-    if (d.rows != 1 && d.cols != 1)
-      throw CalibrationError(path, "distortion_coefficients", "a 1xK matrix");
-    d = d.reshape(1, 1);
-    if (d.cols != 4 && d.cols != 5 && d.cols != 8 && d.cols != 12 && d.cols != 14) {
-      throw CalibrationError(path, "distortion_coefficients", "4, 5, 8, 12 or 14 coefficients");
-    }
-    c.distortion.assign(d.ptr<double>(), d.ptr<double>() + d.cols);
-    c.has_intrinsics = true;
-  }
-  return c;
-}
-
-void write_calibration(const std::string& path, const CameraCalibration& c) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.parent_path() / (".tmp-" + target.filename().string());
-  {
-    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE | (target.extension() == ".json"
-                                                                   ? cv::FileStorage::FORMAT_JSON
-                                                                   : cv::FileStorage::FORMAT_YAML));
-    if (!fs.isOpened()) throw std::runtime_error("cannot write " + path);
-    fs << "image_width" << c.image_width << "image_height" << c.image_height;
-    if (c.has_intrinsics) {
-      fs << "camera_matrix" << cv::Mat(c.camera_matrix);
-      fs << "distortion_coefficients" << cv::Mat(c.distortion, true).reshape(1, 1);
-    }
-    fs << "tank_homography" << cv::Mat(c.tank_homography);
-  }
-  std::filesystem::rename(tmp, target);
 }
 
 CameraCalibration ideal_camera(int width, int height, double ppm, cv::Point2d origin) {

@@ -46,18 +46,8 @@ int run_optimize(const OptimizeRequest& req, std::ostream& out, std::ostream& er
     check_algorithm(req.options.algorithm);
     kind = parse_swimmer(req.swimmer, req.control_points);
     if (!req.init.empty()) {
-      GaitFile init = read_gait_file(req.init);
-      init.fluid = req.fluid;
-      // A start no body can take is refused here, not after the search has spent its budget.
-      require_body_shapes(SwimmerModel(init.modes, init.fluid, req.options.segments),
-                          init.make_gait());
-      if (kind.design_is_free() || kind.family == SwimmerKind::Family::Flexible) {
-        // A lower-order optimum seeds a higher-order swimmer; one with the same modes continues.
-        start = starting_design(kind, req.fluid, req.control_points, init);
-      } else {
-        check_fits(kind, init);
-        start = init;
-      }
+      start = start_from_init(kind, req.fluid, req.control_points, read_gait_file(req.init),
+                              req.options.segments);
     } else {
       start = starting_design(kind, req.fluid, req.control_points, req.seed);
     }

@@ -17,6 +17,7 @@
 
 #include <unistd.h>
 #include "../plant/yaml_reader.hpp"
+#include "actuator_command_message.hpp"
 #include "gait_plan_message.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/actuate_node.hpp"
@@ -76,14 +77,7 @@ class Actuate {
     const swimbench_lcm::actuator_command_t* m = &message;
     ++messages_in_;
     const std::int64_t now = static_cast<std::int64_t>(drv::realtime_now_us());
-    std::string why;
-    if (m->count != config_.client.protocol.channels)
-      why = "count is not the actuator count";
-    else if (m->expires_utime <= now)
-      why = "already expired";
-    for (double v : m->setpoint) {
-      if (!std::isfinite(v) || std::abs(v) > 3.2) why = "setpoint not finite or beyond +-3.2";
-    }
+    const std::string why = command_refusal(*m, config_.client.protocol.channels, now);
     if (!why.empty()) {
       ++rejected_;
       last_rejection_ = "ACTUATOR_COMMAND refused: " + why;

@@ -9,15 +9,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <yaml-cpp/yaml.h>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <utility>
 
 #include "node_support.hpp"
+#include "swimbench/bench/nodes/launch_file.hpp"
 #include "swimbench/bench/nodes/launcher.hpp"
 
 namespace swimbench::bench {
@@ -27,11 +28,9 @@ double seconds_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-struct Node {
-  std::string name;
-  std::vector<std::string> command;
-  bool restart = true;
-  double delay = 0;  // seconds after launch before the first start
+// A launch file's entry, and what the launcher knows of its process.
+struct Node : LaunchEntry {
+  explicit Node(LaunchEntry e) : LaunchEntry(std::move(e)) {}
   bool started = false;
   pid_t pid = -1;
   int out = -1;  // read end of the node's stdout+stderr
@@ -40,45 +39,6 @@ struct Node {
   double backoff = 0.5;
   double start_at = 0;  // when to (re)start, if not running
 };
-
-std::vector<Node> read_launch_file(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": not a readable YAML file (" + e.what() + ")");
-  }
-  if (!root["nodes"] || !root["nodes"].IsSequence() || root["nodes"].size() == 0) {
-    throw std::runtime_error(path + ": nodes: expected a non-empty list");
-  }
-  std::vector<Node> nodes;
-  for (std::size_t i = 0; i < root["nodes"].size(); ++i) {
-    const YAML::Node n = root["nodes"][i];
-    const std::string at = path + ": nodes[" + std::to_string(i) + "]";
-    Node node;
-    if (!n["name"] || !n["name"].IsScalar())
-      throw std::runtime_error(at + ".name: expected a name");
-    node.name = n["name"].as<std::string>();
-    if (!n["command"] || !n["command"].IsSequence() || n["command"].size() == 0) {
-      throw std::runtime_error(at + ".command: expected a list [program, arguments...]");
-    }
-    for (const auto& a : n["command"]) {
-      if (!a.IsScalar())
-        throw std::runtime_error(at + ".command: expected words, not lists or maps");
-      node.command.push_back(a.as<std::string>());
-    }
-    try {
-      if (n["restart"]) node.restart = n["restart"].as<bool>();
-      if (n["delay"]) node.delay = n["delay"].as<double>();
-    } catch (const YAML::Exception&) {
-      throw std::runtime_error(at + ": restart must be true or false, delay a number of seconds");
-    }
-    if (!(node.delay >= 0 && node.delay <= 3600))
-      throw std::runtime_error(at + ".delay: expected seconds in [0, 3600]");
-    nodes.push_back(node);
-  }
-  return nodes;
-}
 
 void start(Node& n, const std::string& self) {
   int fds[2];
@@ -126,7 +86,8 @@ void drain(Node& n, bool all) {
 }  // namespace
 
 int run_launch(const std::string& path, double seconds) {
-  std::vector<Node> nodes = read_launch_file(path);
+  std::vector<Node> nodes;
+  for (const LaunchEntry& e : read_launch_file(path)) nodes.emplace_back(e);
   char self[4096];
   const ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
   const std::string me = len > 0 ? std::string(self, static_cast<std::size_t>(len)) : "swimbench";

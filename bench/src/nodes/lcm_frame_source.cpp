@@ -1,9 +1,11 @@
 #include "swimbench/bench/nodes/lcm_frame_source.hpp"
 
 #include <lcm/lcm.h>
+#include <cstdint>
 #include <deque>
 #include <swimbench_lcm/camera_image_t.hpp>
 
+#include "message_decode.hpp"
 #include "swimbench/bench/nodes/lcm_log.hpp"
 
 namespace swimbench::bench {
@@ -11,7 +13,11 @@ namespace swimbench::bench {
 vision::Frame CameraImageDecoder::decode(const unsigned char* data, std::size_t size, bool& ok) {
   vision::Frame f;
   swimbench_lcm::camera_image_t m;
-  ok = m.decode(data, 0, static_cast<int>(size)) >= 0;
+  // Frame numbers and times no camera reaches (beyond 2^53, negative) are no image either, and
+  // keep the arithmetic on them below exact and overflow-free.
+  constexpr std::int64_t kMost = std::int64_t{1} << 53;
+  ok = decode_message(m, data, size) && m.frame >= 0 && m.frame <= kMost && m.utime >= 0 &&
+       m.utime <= kMost * 512;
   if (!ok) {
     f.index = last_frame_ + 1;
     return f;

@@ -14,6 +14,7 @@
 #include <swimbench_lcm/plant_reset_t.hpp>
 #include <swimbench_lcm/plant_truth_t.hpp>
 
+#include "body_state_message.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/bench/trial/trial_sequencer.hpp"
@@ -67,26 +68,6 @@ namespace {
 
 // ACTUATOR_STATUS.client_state of a client that streams setpoints, in the driver's own words.
 const std::string kStreaming = drv::describe(drv::ClientState::kStreaming);
-
-vis::TrackedFrame tracked_from(const swimbench_lcm::body_state_t& m, double t) {
-  vis::TrackedFrame f;
-  f.frame = m.frame;
-  f.t = t;
-  // A message whose arrays disagree with its count is not a frame to measure with.
-  const bool consistent = m.points >= 3 && static_cast<int>(m.curvature.size()) == m.points &&
-                          static_cast<int>(m.backbone_x.size()) == m.points &&
-                          static_cast<int>(m.backbone_y.size()) == m.points &&
-                          std::isfinite(m.centroid[0]) && std::isfinite(m.centroid[1]) &&
-                          std::isfinite(m.heading);
-  f.valid = m.valid && consistent;
-  f.detail = m.valid && !consistent ? "BODY_STATE out of range" : m.reason;
-  if (!f.valid) return f;
-  f.body.centre = {m.centroid[0], m.centroid[1]};
-  f.body.heading = m.heading;
-  f.curvature = m.curvature;
-  for (int i = 0; i < m.points; ++i) f.backbone.push_back({m.backbone_x[i], m.backbone_y[i]});
-  return f;
-}
 
 // The adapter of the trial sequence over LCM, in real time: setpoints go out as
 // ACTUATOR_COMMANDs, the body comes back as BODY_STATE, the supervisor reads ACTUATOR_STATUS and
@@ -165,7 +146,7 @@ class LcmRig : public TrialRig {
   void want_frames(bool) override {}
   std::vector<vis::TrackedFrame> take_frames() override {
     std::vector<vis::TrackedFrame> out;
-    for (const auto& b : s_.bodies) out.push_back(tracked_from(b, since_start(b.utime)));
+    for (const auto& b : s_.bodies) out.push_back(tracked_frame(b, since_start(b.utime)));
     s_.bodies.clear();
     return out;
   }

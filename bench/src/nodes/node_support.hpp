@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "message_decode.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 
 namespace swimbench::bench::node {
@@ -59,7 +60,7 @@ inline std::vector<bool> wait_until(std::initializer_list<int> fds, std::uint64_
 // Typed LCM subscriptions on LCM's C API. LCM 1.3.1's C++ subscription wrapper hands its
 // callbacks a wrong pointer when built with AddressSanitizer (seen here, reproduced in a
 // ten-line program); the C API does not. Decoding here also lets a node count a message it
-// cannot decode instead of the wrapper printing and dropping it.
+// cannot decode (message_decode.hpp) instead of the wrapper printing and dropping it.
 class Subscriptions {
  public:
   explicit Subscriptions(lcm_t* lcm) : lcm_(lcm) {}
@@ -75,7 +76,7 @@ class Subscriptions {
     auto b = std::make_unique<Binding>();
     b->dispatch = [on_message, on_undecodable](const lcm_recv_buf_t* rbuf) {
       Message m;
-      if (m.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+      if (!decode_message(m, rbuf->data, rbuf->data_size)) {
         on_undecodable();
       } else {
         on_message(m);

@@ -13,13 +13,13 @@ ActuateConfig read_actuate_config(const std::string& path) {
   r.only(root, "",
          {"controller", "rate_hz", "actuators", "envelope", "recovery", "command_timeout_ms"});
   ActuateConfig c;
-  const YAML::Node ctl = root["controller"];
+  const YAML::Node ctl = r.section(root, "controller");
   if (ctl) r.only(ctl, "controller", {"node_id", "fd"});
   c.client.protocol.node_id =
       static_cast<std::uint8_t>(r.number(ctl["node_id"], "controller.node_id", 1, 1, 126));
   if (ctl) c.client.protocol.fd = r.flag(ctl["fd"], "controller.fd", c.client.protocol.fd);
   c.client.rate_hz = r.number(root["rate_hz"], "rate_hz", 200, 10, 2000);
-  const YAML::Node act = root["actuators"];
+  const YAML::Node act = r.section(root, "actuators");
   if (act) r.only(act, "actuators", {"count", "shapes", "amplitude", "gain", "footprints"});
   const int count = static_cast<int>(r.number(act["count"], "actuators.count", 2, 1, 16));
   const std::string kind = r.text(act["shapes"], "actuators.shapes",
@@ -35,7 +35,7 @@ ActuateConfig read_actuate_config(const std::string& path) {
   c.gains.assign(static_cast<std::size_t>(count),
                  r.number(act["gain"], "actuators.gain", 1.0, 0.01, 10));
   c.client.protocol.channels = static_cast<std::uint8_t>(count);
-  const YAML::Node env = root["envelope"];
+  const YAML::Node env = r.section(root, "envelope");
   if (env) r.only(env, "envelope", {"min", "max", "max_step"});
   drv::ChannelLimits lim{r.number(env["min"], "envelope.min", -1.0, -3.2, 0.0),
                          r.number(env["max"], "envelope.max", 1.0, 0.0, 3.2),

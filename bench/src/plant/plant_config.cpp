@@ -243,12 +243,12 @@ PlantSetup read_plant_config(const std::string& path) {
   r.only(root, "", {"seed", "body", "fluid", "actuators", "controller", "camera", "tank"});
   PlantSetup s;
   s.seed = static_cast<std::uint32_t>(r.number(root["seed"], "seed", 1, 0, 4294967295.0));
-  read_body(r, root["body"], s);
-  read_fluid(r, root["fluid"], s);
-  read_actuators(r, root["actuators"], s);
+  read_body(r, r.section(root, "body"), s);
+  read_fluid(r, r.section(root, "fluid"), s);
+  read_actuators(r, r.section(root, "actuators"), s);
   const int count = static_cast<int>(s.plant.actuators.size());
 
-  const YAML::Node ctl = root["controller"];
+  const YAML::Node ctl = r.section(root, "controller");
   if (ctl) r.only(ctl, "controller", {"node_id", "fd", "watchdog_ms"});
   s.plant.controller.protocol.node_id =
       static_cast<std::uint8_t>(r.number(ctl["node_id"], "controller.node_id", 1, 1, 126));
@@ -261,9 +261,9 @@ PlantSetup read_plant_config(const std::string& path) {
 
   check_timing(r, s);
 
-  read_camera(r, root["camera"], s.camera);
+  read_camera(r, r.section(root, "camera"), s.camera);
 
-  const YAML::Node tank = root["tank"];
+  const YAML::Node tank = r.section(root, "tank");
   if (tank) r.only(tank, "tank", {"x_min", "x_max", "y_min", "y_max", "wall_margin"});
   s.plant.tank.x_min = r.number(tank["x_min"], "tank.x_min", -0.6, -100, 100);
   s.plant.tank.x_max = r.number(tank["x_max"], "tank.x_max", 0.6, -100, 100);

@@ -28,6 +28,8 @@ struct YamlReader {
   void only(const YAML::Node& n, const std::string& at, const std::set<std::string>& keys) const {
     if (!n.IsMap()) throw ConfigError(file, at.empty() ? "(top)" : at, "a mapping");
     for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        throw ConfigError(file, at.empty() ? "(top)" : at, "names as keys, not lists or maps");
       const std::string k = kv.first.as<std::string>();
       if (!keys.count(k)) {
         std::string list;
@@ -36,6 +38,12 @@ struct YamlReader {
                           "one of the known keys (" + list + ")");
       }
     }
+  }
+  // The section under `key` (a mapping); absent, an empty one, so that each of its keys takes
+  // its default. (yaml-cpp throws its unnamed InvalidNode for a key looked up in an absent node.)
+  YAML::Node section(const YAML::Node& parent, const std::string& key) const {
+    const YAML::Node n = parent[key];
+    return n ? n : YAML::Node(YAML::NodeType::Map);
   }
   double number(const YAML::Node& n, const std::string& key, double fallback, double lo,
                 double hi) const {

@@ -30,4 +30,10 @@ std::vector<bool> free_modes(const SwimmerKind& kind);
 // Checks that an --init file fits the swimmer (mode count and types); throws with the reason.
 void check_fits(const SwimmerKind& kind, const GaitFile& init);
 
+// `optimize --init`: the search's start from a gait file, in `fluid` at `segments` links. A start
+// no body can take (EvaluationRefused) or one that does not fit the swimmer
+// (std::invalid_argument) is refused here, before the search spends its budget.
+GaitFile start_from_init(const SwimmerKind& kind, const FluidModel& fluid, int control_points,
+                         GaitFile init, int segments);
+
 }  // namespace swimbench::optimizer

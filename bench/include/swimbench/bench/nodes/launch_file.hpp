@@ -1,0 +1,18 @@
+#pragma once
+// A launch file (examples/sim.launch.yaml): the nodes the launcher starts, in order.
+#include <string>
+#include <vector>
+
+namespace swimbench::bench {
+
+struct LaunchEntry {
+  std::string name;
+  std::vector<std::string> command;  // program and arguments; "swimbench" is this binary
+  bool restart = true;
+  double delay = 0;  // seconds after launch before the first start
+};
+
+// Throws std::runtime_error naming the file and the entry's field for a file it cannot use.
+std::vector<LaunchEntry> read_launch_file(const std::string& path);
+
+}  // namespace swimbench::bench

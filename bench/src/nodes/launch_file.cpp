@@ -1,0 +1,49 @@
+#include "swimbench/bench/nodes/launch_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+
+namespace swimbench::bench {
+
+std::vector<LaunchEntry> read_launch_file(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": not a readable YAML file (" + e.what() + ")");
+  }
+  if (!root.IsMap() || !root["nodes"] || !root["nodes"].IsSequence() || root["nodes"].size() == 0) {
+    throw std::runtime_error(path + ": nodes: expected a non-empty list");
+  }
+  std::vector<LaunchEntry> nodes;
+  for (std::size_t i = 0; i < root["nodes"].size(); ++i) {
+    const YAML::Node n = root["nodes"][i];
+    const std::string at = path + ": nodes[" + std::to_string(i) + "]";
+    LaunchEntry node;
+    if (!n.IsMap()) throw std::runtime_error(at + ": expected a mapping (name, command, ...)");
+    if (!n["name"] || !n["name"].IsScalar())
+      throw std::runtime_error(at + ".name: expected a name");
+    node.name = n["name"].as<std::string>();
+    if (!n["command"] || !n["command"].IsSequence() || n["command"].size() == 0) {
+      throw std::runtime_error(at + ".command: expected a list [program, arguments...]");
+    }
+    for (const auto& a : n["command"]) {
+      if (!a.IsScalar())
+        throw std::runtime_error(at + ".command: expected words, not lists or maps");
+      node.command.push_back(a.as<std::string>());
+    }
+    try {
+      if (n["restart"]) node.restart = n["restart"].as<bool>();
+      if (n["delay"]) node.delay = n["delay"].as<double>();
+    } catch (const YAML::Exception&) {
+      throw std::runtime_error(at + ": restart must be true or false, delay a number of seconds");
+    }
+    if (!(node.delay >= 0 && node.delay <= 3600))
+      throw std::runtime_error(at + ".delay: expected seconds in [0, 3600]");
+    nodes.push_back(node);
+  }
+  return nodes;
+}
+
+}  // namespace swimbench::bench
