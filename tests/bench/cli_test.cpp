@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "run_cli.hpp"
 
@@ -89,26 +90,38 @@ TEST(Cli, GaitsTheModelCannotIntegrateAreRefusedWithStatusTwo) {
 // command's options; an unknown option exits 2 with the message on stderr and nothing on stdout
 // (a script reading stdout must never take an error for a result).
 TEST(Cli, EveryCommandAnswersHelpAndRefusesAnUnknownOption) {
+  // The commands a help text lists under "Subcommands:", one per line.
+  const auto listed = [](const std::string& help) {
+    std::vector<std::string> names;
+    const auto at = help.find("Subcommands:");
+    if (at == std::string::npos) return names;
+    std::istringstream lines(help.substr(at));
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::string name;
+      if (words >> name) names.push_back(name);
+    }
+    return names;
+  };
   const auto top = run("--help");
   ASSERT_EQ(top.status, 0) << top.err;
-  std::istringstream lines(top.out.substr(top.out.find("Subcommands:")));
-  std::string line;
-  std::getline(lines, line);
-  int commands = 0;
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string name;
-    if (!(words >> name)) continue;
-    ++commands;
+  std::vector<std::string> commands = listed(top.out);
+  int walked = 0;
+  for (std::size_t i = 0; i < commands.size(); ++i) {  // grows with each command's own commands
+    const std::string& name = commands[i];
+    ++walked;
     const auto help = run(name + " --help");
     EXPECT_EQ(help.status, 0) << name << ": " << help.err;
     EXPECT_NE(help.out.find("--help"), std::string::npos) << name;
+    for (const auto& sub : listed(help.out)) commands.push_back(name + " " + sub);
     const auto bad = run(name + " --no-such-option");
     EXPECT_EQ(bad.status, 2) << name;
     EXPECT_TRUE(bad.out.empty()) << name << ": " << bad.out;
     EXPECT_FALSE(bad.err.empty()) << name;  // CLI11 names a missing argument first, if any
   }
-  EXPECT_GE(commands, 18);
+  EXPECT_GE(walked, 24) << "the command line's own subcommands (can dump, calibrate tank) too";
 }
 
 TEST(Cli, BadArgumentsAndMissingFilesExitWithStatusTwo) {
