@@ -113,8 +113,9 @@ add_test(NAME lean_command_line
                  $<TARGET_FILE:swimbench-imaging>)
 set_tests_properties(lean_command_line PROPERTIES LABELS integration TIMEOUT 60)
 
-# libFuzzer: the plant, actuate, experiment and launch files, the calibration, and LCM messages
-# into their consumers, 20 s each (clang, its own ASan + UBSan: once, in the non-sanitizer build).
+# libFuzzer: the plant (read and simulated), actuate, experiment and launch files, the calibration,
+# LCM messages into their consumers, 20 s each (clang, its own ASan + UBSan: in the build without
+# sanitizers).
 # A longer run: tests/fuzz/run_fuzzers.sh tests/bench/fuzz/fuzzers.list 600 DIR build/lcmtypes
 if(NOT SWIMBENCH_SANITIZE)
   add_test(NAME bench_fuzz
