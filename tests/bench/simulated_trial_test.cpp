@@ -85,6 +85,19 @@ TEST(SimulatedTrial, ACameraThatGoesDarkAbortsTheTrialAtOnce) {
   EXPECT_LT(r.frames, 60 + 35);
 }
 
+// A dead tracker sends nothing, not even untracked frames, so the lost-frame count never runs;
+// the trial must still stop within a second of the silence instead of swimming on blind.
+TEST(SimulatedTrial, ATrackerThatFallsSilentAbortsTheTrialWithinASecond) {
+  SimulatedFaults f;
+  f.camera_silent_at_s = 2.5;  // half a cycle into the tracked window (it opens at 2 s)
+  const TrialResult r = run_simulated_trial(ideal_plant(), serpenoid_trial(),
+                                            {optimizer::Regime::Low, 2.0, 100.0}, f);
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(r.aborted);
+  EXPECT_NE(r.reason.find("tracking lost: no frame for 1.0 s"), std::string::npos) << r.reason;
+  // (The reason's figure is the silence when it stopped: a second, not the rest of the trial.)
+}
+
 TEST(SimulatedTrial, ALostBusVentsAndAbortsAsALostHeartbeat) {
   SimulatedFaults f;
   f.bus_cut_at_s = 2.5;

@@ -34,6 +34,7 @@ struct LcmTrialRunner::State {
   std::uint64_t status_at = 0;  // monotonic
   std::optional<swimbench_lcm::plant_truth_t> truth;
   std::vector<swimbench_lcm::body_state_t> bodies;  // since the last clear
+  std::uint64_t body_at = 0;                        // monotonic, the last BODY_STATE
   int undecodable = 0;
   explicit State(const std::string& url) : lcm(url), subs(lcm.getUnderlyingLCM()) {}
   void pump(int timeout_ms) {
@@ -59,7 +60,12 @@ LcmTrialRunner::LcmTrialRunner(LcmTrialSetup setup) : setup_(std::move(setup)) {
   s->subs.add<swimbench_lcm::plant_truth_t>(
       "PLANT_TRUTH", [s](const swimbench_lcm::plant_truth_t& m) { s->truth = m; }, bad);
   s->subs.add<swimbench_lcm::body_state_t>(
-      "BODY_STATE", [s](const swimbench_lcm::body_state_t& m) { s->bodies.push_back(m); }, bad);
+      "BODY_STATE",
+      [s](const swimbench_lcm::body_state_t& m) {
+        s->bodies.push_back(m);
+        s->body_at = drv::monotonic_now_us();
+      },
+      bad);
 }
 
 LcmTrialRunner::~LcmTrialRunner() = default;
@@ -104,6 +110,15 @@ class LcmRig : public TrialRig {
     start_mono_ = drv::monotonic_now_us();
     if (const std::string who = other_commander(); !who.empty())
       return "another commander holds the robot (" + who + "); the trial did not start";
+    // A tracker that is gone would leave the trial blind; one that publishes untracked frames
+    // is there (the trial's lost-frame rule judges those).
+    const std::uint64_t tracker_until = drv::monotonic_now_us() + 5000000;
+    while (drv::monotonic_now_us() - s_.body_at > 500000) {
+      if (drv::monotonic_now_us() > tracker_until)
+        return "the tracker is silent: no BODY_STATE for 0.5 s (is the camera or the tracker "
+               "running?)";
+      s_.pump(20);
+    }
     refused_at_start_ = s_.status ? s_.status->commands_refused_other_source : 0;
     start_rt_ = drv::realtime_now_us();
     start_mono_ = drv::monotonic_now_us();
@@ -175,14 +190,21 @@ class LcmRig : public TrialRig {
   }
 
  private:
-  // Safe setpoints from this trial's source, then the node's word on whom it follows.
+  // Safe setpoints from this trial's source, then the node's word on whom it follows. A
+  // commander that is gone (a run killed a moment ago) holds the node for at most 1.5 s after its
+  // last command (expiry and the node's hold), so the trial waits that long for it to lapse; one
+  // that still drives the robot (a plan running) keeps it, and the trial does not start.
   std::string other_commander() {
-    send(std::vector<double>(setup_.plant.plant.actuator_shapes.size(), 0.0));
-    const std::uint64_t sent = drv::monotonic_now_us();
-    while (drv::monotonic_now_us() < sent + 300000 && (!s_.status || s_.status_at < sent + 60000))
-      s_.pump(10);
-    if (!s_.status || s_.status->commander.empty() || s_.status->commander == source_) return "";
-    return s_.status->commander;
+    const std::uint64_t first = drv::monotonic_now_us();
+    for (;;) {
+      send(std::vector<double>(setup_.plant.plant.actuator_shapes.size(), 0.0));
+      const std::uint64_t sent = drv::monotonic_now_us();
+      while (drv::monotonic_now_us() < sent + 300000 && (!s_.status || s_.status_at < sent + 60000))
+        s_.pump(10);
+      if (!s_.status || s_.status->commander.empty() || s_.status->commander == source_) return "";
+      if (drv::monotonic_now_us() > first + 2000000) return s_.status->commander;
+      s_.pump(100);
+    }
   }
 
   double since_start(std::int64_t utime) const {

@@ -133,6 +133,7 @@ class SimulatedRig : public TrialRig {
     if (now_ < next_frame_) return;
     next_frame_ += frame_us_;
     if (!frames_wanted_ || !streaming) return;
+    if (faults_.camera_silent_at_s >= 0 && since_start(now_) >= faults_.camera_silent_at_s) return;
     if (camera_ == SimulatedCamera::Truth) return frames_.push_back(true_frame());
     const bool dark =
         faults_.camera_dark_at_s >= 0 && since_start(now_) >= faults_.camera_dark_at_s;

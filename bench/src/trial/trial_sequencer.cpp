@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 #include "swimbench/bench/trial/trial_measurement.hpp"
 
@@ -45,10 +47,15 @@ class Sequence {
       const double a = plan_.amplitude(spec_, cycles);
       rig_.send(host_.map.setpoints(spec_.modes, a * spec_.gait.shape(std::fmod(cycles, 1.0))));
     }
-    rig_.want_frames(cycles >= plan_.before && cycles < plan_.tracked_end);
+    wanted_ = cycles >= plan_.before && cycles < plan_.tracked_end;
+    if (wanted_ && !heard_) heard_ = t;
+    rig_.want_frames(wanted_);
     rig_.run_until(std::min(next_command_, t + 1e-3));
+    // Safe setpoints, no latched e-stop: the controller has vented itself (its watchdog, its
+    // fault state), and whether the node comes back is the actuate node's recovery policy's and
+    // the launcher's call, not the trial's; the next trial finds out whether the rig is ready.
     const std::string problem = rig_.actuator_problem();
-    if (!problem.empty()) return abort(r, problem, true);
+    if (!problem.empty()) return abort(r, problem, false);
     std::vector<double> truth_power;
     if (const auto truth = rig_.truth()) {
       truth_power = truth->actuator_power;
@@ -114,7 +121,19 @@ class Sequence {
   }
 
   bool take_frames(TrialResult& r) {
-    for (auto& f : rig_.take_frames()) {
+    std::vector<vision::TrackedFrame> frames = rig_.take_frames();
+    if (!frames.empty() && heard_) heard_ = rig_.clock();
+    // No frame at all, not even an untracked one: the camera or the tracker is gone, and the
+    // lost-frame count below would never start.
+    const double silence = std::max(1.0, spec_.max_lost_frames * host_.frame_interval);
+    if (wanted_ && heard_ && rig_.clock() - *heard_ > silence) {
+      char why[96];
+      std::snprintf(why, sizeof why,
+                    "tracking lost: no frame for %.1f s (is the camera or the tracker running?)",
+                    rig_.clock() - *heard_);
+      return abort(r, why, false);
+    }
+    for (auto& f : frames) {
       if (f.t < t0_ || f.t >= plan_.tracked_end * spec_.period_s) continue;
       tracked_.push_back(std::move(f));
       const vision::TrackedFrame& tf = tracked_.back();
@@ -140,6 +159,8 @@ class Sequence {
   std::vector<vision::TrackedFrame> tracked_;
   std::vector<optimizer::SE2> boundaries_;
   int lost_in_a_row_ = 0;
+  std::optional<double> heard_;  // when a frame last came, once frames were wanted
+  bool wanted_ = false;
   double work_ = 0.0, metered_ = 0.0, unmetered_ = 0.0, truth_work_ = 0.0, truth_metered_ = 0.0;
 };
 

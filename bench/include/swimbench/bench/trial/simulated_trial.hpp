@@ -24,9 +24,10 @@ namespace swimbench::bench {
 
 // Faults a test injects into the simulated plant (seconds from the start of the plan; < 0: none).
 struct SimulatedFaults {
-  double bus_cut_at_s = -1;      // no host frame reaches the robot from then on
-  double camera_dark_at_s = -1;  // the camera sees an empty tank from then on
-  bool robot_unpowered = false;  // the robot's board never boots: no controller answers
+  double bus_cut_at_s = -1;        // no host frame reaches the robot from then on
+  double camera_dark_at_s = -1;    // the camera sees an empty tank from then on
+  double camera_silent_at_s = -1;  // no frame reaches the host from then on (a dead tracker)
+  bool robot_unpowered = false;    // the robot's board never boots: no controller answers
 };
 
 // How the simulated camera sees the body: rendered and tracked as on the bench, or (for the
