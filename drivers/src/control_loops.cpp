@@ -4,6 +4,7 @@
 #include <sys/prctl.h>
 
 #include <algorithm>
+#include <bit>
 #include <cerrno>
 #include <cmath>
 #include <ctime>
@@ -34,29 +35,52 @@ void CandumpWriter::write(const CanFrame& frame, std::uint64_t timestamp_us) {
   out_ << format_candump_line(r) << '\n';
 }
 
-double LatenessStats::percentile(double p) const {
-  if (lateness_us.empty()) return 0.0;
-  std::vector<std::uint32_t> v = lateness_us;
-  const auto k = static_cast<std::size_t>(std::min<double>(
-      static_cast<double>(v.size() - 1), std::floor(p / 100.0 * static_cast<double>(v.size()))));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
+namespace {
+
+// Bins: one per microsecond below 1024 us; above, 64 per octave (the top six bits after the
+// leading one).
+int lateness_bin(std::uint32_t v) {
+  if (v < 1024) return static_cast<int>(v);
+  const int e = std::bit_width(v) - 1;  // 10..31
+  return 1024 + (e - 10) * 64 + static_cast<int>((v >> (e - 6)) & 63u);
 }
 
+double lateness_bin_floor(int bin) {
+  if (bin < 1024) return bin;
+  const int e = 10 + (bin - 1024) / 64, m = (bin - 1024) % 64;
+  return std::ldexp(1.0 + m / 64.0, e);
+}
+
+}  // namespace
+
+LatenessStats::LatenessStats() : bins_(kBins, 0) {}
+
 void LatenessStats::record(std::uint64_t late_us) {
-  if (lateness_us.size() < kMaxTicks)
-    lateness_us.push_back(static_cast<std::uint32_t>(std::min<std::uint64_t>(late_us, UINT32_MAX)));
+  const auto v = static_cast<std::uint32_t>(std::min<std::uint64_t>(late_us, UINT32_MAX));
+  ++bins_[static_cast<std::size_t>(lateness_bin(v))];
+  ++ticks_;
+  max_ = std::max(max_, v);
+}
+
+double LatenessStats::percentile(double p) const {
+  if (ticks_ == 0) return 0.0;
+  // The k-th smallest (from 0), as a sorted copy of every tick would give it.
+  const auto k = static_cast<std::uint64_t>(std::min<double>(
+      static_cast<double>(ticks_ - 1), std::floor(p / 100.0 * static_cast<double>(ticks_))));
+  if (k == ticks_ - 1) return max_;  // the largest is known exactly
+  std::uint64_t seen = 0;
+  for (int b = 0; b < kBins; ++b) {
+    seen += bins_[static_cast<std::size_t>(b)];
+    if (seen > k) return std::min<double>(lateness_bin_floor(b), max_);
+  }
+  return max_;
 }
 
 std::string LatenessStats::summary() const {
-  return std::to_string(lateness_us.size()) + " ticks, p50 " +
+  return std::to_string(ticks_) + " ticks, p50 " +
          std::to_string(static_cast<long>(percentile(50))) + " us, p99 " +
          std::to_string(static_cast<long>(percentile(99))) + " us, max " + std::to_string(max()) +
          " us";
-}
-
-std::uint32_t LatenessStats::max() const {
-  return lateness_us.empty() ? 0 : *std::max_element(lateness_us.begin(), lateness_us.end());
 }
 
 namespace {

@@ -73,6 +73,15 @@ if(NOT SWIMBENCH_SANITIZE)
   add_test(NAME rig_lost
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_lost_test.sh $<TARGET_FILE:swimbench>)
   set_tests_properties(rig_lost PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
+  # SIGKILL of the plant, actuate, the tracker and the run, and a tracker nobody restarts, each
+  # once during `run --nodes sim` (scripts/kill-matrix.sh prints the matrix; about 2 minutes).
+  add_test(NAME kill_matrix
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill-matrix.sh ${PROJECT_BINARY_DIR} 1)
+  set_tests_properties(kill_matrix PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
+  # The simulated set and back-to-back experiments for 2 minutes with a CPU hog on the plant's and
+  # the tracker's core: no node dies, grows (memory, descriptors) or misses its watchdog.
+  add_test(NAME soak COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/soak.sh 2 ${PROJECT_BINARY_DIR})
+  set_tests_properties(soak PROPERTIES LABELS integration TIMEOUT 400 RUN_SERIAL TRUE)
   add_test(NAME demo_report
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.sh $<TARGET_FILE:swimbench>)
   set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)

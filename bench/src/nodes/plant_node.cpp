@@ -37,24 +37,28 @@ namespace drv = swimbench::drivers;
 
 // Arrival times (the kernel's receive stamps) of the first command frame of each host tick: how
 // evenly the command stream reaches the robot, the host's loop and the transport in all. The
-// plant's own loop is left out: on the robot the controller is a separate device.
+// plant's own loop is left out: on the robot the controller is a separate device. The last
+// kKept intervals (five minutes at 200 Hz), in memory taken once at the start, so that a node
+// running for days does not grow.
 class CommandArrivals {
  public:
   explicit CommandArrivals(const drv::ProtocolConfig& p)
-      : id_((p.fd ? drv::kCommandFdBase : drv::kCommandBase) + p.node_id) {}
+      : id_((p.fd ? drv::kCommandFdBase : drv::kCommandBase) + p.node_id), intervals_(kKept, 0) {}
   void on_frame(const drv::CanFrame& f, std::uint64_t t_us) {
     if (f.id != id_ || f.len == 0 || (f.data[0] >> 4) != 0) return;
-    if (last_ != 0 && intervals_.size() < kMax)
-      intervals_.push_back(static_cast<double>(t_us - last_));
+    if (last_ != 0)
+      intervals_[seen_++ % kKept] =
+          static_cast<std::uint32_t>(std::min<std::uint64_t>(t_us - last_, UINT32_MAX));
     last_ = t_us;
   }
   void report(std::ostream& out) const {
-    if (intervals_.size() < 10) return;
-    std::vector<double> v = intervals_;
+    const std::size_t n = std::min(seen_, kKept);
+    if (n < 10) return;
+    std::vector<double> v(intervals_.begin(), intervals_.begin() + static_cast<std::ptrdiff_t>(n));
     std::sort(v.begin(), v.end());
     const double median = v[v.size() / 2];
     std::vector<double> dev;
-    for (double x : intervals_) dev.push_back(std::abs(x - median));
+    for (double x : v) dev.push_back(std::abs(x - median));
     std::sort(dev.begin(), dev.end());
     char line[200];
     std::snprintf(line, sizeof line,
@@ -66,10 +70,11 @@ class CommandArrivals {
   }
 
  private:
-  static constexpr std::size_t kMax = 2000000;  // about three hours at 200 Hz
+  static constexpr std::size_t kKept = 60000;
   std::uint32_t id_;
   std::uint64_t last_ = 0;
-  std::vector<double> intervals_;
+  std::size_t seen_ = 0;
+  std::vector<std::uint32_t> intervals_;
 };
 
 // One camera frame to render and publish, with the truth of the same instant.
@@ -317,7 +322,7 @@ int run_plant(const PlantNodeOptions& o) {
             << " not rendered in time), controller " << drv::describe(plant.controller().state())
             << " (" << drv::describe(plant.controller().vent_reason()) << ")\n";
   arrivals.report(std::cerr);
-  if (!physics_lateness.lateness_us.empty())
+  if (!physics_lateness.ticks() == 0)
     std::cerr << "physics tick lateness: " << physics_lateness.summary() << "\n";
   return 0;
 }

@@ -28,17 +28,25 @@ class CandumpWriter {
   std::string interface_;
 };
 
-struct LatenessStats {
-  std::vector<std::uint32_t> lateness_us;  // actual start of each tick minus its schedule
-  // One tick `late_us` after its schedule; at most kMaxTicks are kept (a day-long run at 1 kHz
-  // would otherwise grow without bound), each capped at UINT32_MAX.
-  static constexpr std::size_t kMaxTicks = 2000000;
+// Tick lateness in constant memory, so that a node running for days does not grow: exact below
+// 1024 us, within 1/64 (1.6 %) of the value above, the maximum exact.
+class LatenessStats {
+ public:
+  LatenessStats();
+  // One tick `late_us` after its schedule (capped at UINT32_MAX).
   void record(std::uint64_t late_us);
-  // Percentile (0..100) of the recorded lateness, microseconds.
+  std::uint64_t ticks() const { return ticks_; }
+  // Percentile (0..100) of the recorded lateness, microseconds (the lower edge of its bin).
   double percentile(double p) const;
-  std::uint32_t max() const;
+  std::uint32_t max() const { return max_; }
   // "N ticks, p50 A us, p99 B us, max C us".
   std::string summary() const;
+
+ private:
+  static constexpr int kExact = 1024, kSteps = 64, kBins = kExact + (32 - 10) * kSteps;
+  std::vector<std::uint64_t> bins_;
+  std::uint64_t ticks_ = 0;
+  std::uint32_t max_ = 0;
 };
 
 class ActuatorLoop {
