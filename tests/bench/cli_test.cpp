@@ -133,6 +133,20 @@ TEST(Cli, BadArgumentsAndMissingFilesExitWithStatusTwo) {
   EXPECT_EQ(run("evaluate " + kExamples).status, 2);  // a directory
 }
 
+// A directory name longer than any file system holds (255 bytes a component) is bad input,
+// named on stderr; it used to end in the catch-all's status 1.
+TEST(Cli, APathTooLongForTheFileSystemIsBadInput) {
+  const std::string dir = "/tmp/" + std::string(300, 'a');
+  for (const std::string& args :
+       {"report " + dir, "run " + kExamples + "/demo.yaml --out " + dir + " --resume",
+        "run " + kExamples + "/demo.yaml --out " + dir, "demo --out " + dir + "/x"}) {
+    const auto r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("File name too long"), std::string::npos) << args;
+    EXPECT_EQ(r.out.find("trial"), std::string::npos) << args;
+  }
+}
+
 TEST(Cli, ExamplesTableCoversEveryShippedSwimmer) {
   const auto r = run("examples --segments 200 --json");
   ASSERT_EQ(r.status, 0) << r.err;

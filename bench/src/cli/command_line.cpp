@@ -1,4 +1,5 @@
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "swimbench/bench/imaging_commands.hpp"
@@ -28,6 +29,10 @@ int run_command_line(CLI::App& app, int argc, char** argv, const int& status) {
   } catch (const swimbench::optimizer::EvaluationRefused& e) {
     std::cerr << "swimbench: refused: " << e.what() << "\n";
     return 2;  // an input the model will not integrate is bad input
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "swimbench: " << e.what() << "\n";
+    // A path no file system can hold is bad input; a disk that fails is a failure at run time.
+    return e.code() == std::errc::filename_too_long ? 2 : 1;
   } catch (const std::exception& e) {
     std::cerr << "swimbench: " << e.what() << "\n";
     return 1;
