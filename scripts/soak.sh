@@ -2,7 +2,8 @@
 # The soak: the simulated set (`swimbench launch`: plant, actuate, track) and closed-loop
 # experiments over LCM (`swimbench run --nodes sim`, one after another) for MINUTES, in a private
 # network namespace, with a CPU hog sharing the core that the plant and the tracker are pinned to.
-# It prints, per node, resident memory and open descriptors after the first trial and at the end,
+# It prints, per node, resident memory (the largest of the samples taken every 5 s in the first
+# and in the last quarter of the time after the first trial) and open descriptors,
 # the camera frames the tracker never got, the actuate node's command tick lateness and the
 # plant's physics tick lateness (p50, p99, max), and the trials run. It fails when a node dies, a
 # node's resident memory grows by 1 % or more, a node's descriptors grow, or a command tick is
@@ -42,7 +43,7 @@ taskset -pc "$core" "$hog" > /dev/null
 taskset -a -pc "$core" "${pid[plant]}" > /dev/null
 taskset -a -pc "$core" "${pid[track]}" > /dev/null
 
-sample() {  # LABEL: one line per process: label name rss_kB fds
+sample() {  # SECONDS: one line per process: seconds name rss_kB fds
   local n p
   for n in plant actuate track run; do
     p=${pid[$n]:-}
@@ -52,7 +53,7 @@ sample() {  # LABEL: one line per process: label name rss_kB fds
 }
 
 end=$((SECONDS + minutes * 60))
-experiments=0 sampled=0
+experiments=0 sampling=0 next_sample=0
 : > "$dir/trials.txt"
 while [ "$SECONDS" -lt "$end" ]; do
   experiments=$((experiments + 1))
@@ -60,13 +61,14 @@ while [ "$SECONDS" -lt "$end" ]; do
   "$swimbench" run "$dir/experiment.yaml" --out "$out" --nodes sim > "$out.out" 2> "$out.err" &
   pid[run]=$!
   while kill -0 "${pid[run]}" 2>/dev/null && [ "$SECONDS" -lt "$end" ]; do
-    if [ "$sampled" = 0 ] && [ -f "$out/trials.sqlite" ] && [ "$(trials_in "$out")" -ge 1 ]; then
-      sample start
-      sampled=1
+    # Every 5 s from the first trial on (a node's first moments are its start-up, not growth).
+    [ "$sampling" = 0 ] && [ "$(trials_in "$out")" -ge 1 ] && sampling=1
+    if [ "$sampling" = 1 ] && [ "$SECONDS" -ge "$next_sample" ]; then
+      sample "$SECONDS"
+      next_sample=$((SECONDS + 5))
     fi
     sleep 1
   done
-  [ "$sampled" = 1 ] && [ "$SECONDS" -ge "$end" ] && sample end
   kill -INT "${pid[run]}" 2>/dev/null || true
   rc=0
   wait "${pid[run]}" || rc=$?
@@ -84,21 +86,30 @@ fail = []
 for n in ("plant", "actuate", "track"):
     if re.search(r"\[launch\] %s (exited|killed)" % n, log):
         fail.append("the %s node died during the soak" % n)
+# Growth: the largest resident size in the last quarter of the sampled time against the largest
+# in the first quarter, so that the heap's churn (a few hundred kB up and down) is not taken
+# for growth, and a leak, which raises every later sample, is.
 samples = {}
 for line in open(d + "/samples.txt"):
-    label, name, rss, fds = line.split()
-    samples[(label, name)] = (int(rss), int(fds))
+    t, name, rss, fds = line.split()
+    samples.setdefault(name, []).append((int(t), int(rss), int(fds)))
 print("soak of %s minutes, CPU hog on the plant's and the tracker's core\n" % minutes)
-print("| process | resident at the first trial | at the end | growth | open fds (first, end) |")
+print("| process | resident, first quarter (max) | last quarter (max) | growth | open fds (first, last) |")
 print("|---|---|---|---|---|")
 for n in ("plant", "actuate", "track", "run"):
-    if ("start", n) not in samples or ("end", n) not in samples:
-        if n != "run": fail.append("no memory samples of %s" % n)
+    got = samples.get(n, [])
+    if len(got) < 2:
+        if n != "run": fail.append("too few memory samples of %s" % n)
         continue
-    (r0, f0), (r1, f1) = samples[("start", n)], samples[("end", n)]
+    t0, t1 = got[0][0], got[-1][0]
+    quarter = max(5, (t1 - t0) / 4)
+    r0 = max(r for t, r, _ in got if t <= t0 + quarter)
+    r1 = max(r for t, r, _ in got if t >= t1 - quarter)
+    f0, f1 = got[0][2], got[-1][2]
     growth = (r1 - r0) / r0
     print("| %s | %d kB | %d kB | %+.2f %% | %d, %d |" % (n, r0, r1, 100 * growth, f0, f1))
-    # The run keeps its experiment's trials in memory: reported, not judged.
+    # The run keeps its experiment's trials in memory, and each experiment is a new run:
+    # reported, not judged.
     if n != "run" and growth >= 0.01: fail.append("%s grew by %.2f %%" % (n, 100 * growth))
     if n != "run" and f1 > f0: fail.append("%s holds %d descriptors, %d after the first trial" % (n, f1, f0))
 def line_of(node, pattern):
