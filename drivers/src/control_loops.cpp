@@ -37,18 +37,22 @@ void CandumpWriter::write(const CanFrame& frame, std::uint64_t timestamp_us) {
 
 namespace {
 
-// Bins: one per microsecond below 1024 us; above, 64 per octave (the top six bits after the
+// Bins: one per microsecond below kExact us; above, kSteps per octave (the six bits after the
 // leading one).
+constexpr int kExact = 1024, kExactBits = 10, kSteps = 64, kStepBits = 6;
+constexpr int kBins = kExact + (32 - kExactBits) * kSteps;
+
 int lateness_bin(std::uint32_t v) {
-  if (v < 1024) return static_cast<int>(v);
-  const int e = std::bit_width(v) - 1;  // 10..31
-  return 1024 + (e - 10) * 64 + static_cast<int>((v >> (e - 6)) & 63u);
+  if (v < kExact) return static_cast<int>(v);
+  const int e = std::bit_width(v) - 1;  // kExactBits..31
+  return kExact + (e - kExactBits) * kSteps +
+         static_cast<int>((v >> (e - kStepBits)) & (kSteps - 1));
 }
 
 double lateness_bin_floor(int bin) {
-  if (bin < 1024) return bin;
-  const int e = 10 + (bin - 1024) / 64, m = (bin - 1024) % 64;
-  return std::ldexp(1.0 + m / 64.0, e);
+  if (bin < kExact) return bin;
+  const int e = kExactBits + (bin - kExact) / kSteps, m = (bin - kExact) % kSteps;
+  return std::ldexp(1.0 + static_cast<double>(m) / kSteps, e);
 }
 
 }  // namespace

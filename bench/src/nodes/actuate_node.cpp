@@ -244,7 +244,7 @@ int run_actuate(const ActuateOptions& o) {
   }
   a.client_.disable(drv::monotonic_now_us(), *transport);  // leave the robot vented
   std::cerr << "swimbench actuate: stopped (" << a.rejected_ << " messages refused)\n";
-  if (!lateness.ticks() == 0) std::cerr << "tick lateness: " << lateness.summary() << "\n";
+  if (lateness.ticks() > 0) std::cerr << "tick lateness: " << lateness.summary() << "\n";
   return 0;
 }
 

@@ -322,7 +322,7 @@ int run_plant(const PlantNodeOptions& o) {
             << " not rendered in time), controller " << drv::describe(plant.controller().state())
             << " (" << drv::describe(plant.controller().vent_reason()) << ")\n";
   arrivals.report(std::cerr);
-  if (!physics_lateness.ticks() == 0)
+  if (physics_lateness.ticks() > 0)
     std::cerr << "physics tick lateness: " << physics_lateness.summary() << "\n";
   return 0;
 }

@@ -43,8 +43,7 @@ class LatenessStats {
   std::string summary() const;
 
  private:
-  static constexpr int kExact = 1024, kSteps = 64, kBins = kExact + (32 - 10) * kSteps;
-  std::vector<std::uint64_t> bins_;
+  std::vector<std::uint64_t> bins_;  // counts per bin (control_loops.cpp)
   std::uint64_t ticks_ = 0;
   std::uint32_t max_ = 0;
 };
