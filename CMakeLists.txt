@@ -69,6 +69,10 @@ add_subdirectory(optimizer)
 add_subdirectory(drivers)
 add_subdirectory(vision)
 add_subdirectory(bench)
+# The Python module; not in a sanitizer build (an ASan module loads only into an ASan process).
+if(NOT SWIMBENCH_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 if(SWIMBENCH_BUILD_TESTS)
   enable_testing()

@@ -39,7 +39,23 @@ target_link_libraries(swimbench_cli PUBLIC swimbench::optimizer swimbench::drive
                                            swimbench::lcmtypes CLI11::CLI11 Threads::Threads
                                     PRIVATE swimbench_flags swimbench_opencv_draw)
 
+# The report's charting library (bench/assets/vega), carried inside the binary as strings.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(SWIMBENCH_VEGA ${CMAKE_CURRENT_SOURCE_DIR}/assets/vega)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/assets/embed_assets.py
+          ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp vega_js=${SWIMBENCH_VEGA}/vega.min.js
+          vega_lite_js=${SWIMBENCH_VEGA}/vega-lite.min.js
+          vega_embed_js=${SWIMBENCH_VEGA}/vega-embed.min.js
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/embed_assets.py ${SWIMBENCH_VEGA}/vega.min.js
+          ${SWIMBENCH_VEGA}/vega-lite.min.js ${SWIMBENCH_VEGA}/vega-embed.min.js
+  COMMENT "embedding the report's charting library")
+
 add_library(swimbench_cli_imaging STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  src/figures/interactive_charts.cpp
+  src/figures/figure_html.cpp
   src/cli/calibrate_command.cpp
   src/cli/track_command.cpp
   src/cli/render_command.cpp

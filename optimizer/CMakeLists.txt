@@ -17,8 +17,11 @@ add_library(swimbench_optimizer
   src/efficiency_gradient.cpp
   src/displacement_gradient_field.cpp
   src/measured_cost.cpp
+  src/result_json.cpp
 )
 add_library(swimbench::optimizer ALIAS swimbench_optimizer)
+# Position-independent: the Python module (python/) links it into a shared object.
+set_target_properties(swimbench_optimizer PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(swimbench_optimizer PUBLIC include)
 target_link_libraries(swimbench_optimizer
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -15,6 +15,8 @@ packages=(
   libyaml-cpp-dev      # the plant's configuration
   libsqlite3-dev sqlite3  # the trial store (sqlite3: to read it by hand)
   python3              # generated LCM modules decode logs in lab scripts (and a test)
+  python3-dev pybind11-dev python3-numpy  # the Python module (docs/python.md)
+  python3-pytest python3-pandas python3-matplotlib  # its tests, trials_frame, examples/analysis.py
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format
   clang libclang-rt-14-dev  # libFuzzer targets for the CAN decoders

@@ -17,6 +17,9 @@ add_subdirectory(optimizer)
 add_subdirectory(drivers)
 add_subdirectory(vision)
 add_subdirectory(bench)
+if(TARGET swimbench_python)
+  add_subdirectory(python)
+endif()
 
 # The code follows .clang-format (checked, not rewritten).
 find_program(CLANG_FORMAT clang-format)
@@ -26,6 +29,7 @@ if(CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.hpp
        ${PROJECT_SOURCE_DIR}/drivers/*.cpp ${PROJECT_SOURCE_DIR}/drivers/*.hpp
        ${PROJECT_SOURCE_DIR}/vision/*.cpp ${PROJECT_SOURCE_DIR}/vision/*.hpp
+       ${PROJECT_SOURCE_DIR}/python/*.cpp ${PROJECT_SOURCE_DIR}/python/*.hpp
        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
        ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${SWIMBENCH_SOURCES})

@@ -21,6 +21,13 @@ std::string to_string(Direction d) {
   return "x";
 }
 
+Direction parse_direction(const std::string& text) {
+  for (Direction d : {Direction::X, Direction::Y, Direction::Theta})
+    if (text == to_string(d)) return d;
+  throw std::invalid_argument("direction: expected \"x\", \"y\" or \"theta\", got \"" + text +
+                              "\"");
+}
+
 double component(const SE2& g, Direction d) {
   switch (d) {
     case Direction::X:

@@ -82,6 +82,9 @@ if(NOT SWIMBENCH_SANITIZE)
   # the tracker's core: no node dies, grows (memory, descriptors) or misses its watchdog.
   add_test(NAME soak COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/soak.sh 2 ${PROJECT_BINARY_DIR})
   set_tests_properties(soak PROPERTIES LABELS integration TIMEOUT 400 RUN_SERIAL TRUE)
+  add_test(NAME reproduce_page
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_page_test.sh $<TARGET_FILE:swimbench>)
+  set_tests_properties(reproduce_page PROPERTIES LABELS integration TIMEOUT 300)
   add_test(NAME demo_report
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_report_test.sh $<TARGET_FILE:swimbench>)
   set_tests_properties(demo_report PROPERTIES LABELS integration TIMEOUT 600)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -75,6 +76,87 @@ TEST(Cli, MalformedFilesExitWithStatusTwoAndNameTheField) {
 
 // Gait files a reader accepts but no body can swim: refused with the reason, promptly (before,
 // the first ran for minutes and the second ended in an integration failure with status 1).
+// A gait file's JSON on one line, with an id beside it (the batch answers carry it back).
+std::string batch_line(const std::string& file, const nlohmann::json& id) {
+  std::ifstream in(file);
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["id"] = id;
+  return doc.dump();
+}
+
+std::vector<nlohmann::json> answers(const std::string& out) {
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  return lines;
+}
+
+// `evaluate --batch`: one answer per non-blank line, in order, numbered by input line; a good
+// line answers exactly what `evaluate FILE --json` prints with the same options, a bad one an
+// error naming the field, and the lines after it are still answered.
+TEST(Cli, EvaluateBatchAnswersEveryLineAndNamesTheFieldOfABadOne) {
+  const std::string data = std::string(SWIMBENCH_TEST_DATA);
+  const fs::path input = fs::temp_directory_path() / ("batch-" + std::to_string(::getpid()));
+  std::string bad_number = batch_line(kExamples + "/two_mode_low_re.json", "bad");
+  bad_number.insert(bad_number.find("\"gait\":[[") + 9, "\"x\",");
+  {
+    std::ofstream f(input);
+    f << batch_line(kExamples + "/serpenoid_low_re_a6.5.json", "a") << "\n\n"  // lines 1, 2
+      << bad_number << "\n"                                                    // line 3
+      << "not json at all\n"                                                   // line 4
+      << batch_line(kExamples + "/three_link_low_re.json", 7) << "\n"          // line 5
+      << batch_line(data + "/refused/amplitude_1e6.json", "huge") << "\n"      // line 6
+      << "[1, 2]\n"                                                            // line 7
+      << batch_line(kExamples + "/serpenoid_high_re_a6.5.json", "last");       // line 8, no \n
+  }
+  const auto r = run("evaluate --batch --segments 37 --direction y", input.string());
+  fs::remove(input);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("4 of 7 lines refused"), std::string::npos) << r.err;
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 7u) << r.out;
+  const std::vector<int> lines = {1, 3, 4, 5, 6, 7, 8};
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i]["line"], lines[i]) << a[i];
+  const std::pair<std::size_t, std::string> good[] = {{0, "serpenoid_low_re_a6.5.json"},
+                                                      {3, "three_link_low_re.json"},
+                                                      {6, "serpenoid_high_re_a6.5.json"}};
+  for (const auto& [i, file] : good) {
+    const auto single =
+        run("evaluate " + kExamples + "/" + file + " --json --segments 37 --direction y");
+    ASSERT_EQ(single.status, 0) << single.err;
+    EXPECT_EQ(a[i]["evaluation"], nlohmann::json::parse(single.out)) << file;
+    EXPECT_FALSE(a[i].contains("error"));
+  }
+  EXPECT_EQ(a[0]["id"], "a");
+  EXPECT_EQ(a[3]["id"], 7);
+  EXPECT_EQ(a[1]["id"], "bad");
+  EXPECT_EQ(a[1]["error"]["field"], "gait[0][0]");
+  EXPECT_NE(a[1]["error"]["message"].get<std::string>().find("stdin line 3"), std::string::npos);
+  EXPECT_NE(a[2]["error"]["message"].get<std::string>().find("not valid JSON"), std::string::npos);
+  EXPECT_NE(a[4]["error"]["message"].get<std::string>().find("refused: "), std::string::npos);
+  EXPECT_EQ(a[5]["error"]["message"], "stdin line 7: expected an object, got array");
+}
+
+TEST(Cli, EvaluateBatchOfGoodGaitsExitsZeroAndFileAndBatchDoNotMix) {
+  const fs::path input = fs::temp_directory_path() / ("batch-ok-" + std::to_string(::getpid()));
+  {
+    std::ofstream f(input);
+    for (int i = 0; i < 3; ++i) f << batch_line(kExamples + "/two_mode_low_re.json", i) << "\n";
+  }
+  const auto r = run("evaluate --batch", input.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_EQ(answers(r.out).size(), 3u);
+  const auto both = run("evaluate --batch " + kExamples + "/two_mode_low_re.json", input.string());
+  fs::remove(input);
+  EXPECT_EQ(both.status, 2);
+  EXPECT_TRUE(both.out.empty());
+  EXPECT_NE(both.err.find("give no file"), std::string::npos) << both.err;
+  const auto none = run("evaluate --json");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("a gait file is required"), std::string::npos) << none.err;
+}
+
 TEST(Cli, GaitsTheModelCannotIntegrateAreRefusedWithStatusTwo) {
   for (const char* file : {"amplitude_1e6.json", "amplitude_1e300.json"}) {
     const auto r =
@@ -243,7 +325,40 @@ TEST(CliReproduce, LowReComparisonHasThePapersShape) {
     char magic[4] = {};
     f.read(magic, 4);
     EXPECT_EQ(std::string(magic + 1, 3), "PNG") << png;
+    EXPECT_TRUE(fs::exists(dir / fs::path(png).replace_extension(".json"))) << png;
   }
+  // The numbers beside the figures: the bars are the table's efficiencies, and every body drawn
+  // in the snapshots is one body length long (the body does not stretch: its chords add up to
+  // just under 1).
+  const auto data = [&](const char* name) {
+    std::ifstream f(dir / name);
+    return nlohmann::json::parse(f);
+  };
+  const auto bars = data("fig5_efficiency.json");
+  int matched = 0;
+  for (const auto& panel : bars["panels"])
+    for (const auto& bar : panel["bars"]) {
+      ASSERT_TRUE(eta.count(bar["swimmer"])) << bar;
+      EXPECT_DOUBLE_EQ(bar["efficiency"].get<double>(), eta[bar["swimmer"]]);
+      ++matched;
+    }
+  EXPECT_EQ(matched, 5);
+  const auto snapshots = data("fig7_snapshots_low.json");  // kept: the loop walks into it
+  for (const auto& swimmer : snapshots["swimmers"])
+    for (const auto& snap : swimmer["snapshots"]) {
+      double length = 0.0;
+      const auto& body = snap["body"];
+      for (std::size_t i = 1; i < body.size(); ++i)
+        length += std::hypot(body[i][0].get<double>() - body[i - 1][0].get<double>(),
+                             body[i][1].get<double>() - body[i - 1][1].get<double>());
+      // Chords between the nodes of a curved body of length 1: never longer, and at 40 segments
+      // short of it by (kappa h)^2 / 24 of each link, well under 1 %.
+      EXPECT_LE(length, 1.0 + 1e-9) << swimmer["title"];
+      EXPECT_GT(length, 0.99) << swimmer["title"];
+    }
+  const auto connection = data("fig3_connection.json");
+  EXPECT_EQ(connection["connection_x"].size(), 100u);
+  EXPECT_EQ(connection["connection_x"][0].size(), connection["s"].size());
   fs::remove_all(dir);
 }
 

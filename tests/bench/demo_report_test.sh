@@ -3,7 +3,8 @@
 # simulated plant, report) with a budget of 7 trials (open loop, one identification
 # trial per actuator, then the plan on the identified response) must beat the open-loop model optimum by
 # 15 %, write the summary the issue names, and a report that a real browser (Debian's headless
-# Chromium) renders with every figure. Usage: demo_report_test.sh SWIMBENCH
+# Chromium) renders with every figure, each an interactive chart (report_charts_check.py) with
+# its numbers beside it. Usage: demo_report_test.sh SWIMBENCH
 set -euo pipefail
 swimbench=$1
 dir=$(mktemp -d)
@@ -33,6 +34,36 @@ n=$(grep -o 'src="data:image/png;base64,' "$html" | wc -l)
 rows=$(grep -c '^<tr[^>]*><td>[0-9]' "$html")
 [ "$rows" -eq 8 ] || { echo "FAIL: $rows trial rows, expected 8 (7 and the plant optimum)"; exit 1; }
 "$swimbench" report "$dir/demo" --screenshot "$dir/page.png" > "$dir/report.out"
+# The numbers behind every figure, beside it; the learning curve's against the store as read by
+# sqlite3 (its best so far recomputed here), the scatter's likewise.
+python3 - "$dir/demo" <<'PY'
+import json, math, os, sqlite3, sys
+d = sys.argv[1]
+pngs = sorted(f for f in os.listdir(d + "/figures") if f.endswith(".png"))
+if len(pngs) != 4: sys.exit("FAIL: %d figures" % len(pngs))
+for f in pngs:
+    if not os.path.exists(d + "/figures/" + f[:-4] + ".json"): sys.exit("FAIL: no data beside " + f)
+    if ('href="figures/%s.json"' % f[:-4]) not in open(d + "/report.html").read(): sys.exit("FAIL: no link to %s's data" % f)
+rows = sqlite3.connect(d + "/trials.sqlite").execute(
+    "SELECT trial, kind, valid, efficiency, predicted FROM trials ORDER BY trial").fetchall()
+curve = json.load(open(d + "/figures/learning_curve.json"))
+if len(curve["trials"]) != len(rows): sys.exit("FAIL: learning curve has %d trials, store %d" % (len(curve["trials"]), len(rows)))
+sign = 1 if all(t["efficiency_along_travel"] * (e or 0) >= 0 for t, (_, _, _, e, _) in zip(curve["trials"], rows)) else -1
+best = -math.inf
+for t, (i, kind, valid, eff, _) in zip(curve["trials"], rows):
+    if (t["trial"], t["kind"], t["valid"]) != (i, kind, bool(valid)): sys.exit("FAIL: curve row %r, store %r" % (t, (i, kind, valid)))
+    if abs(t["efficiency_along_travel"] - sign * eff) > 1e-12 * abs(eff): sys.exit("FAIL: trial %d efficiency" % i)
+    if valid and kind != "plant-optimum":
+        best = max(best, sign * eff)
+        if abs(t["best_so_far"] - best) > 1e-12 * abs(best): sys.exit("FAIL: trial %d best so far %r, %r" % (i, t["best_so_far"], best))
+scatter = json.load(open(d + "/figures/measured_vs_predicted.json"))["points"]
+want = [(i, eff, p) for i, _, valid, eff, p in rows if valid and p is not None and math.isfinite(p)]
+if [(p["trial"], p["measured"], p["predicted"]) for p in scatter] != want: sys.exit("FAIL: the scatter's points are not the store's")
+print("figure data: 4 JSON files, the learning curve and the scatter match the store")
+PY
+# The interactive charts, drawn by a real browser: every chart's marks as its data calls for, and
+# a quiet console.
+python3 "$(dirname "$0")/report_charts_check.py" "$dir/demo/report.html" "$dir/demo/figures"
 info=$(file "$dir/page.png")
 echo "$info"
 case "$info" in *"PNG image data, 1200 x 3400"*) ;; *) echo "FAIL: not a 1200 x 3400 PNG"; exit 1;; esac

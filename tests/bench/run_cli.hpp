@@ -17,12 +17,13 @@ struct Run {
   std::string out, err;
 };
 
-inline Run run(const std::string& args) {
+// `input`: a file the command reads as its standard input (default: none, /dev/null).
+inline Run run(const std::string& args, const std::string& input = "/dev/null") {
   static int counter = 0;
   const fs::path base = fs::temp_directory_path() / ("swimbench-cli-" + std::to_string(::getpid()) +
                                                      "-" + std::to_string(counter++));
   const std::string cmd = std::string(SWIMBENCH_BINARY) + " " + args + " >" + base.string() +
-                          ".out 2>" + base.string() + ".err </dev/null";
+                          ".out 2>" + base.string() + ".err <" + input;
   const int raw = std::system(cmd.c_str());
   auto slurp = [](const std::string& p) {
     std::ifstream in(p);

@@ -5,14 +5,9 @@
 
 namespace swimbench::bench {
 
-using nlohmann::json;
 using namespace swimbench::optimizer;
 
 namespace {
-json pose(const SE2& g) {
-  return {{"x", g.x()}, {"y", g.y()}, {"theta", g.theta()}};
-}
-
 std::string fmt(const char* f, double a, double b, double c) {
   char buf[160];
   std::snprintf(buf, sizeof buf, f, a, b, c);
@@ -24,20 +19,6 @@ std::string num(double a) {
   return buf;
 }
 }  // namespace
-
-json evaluation_json(const Evaluation& e, const FluidModel& fluid,
-                     const EvaluationOptions& options) {
-  return {{"displacement", pose(e.displacement)},
-          {"lie_bracket_estimate", pose(e.lie_bracket_estimate)},
-          {"cost", e.cost},
-          {"efficiency", e.efficiency},
-          {"direction", to_string(e.direction)},
-          {"re", fluid.name()},
-          {"segments", e.segments},
-          {"time_samples", e.time_samples},
-          {"tolerance", options.tolerance},
-          {"integration_steps", e.integration_steps}};
-}
 
 void print_evaluation(std::ostream& os, const Evaluation& e, const GaitFile& file) {
   std::string modes;

@@ -1,16 +1,14 @@
 #pragma once
-// One evaluation as the commands print it (evaluate, examples, optimize): a table, or the JSON
-// object of formats.md.
-#include <nlohmann/json.hpp>
+// One evaluation as the commands print it (evaluate, examples, optimize): the table; the JSON
+// object of formats.md is the optimizer's (result_json.hpp).
 #include <ostream>
 
 #include "swimbench/optimizer/evaluation.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
+#include "swimbench/optimizer/result_json.hpp"
 
 namespace swimbench::bench {
 
-nlohmann::json evaluation_json(const optimizer::Evaluation& e, const optimizer::FluidModel& fluid,
-                               const optimizer::EvaluationOptions& options);
 void print_evaluation(std::ostream& os, const optimizer::Evaluation& e,
                       const optimizer::GaitFile& file);
 

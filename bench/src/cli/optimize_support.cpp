@@ -13,31 +13,6 @@ namespace swimbench::bench {
 using nlohmann::json;
 using namespace swimbench::optimizer;
 
-Direction parse_direction(const std::string& d) {
-  if (d == "y") return Direction::Y;
-  if (d == "theta") return Direction::Theta;
-  return Direction::X;
-}
-
-json result_json(const OptimizationResult& r, const std::string& swimmer) {
-  const auto& e = r.evaluation;
-  return {
-      {"swimmer", swimmer},
-      {"direction", to_string(e.direction)},
-      {"efficiency", e.efficiency},
-      {"displacement",
-       {{"x", e.displacement.x()}, {"y", e.displacement.y()}, {"theta", e.displacement.theta()}}},
-      {"cost", e.cost},
-      {"min_distance", r.min_distance},
-      {"iterations", r.iterations},
-      {"evaluations", r.evaluations},
-      {"seconds", r.seconds},
-      {"algorithm", r.algorithm},
-      {"termination", r.termination},
-      {"gradient", r.gradient},
-      {"segments", e.segments}};
-}
-
 int run_optimize(const OptimizeRequest& req, std::ostream& out, std::ostream& err,
                  OptimizationResult* result) {
   SwimmerKind kind;

@@ -20,9 +20,6 @@ struct OptimizeRequest {
   std::function<void()> search_done;  // called when the search returns (ends a progress line)
 };
 
-optimizer::Direction parse_direction(const std::string& d);
-nlohmann::json result_json(const optimizer::OptimizationResult& r, const std::string& swimmer);
-
 // Validates, optimises, writes `out` atomically. Returns the exit status (0, 2 bad input, 1).
 int run_optimize(const OptimizeRequest& req, std::ostream& out, std::ostream& err,
                  optimizer::OptimizationResult* result = nullptr);

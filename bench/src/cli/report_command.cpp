@@ -19,6 +19,8 @@
 #include <sstream>
 
 #include "../figures/experiment_figures.hpp"
+#include "../figures/figure_html.hpp"
+#include "../figures/interactive_charts.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/imaging_commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
@@ -71,49 +73,6 @@ std::string file_url(const std::filesystem::path& p) {
 namespace fs = std::filesystem;
 namespace opt = swimbench::optimizer;
 using nlohmann::json;
-
-std::string base64(const std::string& in) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  std::size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8) |
-                       static_cast<unsigned char>(in[i + 2]);
-    for (int s : {18, 12, 6, 0}) out += k[(v >> s) & 63];
-  }
-  if (i < in.size()) {
-    unsigned v = static_cast<unsigned char>(in[i]) << 16;
-    if (i + 1 < in.size()) v |= static_cast<unsigned char>(in[i + 1]) << 8;
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
-
-std::string read_all(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
 
 std::string num(double v, const char* f = "%.4f") {
   if (!std::isfinite(v)) return "&ndash;";
@@ -322,25 +281,18 @@ void trial_table(const std::vector<TrialView>& views, std::ostream& h) {
   h << "</table>\n";
 }
 
-// The page: summary, the figures embedded as PNG data, the trial table.
+// The page: summary, the figures as interactive charts (the PNG beside each, folded), the trial
+// table.
 std::string render_html(const ReportData& d, const Figures& figures, const fs::path& dir,
                         const fs::path& to) {
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-    << "<title>swimbench experiment " << escape(dir.filename().string()) << "</title><style>"
-    << "body{font-family:sans-serif;margin:2em;color:#222;max-width:1100px}"
-    << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
-    << "text-align:right}th{background:#eee}td.l{text-align:left}tr.invalid{color:#b00}"
-    << "figure{margin:1.5em 0}figcaption{font-size:90%;color:#555}</style></head><body>\n";
+  h << page_head("swimbench experiment " + dir.filename().string());
   h << "<h1>swimbench experiment: " << escape(fs::absolute(dir).filename().string()) << "</h1>\n";
   h << "<p>swimbench " << escape(d.version) << "; configuration " << escape(d.config)
     << "</p>\n<h2>Summary</h2>\n";
   summary_table(d.summary, h);
-  for (const auto& [file, caption] : figures) {
-    h << "<figure><img alt=\"" << file << "\" src=\"data:image/png;base64,"
-      << base64(read_all(to / "figures" / file)) << "\"><figcaption>" << escape(caption)
-      << "</figcaption></figure>\n";
-  }
+  for (const auto& [file, caption] : figures)
+    h << figure_html(to / "figures", file, caption, "figures/");
   trial_table(d.views, h);
   h << "<p>Efficiency: displacement per cycle (tracked, body lengths, forward) over the "
        "cost of the measured curvature field with the model's reduced metric. Truth: the "
@@ -349,31 +301,14 @@ std::string render_html(const ReportData& d, const Figures& figures, const fs::p
   return h.str();
 }
 
-// Written beside, then renamed over: a reader never sees half a page.
-bool write_atomically(const fs::path& page, const std::string& text) {
-  const fs::path tmp = page.string() + ".tmp";
-  std::ofstream f(tmp);
-  f << text;
-  f.close();
-  if (!f) {
-    std::cerr << "swimbench report: cannot write " << tmp.string() << "\n";
-    return false;
-  }
-  fs::rename(tmp, page);
-  return true;
-}
-
 // Debian's Chromium, headless: what an operator's browser shows, without a display. Its
 // arguments go as a vector, never through a shell, so any path works.
 bool take_screenshot(const fs::path& page, const std::string& screenshot) {
-  const std::vector<std::string> cmd = {"chromium",
-                                        "--headless",
-                                        "--no-sandbox",
-                                        "--disable-gpu",
-                                        "--hide-scrollbars",
-                                        "--window-size=1200,3400",
-                                        "--screenshot=" + fs::absolute(screenshot).string(),
-                                        file_url(fs::absolute(page))};
+  const std::vector<std::string> cmd = {
+      "chromium", "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+      // time for the charts to draw before the shot
+      "--virtual-time-budget=10000", "--window-size=1200,3400",
+      "--screenshot=" + fs::absolute(screenshot).string(), file_url(fs::absolute(page))};
   if (run_quietly(cmd) == 0 && fs::exists(screenshot)) return true;
   std::cerr << "swimbench report: the headless browser could not take the screenshot "
                "(is chromium installed?)\n";
@@ -396,7 +331,12 @@ int make_report(const fs::path& dir, const fs::path& to, const std::string& scre
   }
   const Figures figures = render_figures(d, dir, to);
   const fs::path page = to / "report.html";
-  if (!write_atomically(page, render_html(d, figures, dir, to))) return 1;
+  try {
+    write_text_file(page, render_html(d, figures, dir, to));
+  } catch (const std::exception& e) {
+    std::cerr << "swimbench report: " << e.what() << "\n";
+    return 1;
+  }
   out << "report: " << fs::absolute(page).string() << " (figures in " << (to / "figures").string()
       << ")\n";
   if (screenshot.empty()) return 0;

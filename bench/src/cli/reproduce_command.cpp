@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../figures/figure_html.hpp"
 #include "../figures/paper_figures.hpp"
 #include "optimize_support.hpp"
 #include "swimbench/bench/commands.hpp"
@@ -200,6 +201,35 @@ void draw_figures(const ReproduceArgs& a, const std::vector<Row>& rows,
                          a.segments);
 }
 
+// reproduce.html beside the figures: the table and every figure as an interactive chart.
+void write_page(const fs::path& dir, const json& report) {
+  std::ostringstream h;
+  h << page_head("swimbench reproduce") << "<h1>The paper's comparison</h1>\n<table><tr>"
+    << "<th>Re</th><th>swimmer</th><th>efficiency</th><th>of the best</th><th>seconds</th>"
+    << "<th>file</th></tr>\n";
+  for (const auto& r : report["table"]) {
+    char cells[128];
+    std::snprintf(cells, sizeof cells, "<td>%.5f</td><td>%.4f</td><td>%.1f</td>",
+                  r["efficiency"].get<double>(), r["normalised"].get<double>(),
+                  r["seconds"].get<double>());
+    h << "<tr><td class=\"l\">" << escape(r["re"].get<std::string>()) << "</td><td class=\"l\">"
+      << escape(r["swimmer"].get<std::string>()) << "</td>" << cells << "<td class=\"l\">"
+      << escape(r["file"].get<std::string>()) << "</td></tr>\n";
+  }
+  h << "</table>\n";
+  const std::pair<const char*, const char*> figures[] = {
+      {"fig5_efficiency.png", "Each swimmer's optimal efficiency (paper, Fig. 5)."},
+      {"fig6_curvature_low.png", "Curvature fields of the low-Re optima (Fig. 6)."},
+      {"fig6_curvature_high.png", "Curvature fields of the high-Re optima (Fig. 6)."},
+      {"fig7_snapshots_low.png", "The low-Re optima over one period (Fig. 7)."},
+      {"fig7_snapshots_high.png", "The high-Re optima over one period (Fig. 7)."},
+      {"fig3_connection.png", "The two-mode optimum's local connection over (s, t) (Fig. 3)."}};
+  for (const auto& [png, caption] : figures)
+    if (fs::exists(dir / png)) h << figure_html(dir, png, caption, "");
+  h << "</body></html>\n";
+  write_text_file(dir / "reproduce.html", h.str());
+}
+
 int reproduce(ReproduceArgs a) {
   if (a.quick) {
     a.segments = 40;
@@ -233,6 +263,12 @@ int reproduce(ReproduceArgs a) {
   report["total_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_json_file(fs::path(a.out) / "reproduce.json", report);
+  try {
+    write_page(a.out, report);
+  } catch (const std::exception& e) {
+    std::cerr << "swimbench reproduce: " << e.what() << "\n";
+    return 1;
+  }
   std::printf("total %.1f s; table, gait files and figures in %s\n",
               report["total_seconds"].get<double>(), a.out.c_str());
   return 0;

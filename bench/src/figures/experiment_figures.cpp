@@ -88,8 +88,14 @@ void learning_curve(const std::string& path, const std::vector<StoredTrial>& tri
   ax.draw(img, "trial", "measured efficiency (direction of travel)");
   double best = -std::numeric_limits<double>::infinity();
   cv::Point last(-1, -1);
+  nlohmann::json rows = nlohmann::json::array();
   for (const auto& t : trials) {
     const double x = t.index + 1;
+    rows.push_back({{"trial", t.index},
+                    {"kind", describe(t.kind)},
+                    {"valid", t.valid},
+                    {"efficiency_along_travel", sign * t.efficiency},
+                    {"best_so_far", nullptr}});
     if (!t.valid) {
       const cv::Point p = ax.at(x, lo);
       cv::drawMarker(img, p + cv::Point(0, -8), kInvalid, cv::MARKER_TILTED_CROSS, 12, 2);
@@ -99,6 +105,7 @@ void learning_curve(const std::string& path, const std::vector<StoredTrial>& tri
     cv::circle(img, ax.at(x, v), 5, colour_of(t.kind), cv::FILLED, cv::LINE_AA);
     if (t.kind == TrialKind::kPlantOptimum) continue;
     best = std::max(best, v);
+    rows.back()["best_so_far"] = best;
     const cv::Point p = ax.at(x, best);
     if (last.x >= 0) {
       cv::line(img, last, {p.x, last.y}, kInk, 2, cv::LINE_AA);
@@ -121,6 +128,10 @@ void learning_curve(const std::string& path, const std::vector<StoredTrial>& tri
   text(img, "plant optimum and", {600, 206}, 0.4);
   text(img, "95 % of it (grey)", {600, 222}, 0.4);
   save(path, img);
+  save_data(path, {{"trials", rows},
+                   {"open_loop", open_loop},
+                   {"plant_optimum", sign * plant_optimum},
+                   {"target_fraction_of_plant_optimum", kTargetOfPlantOptimum}});
 }
 
 void measured_against_predicted(const std::string& path, const std::vector<StoredTrial>& trials) {
@@ -146,6 +157,14 @@ void measured_against_predicted(const std::string& path, const std::vector<Store
   text(img, "dashed line:", {420, 170}, 0.4);
   text(img, "measured = predicted", {420, 186}, 0.4);
   save(path, img);
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& t : trials)
+    if (t.valid && std::isfinite(t.predicted_efficiency))
+      points.push_back({{"trial", t.index},
+                        {"kind", describe(t.kind)},
+                        {"predicted", t.predicted_efficiency},
+                        {"measured", t.efficiency}});
+  save_data(path, {{"points", points}});
 }
 
 void field_panels(const std::string& path, const std::vector<FieldPanel>& panels) {
@@ -179,6 +198,13 @@ void field_panels(const std::string& path, const std::vector<FieldPanel>& panels
   text(img, "Curvature kappa(s, phase): what the host commanded and what the camera measured",
        {20, 22}, 0.5);
   save(path, img);
+  nlohmann::json data = {{"rows", "phase of the cycle"},
+                         {"columns", "s, tail (0) to head (1)"},
+                         {"unit", "1/L"},
+                         {"panels", nlohmann::json::array()}};
+  for (const auto& p : panels)
+    data["panels"].push_back({{"title", p.title}, {"curvature", matrix_json(p.field)}});
+  save_data(path, data);
 }
 
 void trajectories(const std::string& path, const Tank& tank,
@@ -215,6 +241,19 @@ void trajectories(const std::string& path, const Tank& tank,
        {20, 24}, 0.5);
   legend(img, {50, h + 75}, keys);
   save(path, img);
+  nlohmann::json data = {
+      {"tank_m", {{"x", {tank.x_min, tank.x_max}}, {"y", {tank.y_min, tank.y_max}}}},
+      {"traces", nlohmann::json::array()}};
+  for (const auto& tr : traces) {
+    nlohmann::json t = nlohmann::json::array(), x = t, y = t;
+    for (const auto& q : tr.points) {
+      t.push_back(q[0]);
+      x.push_back(q[1]);
+      y.push_back(q[2]);
+    }
+    data["traces"].push_back({{"label", tr.label}, {"t_s", t}, {"x_m", x}, {"y_m", y}});
+  }
+  save_data(path, data);
 }
 
 }  // namespace swimbench::bench

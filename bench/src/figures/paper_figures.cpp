@@ -44,6 +44,14 @@ void efficiency_bars(const std::string& path, const std::vector<std::string>& ti
     text(img, "efficiency / best (raw above bars)", {x0, y0 + h + 45}, 0.42);
   }
   save(path, img);
+  nlohmann::json data = {{"panels", nlohmann::json::array()}};
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    nlohmann::json bars = nlohmann::json::array();
+    for (const auto& bar : panels[p])
+      bars.push_back({{"swimmer", bar.label}, {"efficiency", bar.raw}, {"of_best", bar.value}});
+    data["panels"].push_back({{"title", titles[p]}, {"bars", bars}});
+  }
+  save_data(path, data);
 }
 
 void curvature_fields(const std::string& path, const std::vector<std::string>& titles,
@@ -64,13 +72,23 @@ void curvature_fields(const std::string& path, const std::vector<std::string>& t
       "curvature: red > 0, black < 0, full scale " + fmt("%.2f", peak) + " 1/L; t down, one period",
       {60, h + 95}, 0.45);
   save(path, img);
+  nlohmann::json data = {{"rows", "t_k = k / 100"},
+                         {"columns", "s_j = j / 99"},
+                         {"unit", "1/L"},
+                         {"panels", nlohmann::json::array()}};
+  for (std::size_t i = 0; i < files.size(); ++i)
+    data["panels"].push_back({{"title", titles[i]}, {"curvature", matrix_json(fields[i])}});
+  save_data(path, data);
 }
 
 void swimmer_snapshots(const std::string& path, const std::vector<std::string>& titles,
                        const std::vector<GaitFile>& files, int segments) {
   const int frames = 8, cw = 130, rh = 150;
   cv::Mat img(rh * static_cast<int>(files.size()) + 30, cw * frames + 150, CV_8UC3, kWhite);
+  nlohmann::json data = {{"frame", "the reported frame (conventions.md), L"},
+                         {"swimmers", nlohmann::json::array()}};
   for (std::size_t r = 0; r < files.size(); ++r) {
+    nlohmann::json snapshots = nlohmann::json::array();
     const auto& f = files[r];
     const SwimmerModel model(f.modes, f.fluid, segments);
     const Gait gait = f.make_gait();
@@ -92,6 +110,13 @@ void swimmer_snapshots(const std::string& path, const std::vector<std::string>& 
         return cv::Point(static_cast<int>(centre.x + scale * q.x()),
                          static_cast<int>(centre.y - scale * q.y()));
       };
+      nlohmann::json body = nlohmann::json::array(), normal_force = nlohmann::json::array();
+      for (int n = 0; n < model.node_count(); ++n) {
+        const Eigen::Vector2d q = inv.act(shape.point[n]);
+        body.push_back({q.x(), q.y()});
+        normal_force.push_back(-mu(1) * v(1, n));
+      }
+      snapshots.push_back({{"t", t}, {"body", body}, {"normal_force_density", normal_force}});
       for (int n = 0; n < model.node_count(); n += 4) {
         // Fin: the normal drag (low Re) or normal momentum (high Re) density, negated, on the
         // segment.
@@ -110,8 +135,10 @@ void swimmer_snapshots(const std::string& path, const std::vector<std::string>& 
       if (r == 0)
         text(img, "t=" + fmt("%.3f", t) + "T", {static_cast<int>(centre.x) - 30, 14}, 0.4);
     }
+    data["swimmers"].push_back({{"title", titles[r]}, {"snapshots", snapshots}});
   }
   save(path, img);
+  save_data(path, data);
 }
 
 void connection_field_map(const std::string& path, const std::string& title, const GaitFile& f,
@@ -144,6 +171,14 @@ void connection_field_map(const std::string& path, const std::string& title, con
   text(img, title + "   (red > 0, black < 0; right: where bending more raises the displacement)",
        {50, h + 95}, 0.45);
   save(path, img);
+  nlohmann::json s_nodes = nlohmann::json::array();
+  for (int n = 0; n < model.node_count(); ++n) s_nodes.push_back(model.nodes()[n]);
+  save_data(path, {{"title", title},
+                   {"rows", "t_k = k / " + std::to_string(nt)},
+                   {"s", s_nodes},
+                   {"connection_x", matrix_json(ax)},
+                   {"forward_speed_made", matrix_json(flux)},
+                   {"displacement_gradient", matrix_json(grad.field)}});
 }
 
 }  // namespace swimbench::bench

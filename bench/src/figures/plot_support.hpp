@@ -9,8 +9,21 @@
 #include <string>
 
 #include <Eigen/Core>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "swimbench/bench/trial/trial_details.hpp"  // matrix_json
+#include "swimbench/optimizer/gait_file.hpp"
 
 namespace swimbench::bench::plot {
+
+// The numbers a figure draws, as JSON beside its PNG (the same name, .json), so that a lab can
+// replot or check them; `figure` names it. Non-finite numbers are written as null.
+inline void save_data(const std::string& png_path, nlohmann::json data) {
+  std::filesystem::path p(png_path);
+  data["figure"] = p.stem().string();
+  optimizer::write_json_file(p.replace_extension(".json"), data);
+}
 
 inline const cv::Scalar kInk(30, 30, 30), kGrid(210, 210, 210), kWhite(255, 255, 255);
 inline constexpr auto kFont = cv::FONT_HERSHEY_SIMPLEX;

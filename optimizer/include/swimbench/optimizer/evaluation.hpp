@@ -13,6 +13,8 @@ namespace swimbench::optimizer {
 
 enum class Direction { X, Y, Theta };
 std::string to_string(Direction d);
+// "x", "y" or "theta"; throws std::invalid_argument naming the text otherwise.
+Direction parse_direction(const std::string& text);
 double component(const SE2& g, Direction d);
 
 // An input the model will not integrate: a body shape no robot takes, or more work than the
