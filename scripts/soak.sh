@@ -2,8 +2,9 @@
 # The soak: the simulated set (`swimbench launch`: plant, actuate, track) and closed-loop
 # experiments over LCM (`swimbench run --nodes sim`, one after another) for MINUTES, in a private
 # network namespace, with a CPU hog sharing the core that the plant and the tracker are pinned to.
-# It prints, per node, resident memory (the largest of the samples taken every 5 s in the first
-# and in the last quarter of the time after the first trial) and open descriptors,
+# It prints, per node, resident memory (the lowest of the samples taken every 2 s in the first
+# and in the last quarter of the time after the first trial: the floor, which a leak raises and
+# the frames a node holds for a moment do not) and open descriptors,
 # the camera frames the tracker never got, the actuate node's command tick lateness and the
 # plant's physics tick lateness (p50, p99, max), and the trials run. It fails when a node dies, a
 # node's resident memory grows by 1 % or more, a node's descriptors grow, or a command tick is
@@ -43,12 +44,13 @@ taskset -pc "$core" "$hog" > /dev/null
 taskset -a -pc "$core" "${pid[plant]}" > /dev/null
 taskset -a -pc "$core" "${pid[track]}" > /dev/null
 
-sample() {  # SECONDS: one line per process: seconds name rss_kB fds
+sample() {  # SECONDS: one line per process: seconds name rss_kB fds anon_kB
   local n p
   for n in plant actuate track run; do
     p=${pid[$n]:-}
     [ -n "$p" ] && [ -d "/proc/$p" ] || continue
-    echo "$1 $n $(awk '/^VmRSS/ {print $2}' "/proc/$p/status") $(ls "/proc/$p/fd" | wc -l)"
+    echo "$1 $n $(awk '/^VmRSS/ {print $2}' "/proc/$p/status") $(ls "/proc/$p/fd" | wc -l)" \
+      "$(awk '/^RssAnon/ {print $2}' "/proc/$p/status")"
   done >> "$dir/samples.txt"
 }
 
@@ -61,11 +63,11 @@ while [ "$SECONDS" -lt "$end" ]; do
   "$swimbench" run "$dir/experiment.yaml" --out "$out" --nodes sim > "$out.out" 2> "$out.err" &
   pid[run]=$!
   while kill -0 "${pid[run]}" 2>/dev/null && [ "$SECONDS" -lt "$end" ]; do
-    # Every 5 s from the first trial on (a node's first moments are its start-up, not growth).
+    # Every 2 s from the first trial on (a node's first moments are its start-up, not growth).
     [ "$sampling" = 0 ] && [ "$(trials_in "$out")" -ge 1 ] && sampling=1
     if [ "$sampling" = 1 ] && [ "$SECONDS" -ge "$next_sample" ]; then
       sample "$SECONDS"
-      next_sample=$((SECONDS + 5))
+      next_sample=$((SECONDS + 2))
     fi
     sleep 1
   done
@@ -86,16 +88,18 @@ fail = []
 for n in ("plant", "actuate", "track"):
     if re.search(r"\[launch\] %s (exited|killed)" % n, log):
         fail.append("the %s node died during the soak" % n)
-# Growth: the largest resident size in the last quarter of the sampled time against the largest
-# in the first quarter, so that the heap's churn (a few hundred kB up and down) is not taken
-# for growth, and a leak, which raises every later sample, is.
+# Growth: the lowest resident size in the last quarter of the sampled time against the lowest in
+# the first. The nodes hand their free heap pages back each second (resident_bytes), so a sample
+# is what a node holds then, and that includes the camera frames queued at that moment (up to
+# a few hundred kB each, more of them when the hog has the core): the floor leaves those out,
+# and a leak, which raises every later sample, still raises it.
 samples = {}
 for line in open(d + "/samples.txt"):
-    t, name, rss, fds = line.split()
-    samples.setdefault(name, []).append((int(t), int(rss), int(fds)))
+    t, name, rss, fds, anon = line.split()
+    samples.setdefault(name, []).append((int(t), int(rss), int(fds), int(anon)))
 print("soak of %s minutes, CPU hog on the plant's and the tracker's core\n" % minutes)
-print("| process | resident, first quarter (max) | last quarter (max) | growth | open fds (first, last) |")
-print("|---|---|---|---|---|")
+print("| process | resident, first quarter (floor) | last quarter (floor) | growth | anonymous, first and last quarter (floor) | open fds (first, last) |")
+print("|---|---|---|---|---|---|")
 for n in ("plant", "actuate", "track", "run"):
     got = samples.get(n, [])
     if len(got) < 2:
@@ -103,11 +107,13 @@ for n in ("plant", "actuate", "track", "run"):
         continue
     t0, t1 = got[0][0], got[-1][0]
     quarter = max(5, (t1 - t0) / 4)
-    r0 = max(r for t, r, _ in got if t <= t0 + quarter)
-    r1 = max(r for t, r, _ in got if t >= t1 - quarter)
+    first = [g for g in got if g[0] <= t0 + quarter]
+    last = [g for g in got if g[0] >= t1 - quarter]
+    r0, r1 = min(g[1] for g in first), min(g[1] for g in last)
+    a0, a1 = min(g[3] for g in first), min(g[3] for g in last)
     f0, f1 = got[0][2], got[-1][2]
     growth = (r1 - r0) / r0
-    print("| %s | %d kB | %d kB | %+.2f %% | %d, %d |" % (n, r0, r1, 100 * growth, f0, f1))
+    print("| %s | %d kB | %d kB | %+.2f %% | %d kB, %d kB | %d, %d |" % (n, r0, r1, 100 * growth, a0, a1, f0, f1))
     # The run keeps its experiment's trials in memory, and each experiment is a new run:
     # reported, not judged.
     if n != "run" and growth >= 0.01: fail.append("%s grew by %.2f %%" % (n, 100 * growth))

@@ -6,6 +6,7 @@ import json
 import math
 import os
 import pathlib
+import select
 import sqlite3
 import subprocess
 
@@ -209,3 +210,30 @@ def test_bad_arguments_raise_value_errors_naming_them(tmp_path):
         swimbench.evaluate(tmp_path / "missing.json")
     with pytest.raises(FileNotFoundError):
         swimbench.read_experiment(tmp_path / "missing")
+
+
+def test_batch_answers_each_line_before_the_next_is_written():
+    # A program driving `evaluate --batch` through a pipe writes a gait, waits for its answer, then
+    # writes the next: each answer must arrive while stdin is still open (flushed per line).
+    gait = json.loads((EXAMPLES / "two_mode_low_re.json").read_text())
+    proc = subprocess.Popen([BINARY, "evaluate", "--batch"], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        for i, line in enumerate([dict(gait, id="first"), "not json", dict(gait, id="third")]):
+            proc.stdin.write((line if isinstance(line, str) else json.dumps(line)) + "\n")
+            proc.stdin.flush()
+            ready, _, _ = select.select([proc.stdout], [], [], 30.0)
+            assert ready, "no answer to line %d while stdin stayed open" % (i + 1)
+            answer = json.loads(proc.stdout.readline())
+            assert answer["line"] == i + 1
+            if isinstance(line, str):
+                assert "not valid JSON" in answer["error"]["message"]
+            else:
+                assert answer["id"] == line["id"]
+                assert answer["evaluation"]["efficiency"] > 0
+        proc.stdin.close()
+        assert proc.wait(timeout=30) == 2  # one line was refused
+        assert "1 of 3 lines refused" in proc.stderr.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()

@@ -30,16 +30,16 @@ EvaluationOptions options_of(const EvaluateArgs& a) {
 }
 
 // EvaluationRefused passes to the caller.
-Evaluation evaluate_file(const GaitFile& file, const EvaluateArgs& a) {
-  return evaluate(SwimmerModel(file.modes, file.fluid, a.segments), file.make_gait(),
-                  options_of(a));
+Evaluation evaluate_file(const GaitFile& file, int segments, const EvaluationOptions& options) {
+  return evaluate(SwimmerModel(file.modes, file.fluid, segments), file.make_gait(), options);
 }
 
 // A line longer than this is refused unread: a gait of 40 modes of 40 points is under 40 kB.
 constexpr std::size_t kMaxBatchLine = 1 << 24;
 
 // The answer to one line of `--batch`: the evaluation, or an error naming the field.
-json batch_answer(const std::string& text, long line, const EvaluateArgs& a) {
+json batch_answer(const std::string& text, long line, const EvaluateArgs& a,
+                  const EvaluationOptions& options) {
   json answer = {{"line", line}};
   const std::string name = "stdin line " + std::to_string(line);
   try {
@@ -49,7 +49,8 @@ json batch_answer(const std::string& text, long line, const EvaluateArgs& a) {
     if (doc.is_discarded()) throw GaitFileError(name, "", "is not valid JSON");
     if (doc.is_object() && doc.contains("id")) answer["id"] = doc["id"];
     const GaitFile file = parse_gait_json(doc, name);
-    answer["evaluation"] = evaluation_json(evaluate_file(file, a), file.fluid, options_of(a));
+    answer["evaluation"] =
+        evaluation_json(evaluate_file(file, a.segments, options), file.fluid, options);
   } catch (const GaitFileError& e) {
     answer["error"] = {{"field", e.field()}, {"message", e.what()}};
   } catch (const EvaluationRefused& e) {
@@ -65,10 +66,11 @@ json batch_answer(const std::string& text, long line, const EvaluateArgs& a) {
 int evaluate_batch(std::istream& in, std::ostream& out, const EvaluateArgs& a) {
   std::string text;
   long line = 0, lines = 0, refused = 0;
+  const EvaluationOptions options = options_of(a);
   while (std::getline(in, text)) {
     ++line;
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const json answer = batch_answer(text, line, a);
+    const json answer = batch_answer(text, line, a, options);
     ++lines;
     refused += answer.contains("error");
     out << answer.dump() << std::endl;
@@ -86,9 +88,10 @@ int evaluate_one(const EvaluateArgs& a) {
   }
   try {
     const GaitFile file = read_gait_file(a.file);
-    const Evaluation e = evaluate_file(file, a);
+    const EvaluationOptions options = options_of(a);
+    const Evaluation e = evaluate_file(file, a.segments, options);
     if (a.json) {
-      std::cout << evaluation_json(e, file.fluid, options_of(a)).dump() << "\n";
+      std::cout << evaluation_json(e, file.fluid, options).dump() << "\n";
     } else {
       std::cout << a.file << "\n";
       print_evaluation(std::cout, e, file);

@@ -1,6 +1,7 @@
 #pragma once
 // What every node process shares: a stop flag set by SIGINT/SIGTERM, and waiting on its
 // descriptors until the next deadline with microsecond resolution.
+#include <malloc.h>
 #include <poll.h>
 #include <sys/prctl.h>
 #include <unistd.h>
@@ -37,7 +38,11 @@ inline void prepare_process() {
 }
 
 // This process's resident memory in bytes (statm's second field, in pages); 0 if unreadable.
+// The heap's free pages go back to the system first: a node that passes camera frames through
+// several threads' malloc arenas otherwise reports the high-water mark of their churn, which
+// rises now and then for as long as it runs and hides whether it leaks.
 inline std::int64_t resident_bytes() {
+  ::malloc_trim(0);
   std::ifstream statm("/proc/self/statm");
   long long size = 0, resident = 0;
   if (!(statm >> size >> resident)) return 0;
