@@ -31,6 +31,7 @@ swimbench_test(actuator_map_tests unit actuator_map_test.cpp)
 target_link_libraries(actuator_map_tests PRIVATE swimbench::lcmtypes)
 swimbench_test(launch_tests integration launch_test.cpp)
 add_dependencies(launch_tests swimbench)
+swimbench_test(node_log_tests unit node_log_test.cpp)
 swimbench_test(lcm_log_tests integration lcm_log_test.cpp)
 add_dependencies(lcm_log_tests swimbench)
 target_link_libraries(lcm_log_tests PRIVATE swimbench::lcmtypes nlohmann_json::nlohmann_json)
@@ -62,6 +63,10 @@ add_test(NAME estop_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estop_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(estop_lcm PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME timeline_lcm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timeline_lcm_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(timeline_lcm PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
 # The main job end to end. Not in sanitizer builds: there its planning takes minutes and the
 # multi-process form's real-time nodes fall behind; the same experiment code runs under the
 # sanitizers in experiment_tests (in one process), the LCM e-stop in estop_lcm; the trial runner

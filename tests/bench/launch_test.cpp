@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "run_cli.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 
 namespace {
 
@@ -55,6 +56,62 @@ TEST(Launch, RestartsCrashedNodesAndStopsInReverseOrder) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("nodes: expected a non-empty list"), std::string::npos);
   fs::remove(file);
+}
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> v;
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+// With a log folder each node's lines are kept in NAME.log, every line time-stamped: a node's own
+// log lines as they came, anything else it printed stamped on arrival as RAW; the launcher's own
+// lines in launch.log. A node's name cannot put its log outside the folder.
+TEST(Launch, KeepsEveryNodesLogTimeStampedInTheLogFolder) {
+  const fs::path base =
+      fs::temp_directory_path() / ("sb-launch-logs-" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const fs::path file = base / "set.yaml", logs = base / "logs";
+  std::ofstream(file) << "log_dir: " << (base / "from-file").string() << R"(
+nodes:
+  - name: replay
+    command: [swimbench, replay, )"
+                      << file.string() << R"(, --speed, "0"]
+    restart: false
+  - name: ../escape
+    command: [sh, -c, "echo raw line; printf 'unfinished'"]
+    restart: false
+)";
+  const auto r = run("launch " + file.string() + " --seconds 1 --log-dir " + logs.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("[../escape] raw line"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(base / "from-file")) << "--log-dir did not override log_dir:";
+  EXPECT_FALSE(fs::exists(base / "escape.log"));
+  const auto replay = lines_of(logs / "replay.log");
+  ASSERT_FALSE(replay.empty());
+  bool own_line = false;
+  for (const auto& l : replay) {
+    ASSERT_TRUE(swimbench::bench::node::parse_wall_clock_stamp(l)) << l;
+    own_line = own_line ||
+               (l.find(" swimbench replay: ") != std::string::npos && l.substr(27, 5) != " RAW ");
+  }
+  EXPECT_TRUE(own_line) << replay.front();
+  const auto raw = lines_of(logs / "_._escape.log");
+  ASSERT_EQ(raw.size(), 2u);
+  EXPECT_EQ(raw[0].substr(27), " RAW raw line");
+  EXPECT_EQ(raw[1].substr(27), " RAW unfinished");
+  EXPECT_TRUE(swimbench::bench::node::parse_wall_clock_stamp(raw[0]));
+  const auto own = lines_of(logs / "launch.log");
+  ASSERT_FALSE(own.empty());
+  EXPECT_NE(own.front().find(" INFO [launch] started replay (pid "), std::string::npos)
+      << own.front();
+
+  // Without --log-dir, the file's log_dir: is used.
+  ASSERT_EQ(run("launch " + file.string() + " --seconds 0.5").status, 0);
+  EXPECT_TRUE(fs::exists(base / "from-file" / "launch.log"));
+  fs::remove_all(base);
 }
 
 // A launch file of the wrong shape is bad input: exit 2, the file and the entry named, nothing

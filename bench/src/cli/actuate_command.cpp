@@ -6,6 +6,7 @@
 
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/nodes/actuate_node.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
@@ -23,14 +24,15 @@ void add_actuate_command(CLI::App& app, int& status) {
       ->required();
   c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
   c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
+  add_node_log_options(c);
   c->callback([o, &status] {
     try {
       status = run_actuate(*o);
     } catch (const ConfigError& e) {
-      std::cerr << "swimbench actuate: " << e.what() << "\n";
+      node::error() << "swimbench actuate: " << e.what();
       status = 2;
     } catch (const drv::TransportError& e) {
-      std::cerr << "swimbench actuate: " << e.what() << "\n";
+      node::error() << "swimbench actuate: " << e.what();
       status = 2;
     }
   });

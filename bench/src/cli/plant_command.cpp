@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "swimbench/bench/commands.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/nodes/plant_node.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/drivers/can_transport.hpp"
@@ -34,14 +35,15 @@ void add_plant_command(CLI::App& app, int& status) {
   rc->add_option("--lcm-url", *reset_url, "LCM provider (default: LCM_DEFAULT_URL)");
   rc->callback([pose, reset_url, &status] { status = run_reset(*pose, *reset_url); });
 
+  add_node_log_options(c);
   c->callback([o, &status] {
     try {
       status = run_plant(*o);
     } catch (const ConfigError& e) {
-      std::cerr << "swimbench plant: " << e.what() << "\n";
+      node::error() << "swimbench plant: " << e.what();
       status = 2;
     } catch (const drv::TransportError& e) {
-      std::cerr << "swimbench plant: " << e.what() << "\n";
+      node::error() << "swimbench plant: " << e.what();
       status = 2;
     }
   });

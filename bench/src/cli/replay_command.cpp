@@ -5,6 +5,7 @@
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/nodes/lcm_log.hpp"
 #include "swimbench/bench/nodes/log_replay.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 
 namespace swimbench::bench {
 
@@ -18,11 +19,12 @@ void add_replay_command(CLI::App& app, int& status) {
   c->add_option("--skip", o->skip, "skip the first S seconds of the log")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  add_node_log_options(c);
   c->callback([o, &status] {
     try {
       status = run_replay(*o);
     } catch (const LcmLogError& e) {
-      std::cerr << "swimbench replay: " << e.what() << "\n";
+      node::error() << "swimbench replay: " << e.what();
       status = 2;
     }
   });

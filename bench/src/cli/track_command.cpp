@@ -6,6 +6,7 @@
 
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/imaging_commands.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/nodes/track_node.hpp"
 #include "swimbench/vision/camera_calibration.hpp"
 
@@ -54,14 +55,15 @@ void add_track_command(CLI::App& app, int& status) {
   c->add_option("--out", o->out, "write the JSON Lines here (default: standard output)");
   c->add_flag("--show", o->show, "show the tracked curve in a window");
   c->add_option("--record", o->record, "write the annotated video (mp4)");
+  add_node_log_options(c);
   c->callback([o, &status] {
     try {
       status = run_track(*o);
     } catch (const vis::CalibrationError& e) {
-      std::cerr << "swimbench track: " << e.what() << "\n";
+      node::error() << "swimbench track: " << e.what();
       status = 2;
     } catch (const vis::FrameSourceError& e) {
-      std::cerr << "swimbench track: " << e.what() << "\n";
+      node::error() << "swimbench track: " << e.what();
       status = 2;
     }
   });

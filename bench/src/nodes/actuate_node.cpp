@@ -21,6 +21,7 @@
 #include "gait_plan_message.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/actuate_node.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
@@ -64,6 +65,9 @@ class Actuate {
       return;
     }
     if (!admit(m->source, "GAIT_PLAN")) return;
+    node::info() << "swimbench actuate: GAIT_PLAN " << p.id << " from " << commander_ << ": period "
+                 << p.period_s << " s, "
+                 << (p.cycles > 0 ? std::to_string(p.cycles) + " cycles" : "until replaced");
     plan_ = std::move(p);
     plan_start_us_ = drv::monotonic_now_us();
     if (plan_->cycles > 0)
@@ -89,6 +93,21 @@ class Actuate {
                        std::min<std::uint64_t>(config_.command_timeout_us,
                                                static_cast<std::uint64_t>(m->expires_utime - now));
     hold_until(direct_until_us_ + 1000000);
+  }
+
+  // The client's state and fault as they change (streaming, a bus-off, a lost node, vented),
+  // so that the log says when, not only the status messages.
+  void log_state_change(std::uint64_t now) {
+    const drv::ClientState state = client_.state();
+    const drv::FaultCause fault = client_.health(now).fault;
+    if (logged_ && state == logged_state_ && fault == logged_fault_) return;
+    logged_ = true;
+    logged_state_ = state;
+    logged_fault_ = fault;
+    const bool faulted = fault != drv::FaultCause::kNone;
+    node::LogLine(faulted ? node::LogLevel::warn : node::LogLevel::info)
+        << "swimbench actuate: client " << drv::describe(state)
+        << (faulted ? std::string(" (") + drv::describe(fault) + ")" : std::string());
   }
 
   void on_undecodable(const char* channel) {
@@ -163,6 +182,9 @@ class Actuate {
   std::string commander_;
   std::uint64_t held_until_us_ = 0;
   std::string last_rejection_;
+  bool logged_ = false;
+  drv::ClientState logged_state_ = drv::ClientState::kWaitingForNode;
+  drv::FaultCause logged_fault_ = drv::FaultCause::kNone;
 };
 
 }  // namespace
@@ -170,14 +192,15 @@ class Actuate {
 int run_actuate(const ActuateOptions& o) {
   Actuate a(read_actuate_config(o.config));
   if (const std::string bad = a.config_.client.envelope.validate(); !bad.empty()) {
-    std::cerr << "swimbench actuate: " << o.config << ": envelope: " << bad << "\n";
+    node::error() << "swimbench actuate: " << o.config << ": envelope: " << bad << "\n";
     return 2;
   }
   auto transport = drv::open_transport(o.can);
   transport->set_filters(drv::node_filters(a.config_.client.protocol.node_id));
   lcm::LCM lcm(o.lcm_url);
   if (!lcm.good()) {
-    std::cerr << "swimbench actuate: LCM provider did not start (is there a multicast route?)\n";
+    node::error()
+        << "swimbench actuate: LCM provider did not start (is there a multicast route?)\n";
     return 1;
   }
   node::Subscriptions subscriptions(lcm.getUnderlyingLCM());
@@ -220,7 +243,7 @@ int run_actuate(const ActuateOptions& o) {
       estopped = true;
       a.client_.estop(now, *transport);
       a.last_rejection_ = estop_why;
-      std::cerr << "swimbench actuate: " << estop_why << "; actuators vented\n";
+      node::warn() << "swimbench actuate: " << estop_why << "; actuators vented\n";
     }
     rx.clear();
     if (!transport->receive(rx, 0)) break;
@@ -231,6 +254,7 @@ int run_actuate(const ActuateOptions& o) {
       a.client_.set_targets(t.data(), static_cast<unsigned>(t.size()), now);
       a.client_.tick(now, *transport);
     }
+    a.log_state_change(now);
     if (now >= next_status) {
       next_status += 50000;
       const auto s = a.actuator_status(now);
@@ -243,8 +267,8 @@ int run_actuate(const ActuateOptions& o) {
     }
   }
   a.client_.disable(drv::monotonic_now_us(), *transport);  // leave the robot vented
-  std::cerr << "swimbench actuate: stopped (" << a.rejected_ << " messages refused)\n";
-  if (lateness.ticks() > 0) std::cerr << "tick lateness: " << lateness.summary() << "\n";
+  node::info() << "swimbench actuate: stopped (" << a.rejected_ << " messages refused)\n";
+  if (lateness.ticks() > 0) node::info() << "tick lateness: " << lateness.summary() << "\n";
   return 0;
 }
 

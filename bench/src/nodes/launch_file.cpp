@@ -6,7 +6,7 @@
 
 namespace swimbench::bench {
 
-std::vector<LaunchEntry> read_launch_file(const std::string& path) {
+LaunchFile read_launch_file(const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -16,7 +16,12 @@ std::vector<LaunchEntry> read_launch_file(const std::string& path) {
   if (!root.IsMap() || !root["nodes"] || !root["nodes"].IsSequence() || root["nodes"].size() == 0) {
     throw std::runtime_error(path + ": nodes: expected a non-empty list");
   }
-  std::vector<LaunchEntry> nodes;
+  LaunchFile file;
+  if (root["log_dir"]) {
+    if (!root["log_dir"].IsScalar() || root["log_dir"].as<std::string>().empty())
+      throw std::runtime_error(path + ": log_dir: expected a folder");
+    file.log_dir = root["log_dir"].as<std::string>();
+  }
   for (std::size_t i = 0; i < root["nodes"].size(); ++i) {
     const YAML::Node n = root["nodes"][i];
     const std::string at = path + ": nodes[" + std::to_string(i) + "]";
@@ -41,9 +46,9 @@ std::vector<LaunchEntry> read_launch_file(const std::string& path) {
     }
     if (!(node.delay >= 0 && node.delay <= 3600))
       throw std::runtime_error(at + ".delay: expected seconds in [0, 3600]");
-    nodes.push_back(node);
+    file.nodes.push_back(node);
   }
-  return nodes;
+  return file;
 }
 
 }  // namespace swimbench::bench

@@ -13,6 +13,7 @@
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/lcm_log.hpp"
 #include "swimbench/bench/nodes/log_replay.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 
 namespace swimbench::bench {
@@ -21,7 +22,7 @@ int run_replay(const ReplayOptions& o) {
   LcmLogReader reader(o.log);
   lcm_t* lcm = lcm_create(o.lcm_url.empty() ? nullptr : o.lcm_url.c_str());
   if (lcm == nullptr) {
-    std::cerr << "swimbench replay: LCM provider did not start (is there a multicast route?)\n";
+    node::error() << "swimbench replay: LCM provider did not start (is there a multicast route?)\n";
     return 1;
   }
   const std::unique_ptr<lcm_t, void (*)(lcm_t*)> guard(lcm, lcm_destroy);
@@ -45,17 +46,18 @@ int run_replay(const ReplayOptions& o) {
     }
     if (lcm_publish(lcm, e->channel.c_str(), e->data.data(),
                     static_cast<unsigned>(e->data.size())) != 0) {
-      std::cerr << "swimbench replay: publishing on " << e->channel << " failed\n";
+      node::error() << "swimbench replay: publishing on " << e->channel << " failed\n";
       return 1;
     }
     ++published[e->channel];
   }
   long total = 0;
   for (const auto& [ch, n] : published) total += n;
-  std::cerr << "swimbench replay: " << reader.summary() << "; published " << total;
-  for (const auto& [ch, n] : published) std::cerr << ", " << ch << " " << n;
-  std::cerr << "\n";
-  return reader.truncated() || reader.skipped_bytes() > 0 ? 1 : 0;
+  const bool damaged = reader.truncated() || reader.skipped_bytes() > 0;
+  node::LogLine summary(damaged ? node::LogLevel::warn : node::LogLevel::info);
+  summary << "swimbench replay: " << reader.summary() << "; published " << total;
+  for (const auto& [ch, n] : published) summary << ", " << ch << " " << n;
+  return damaged ? 1 : 0;
 }
 
 }  // namespace swimbench::bench

@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "node_support.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/nodes/plant_node.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
 #include "swimbench/drivers/actuator_protocol.hpp"
@@ -172,7 +173,7 @@ void on_reset(const swimbench_lcm::plant_reset_t& m, const PlantSetup& setup, Si
   }
   if (!std::isfinite(m.pose[2]) || !std::isfinite(x) || !std::isfinite(y) || !inside(tank, x, y)) {
     ++counts.rejected;
-    std::cerr << "swimbench plant: PLANT_RESET refused: pose outside the tank or not finite\n";
+    node::warn() << "swimbench plant: PLANT_RESET refused: pose outside the tank or not finite\n";
     return;
   }
   plant.reposition(optimizer::SE2(x, y, m.pose[2]));
@@ -246,6 +247,26 @@ std::uint64_t next_tick(std::uint64_t due, std::uint64_t now, std::uint64_t peri
   return now > next + stall ? now + period : next;
 }
 
+// The robot's controller as its state changes (operational, stopped and why), for the log.
+class ControllerLog {
+ public:
+  void update(const SimulatedPlant& plant) {
+    const auto state = plant.controller().state();
+    const auto reason = plant.controller().vent_reason();
+    if (logged_ && state == state_ && reason == reason_) return;
+    logged_ = true;
+    state_ = state;
+    reason_ = reason;
+    node::info() << "swimbench plant: controller " << drv::describe(state) << " ("
+                 << drv::describe(reason) << ")";
+  }
+
+ private:
+  bool logged_ = false;
+  drv::NodeState state_{};
+  drv::VentReason reason_{};
+};
+
 }  // namespace
 
 int run_plant(const PlantNodeOptions& o) {
@@ -254,9 +275,9 @@ int run_plant(const PlantNodeOptions& o) {
   auto transport = drv::open_transport(o.can);
   lcm::LCM lcm(o.lcm_url);
   if (!lcm.good()) {
-    std::cerr << "swimbench plant: LCM provider '"
-              << (o.lcm_url.empty() ? "(LCM_DEFAULT_URL)" : o.lcm_url)
-              << "' did not start (is there a multicast route?)\n";
+    node::error() << "swimbench plant: LCM provider '"
+                  << (o.lcm_url.empty() ? "(LCM_DEFAULT_URL)" : o.lcm_url)
+                  << "' did not start (is there a multicast route?)\n";
     return 1;
   }
   const CameraConfig& cam = setup.camera;
@@ -279,6 +300,7 @@ int run_plant(const PlantNodeOptions& o) {
   plant.boot(start);
   std::vector<drv::ReceivedFrame> in;
   drv::LatenessStats physics_lateness;  // each 1 kHz physics tick's start minus its schedule
+  ControllerLog controller_log;
   while (!node::stop_flag()) {
     std::uint64_t now = drv::monotonic_now_us();
     if (o.seconds > 0 && now - start >= static_cast<std::uint64_t>(o.seconds * 1e6)) break;
@@ -299,6 +321,7 @@ int run_plant(const PlantNodeOptions& o) {
     if (now >= next_physics) {
       physics_lateness.record(now - next_physics);
       plant.step(now);
+      controller_log.update(plant);
       next_physics = next_tick(next_physics, now, 1000, 20000);  // after a stall, do not race
     }
     drv::CanFrame f;
@@ -318,19 +341,20 @@ int run_plant(const PlantNodeOptions& o) {
       lcm.publish("NODE_STATUS", &s);
     }
   }
-  std::cerr << "swimbench plant: stopped after " << frames << " camera frames (" << camera.skipped()
-            << " not rendered in time), controller " << drv::describe(plant.controller().state())
-            << " (" << drv::describe(plant.controller().vent_reason()) << ")\n";
-  arrivals.report(std::cerr);
+  node::info() << "swimbench plant: stopped after " << frames << " camera frames ("
+               << camera.skipped() << " not rendered in time), controller "
+               << drv::describe(plant.controller().state()) << " ("
+               << drv::describe(plant.controller().vent_reason()) << ")\n";
+  arrivals.report(node::info().stream());
   if (physics_lateness.ticks() > 0)
-    std::cerr << "physics tick lateness: " << physics_lateness.summary() << "\n";
+    node::info() << "physics tick lateness: " << physics_lateness.summary() << "\n";
   return 0;
 }
 
 int run_reset(const std::vector<double>& pose, const std::string& lcm_url) {
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) {
-    std::cerr
+    node::error()
         << "swimbench plant-reset: LCM provider did not start (is there a multicast route?)\n";
     return 1;
   }

@@ -16,6 +16,7 @@
 #include "body_state_message.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/lcm_frame_source.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/nodes/track_node.hpp"
 #include "swimbench/vision/body_tracker.hpp"
 #include "swimbench/vision/cycle_analysis.hpp"
@@ -63,8 +64,8 @@ class TrackSession {
     if (!o_.background.empty()) {
       const cv::Mat bg = cv::imread(o_.background, cv::IMREAD_GRAYSCALE);
       if (bg.empty() || bg.cols != cal_.image_width || bg.rows != cal_.image_height) {
-        std::cerr << "swimbench track: " << o_.background << ": not a " << cal_.image_width << "x"
-                  << cal_.image_height << " image\n";
+        node::error() << "swimbench track: " << o_.background << ": not a " << cal_.image_width
+                      << "x" << cal_.image_height << " image\n";
         return 2;
       }
       tracker_.set_background(bg);
@@ -83,14 +84,14 @@ class TrackSession {
       source_ = vis::open_frame_source(o_.source, o_.camera, o_.folder_fps);
     }
     if (o_.show && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
-      std::cerr << "swimbench track: --show needs a display (DISPLAY is not set); use --record "
-                   "FILE.mp4\n";
+      node::error() << "swimbench track: --show needs a display (DISPLAY is not set); use --record "
+                       "FILE.mp4\n";
       return 1;
     }
     if (!o_.out.empty()) {
       file_.open(o_.out);
       if (!file_) {
-        std::cerr << "swimbench track: cannot write " << o_.out << "\n";
+        node::error() << "swimbench track: cannot write " << o_.out << "\n";
         return 1;
       }
     }
@@ -115,21 +116,24 @@ class TrackSession {
   int report() const {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    std::cerr << "swimbench track: " << count_ << " frames from " << source_->describe() << ", "
-              << valid_ << " valid";
-    for (const auto& [why, n] : reasons_) std::cerr << ", " << n << " " << why;
-    if (source_->lost_frames() > 0) std::cerr << ", " << source_->lost_frames() << " unreadable";
-    std::cerr << " (" << static_cast<int>(static_cast<double>(count_) / std::max(seconds, 1e-9))
-              << " frames/s)\n";
+    {
+      node::LogLine counts(node::LogLevel::info);
+      counts << "swimbench track: " << count_ << " frames from " << source_->describe() << ", "
+             << valid_ << " valid";
+      for (const auto& [why, n] : reasons_) counts << ", " << n << " " << why;
+      if (source_->lost_frames() > 0) counts << ", " << source_->lost_frames() << " unreadable";
+      counts << " (" << static_cast<int>(static_cast<double>(count_) / std::max(seconds, 1e-9))
+             << " frames/s)";
+    }
     if (o_.period > 0) {
       const double t0 = window_.empty() ? 0.0 : window_.front().t;
       const vis::CycleDisplacement d =
           vis::displacement_per_cycle(window_, o_.period, t0, 3.0 / o_.folder_fps);
       if (d.valid)
-        std::cerr << "displacement per cycle over " << d.cycles << " cycles (reported frame): x "
-                  << d.x << " m, y " << d.y << " m, theta " << d.theta << " rad\n";
+        node::info() << "displacement per cycle over " << d.cycles << " cycles (reported frame): x "
+                     << d.x << " m, y " << d.y << " m, theta " << d.theta << " rad\n";
       else
-        std::cerr << "displacement per cycle: " << d.reason << "\n";
+        node::info() << "displacement per cycle: " << d.reason << "\n";
     }
     return count_ > 0 ? 0 : 1;
   }

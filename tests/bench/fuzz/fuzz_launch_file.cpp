@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = swimbench::fuzz::write_input(data, size, "fuzz.launch.yaml");
   try {
-    const auto nodes = swimbench::bench::read_launch_file(path);
+    const auto nodes = swimbench::bench::read_launch_file(path).nodes;
     if (nodes.empty()) std::abort();
     for (const auto& n : nodes)
       if (n.command.empty() || !(n.delay >= 0)) std::abort();

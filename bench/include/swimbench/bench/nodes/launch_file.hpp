@@ -12,7 +12,12 @@ struct LaunchEntry {
   double delay = 0;  // seconds after launch before the first start
 };
 
+struct LaunchFile {
+  std::vector<LaunchEntry> nodes;
+  std::string log_dir;  // where each node's log is kept (log_dir:), empty if not asked for
+};
+
 // Throws std::runtime_error naming the file and the entry's field for a file it cannot use.
-std::vector<LaunchEntry> read_launch_file(const std::string& path);
+LaunchFile read_launch_file(const std::string& path);
 
 }  // namespace swimbench::bench

@@ -5,8 +5,9 @@
 
 namespace swimbench::bench {
 
-// Runs until SIGINT/SIGTERM, or for `seconds` (> 0). Throws std::runtime_error for a launch file
-// it cannot use, naming what is wrong; returns the exit status otherwise.
-int run_launch(const std::string& path, double seconds);
+// Runs until SIGINT/SIGTERM, or for `seconds` (> 0). Keeps the logs in `log_dir` when given, else
+// in the launch file's log_dir, if any. Throws std::runtime_error for a launch file it cannot use
+// or a log folder it cannot write, naming what is wrong; returns the exit status otherwise.
+int run_launch(const std::string& path, double seconds, const std::string& log_dir = "");
 
 }  // namespace swimbench::bench
