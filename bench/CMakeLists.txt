@@ -19,10 +19,11 @@ add_library(swimbench_cli STATIC
   src/nodes/launcher.cpp
   src/nodes/launch_file.cpp
   src/cli/launch_command.cpp
-  src/cli/node_log_options.cpp
+  src/cli/node_options.cpp
   src/nodes/lcm_frame_source.cpp
   src/nodes/lcm_log.cpp
   src/nodes/node_log.cpp
+  src/nodes/channel_prefix.cpp
   src/nodes/log_timeline.cpp
   src/cli/timeline_command.cpp
   src/nodes/lcm_trial.cpp

@@ -67,6 +67,17 @@ add_test(NAME timeline_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timeline_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(timeline_lcm PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
+# Two rigs on one network; the closed-loop run on one of them only outside the sanitizer builds,
+# whose real-time nodes fall behind with two simulated rigs on two cores.
+if(SWIMBENCH_SANITIZE)
+  set(SWIMBENCH_TWO_RIGS_RUN "")
+else()
+  set(SWIMBENCH_TWO_RIGS_RUN run)
+endif()
+add_test(NAME two_rigs_lcm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_rigs_lcm_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples ${SWIMBENCH_TWO_RIGS_RUN})
+set_tests_properties(two_rigs_lcm PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE)
 # The main job end to end. Not in sanitizer builds: there its planning takes minutes and the
 # multi-process form's real-time nodes fall behind; the same experiment code runs under the
 # sanitizers in experiment_tests (in one process), the LCM e-stop in estop_lcm; the trial runner

@@ -25,6 +25,7 @@ void add_actuate_command(CLI::App& app, int& status) {
   c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
   c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
   add_node_log_options(c);
+  add_channel_prefix_option(c);
   c->callback([o, &status] {
     try {
       status = run_actuate(*o);
@@ -44,6 +45,7 @@ void add_actuate_command(CLI::App& app, int& status) {
       ->check(CLI::NonNegativeNumber);
   pc->add_option("--id", p->id, "plan id");
   pc->add_option("--lcm-url", p->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  add_channel_prefix_option(pc);
   pc->callback([p, &status] {
     try {
       status = run_plan(*p);

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "swimbench/bench/imaging_commands.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/optimizer/evaluation.hpp"
 
 namespace swimbench::bench {
@@ -15,6 +16,10 @@ void prepare_app(CLI::App& app) {
 }
 
 int run_command_line(CLI::App& app, int argc, char** argv, const int& status) {
+  if (const std::string bad = node::check_channel_prefix_environment(); !bad.empty()) {
+    std::cerr << "swimbench: " << bad << "\n";
+    return 2;  // a rig's prefix that would be ignored would let two rigs hear each other
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

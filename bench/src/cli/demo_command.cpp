@@ -207,6 +207,7 @@ void add_demo_command(CLI::App& app, int& status) {
       ->check(CLI::Range(1, 1000));
   c->add_flag("--multiprocess", o->multiprocess,
               "plant, actuate and track as separate processes; trials over LCM in real time");
+  add_channel_prefix_option(c);
   c->callback([o, &status] { status = run_demo(*o); });
 }
 

@@ -16,6 +16,7 @@ void add_estop_command(CLI::App& app, int& status) {
   CLI::App* c = app.add_subcommand("estop", "E-stop over LCM: every node and experiment stops");
   c->add_option("--lcm-url", *url, "LCM provider (default: LCM_DEFAULT_URL)");
   c->add_option("--reason", *reason, "recorded with the aborted trial");
+  add_channel_prefix_option(c);
   c->callback([url, reason, &status] {
     char host[64] = "?";
     ::gethostname(host, sizeof host - 1);

@@ -19,6 +19,7 @@ void add_launch_command(CLI::App& app, int& status) {
       ->check(CLI::PositiveNumber);
   c->add_option("--log-dir", *log_dir,
                 "keep each node's log in DIR/NAME.log, time-stamped (overrides log_dir:)");
+  add_channel_prefix_option(c);
   c->callback([file, seconds, log_dir, &status] {
     try {
       status = run_launch(*file, *seconds, *log_dir);

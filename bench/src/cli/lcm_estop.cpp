@@ -5,6 +5,7 @@
 #include <swimbench_lcm/estop_t.hpp>
 
 #include "../nodes/node_support.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/drivers/can_transport.hpp"
 
 namespace swimbench::bench {
@@ -15,7 +16,7 @@ LcmEstopListener::LcmEstopListener(const std::string& url) : lcm_(std::make_uniq
   thread_ = std::thread([this] {
     node::Subscriptions subs(lcm_->getUnderlyingLCM());
     subs.add<swimbench_lcm::estop_t>(
-        "ESTOP",
+        node::channel("ESTOP").c_str(),
         [this](const swimbench_lcm::estop_t& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           if (reason_.empty())
@@ -47,7 +48,7 @@ int publish_estop(const std::string& url, const std::string& source, const std::
   m.utime = static_cast<std::int64_t>(drivers::realtime_now_us());
   m.source = source;
   m.reason = reason;
-  return lcm.publish("ESTOP", &m) == 0 ? 0 : 1;
+  return lcm.publish(node::channel("ESTOP"), &m) == 0 ? 0 : 1;
 }
 
 }  // namespace swimbench::bench

@@ -33,9 +33,11 @@ void add_plant_command(CLI::App& app, int& status) {
   rc->add_option("--pose", *pose, "X Y THETA: metres and radians, the body's reported frame")
       ->expected(3);
   rc->add_option("--lcm-url", *reset_url, "LCM provider (default: LCM_DEFAULT_URL)");
+  add_channel_prefix_option(rc);
   rc->callback([pose, reset_url, &status] { status = run_reset(*pose, *reset_url); });
 
   add_node_log_options(c);
+  add_channel_prefix_option(c);
   c->callback([o, &status] {
     try {
       status = run_plant(*o);

@@ -182,6 +182,7 @@ void add_run_command(CLI::App& app, int& status) {
                 "none: trials in this process; sim: over LCM against the simulated set's running "
                 "nodes (swimbench launch); tank: over LCM against the tank's actuate and track")
       ->check(CLI::IsMember({"none", "sim", "tank"}));
+  add_channel_prefix_option(c);
   c->callback([config, out, gait, resume, trials, lcm_url, nodes, &status] {
     RunRequest q;
     q.config = *config;

@@ -56,6 +56,7 @@ void add_track_command(CLI::App& app, int& status) {
   c->add_flag("--show", o->show, "show the tracked curve in a window");
   c->add_option("--record", o->record, "write the annotated video (mp4)");
   add_node_log_options(c);
+  add_channel_prefix_option(c);
   c->callback([o, &status] {
     try {
       status = run_track(*o);

@@ -21,6 +21,7 @@
 #include "gait_plan_message.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/actuate_node.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/bench/plant/actuator_map.hpp"
@@ -96,18 +97,30 @@ class Actuate {
   }
 
   // The client's state and fault as they change (streaming, a bus-off, a lost node, vented),
-  // so that the log says when, not only the status messages.
+  // so that the log says when, not only the status messages. At most 10 changes a second: a
+  // flapping bus must not fill the disk; the state it settles in is logged within a second.
   void log_state_change(std::uint64_t now) {
     const drv::ClientState state = client_.state();
     const drv::FaultCause fault = client_.health(now).fault;
     if (logged_ && state == logged_state_ && fault == logged_fault_) return;
+    if (now / 1000000 != log_second_) {
+      log_second_ = now / 1000000;
+      logged_this_second_ = 0;
+    }
+    if (logged_this_second_ >= 10) {
+      ++unlogged_changes_;
+      return;
+    }
+    ++logged_this_second_;
     logged_ = true;
     logged_state_ = state;
     logged_fault_ = fault;
     const bool faulted = fault != drv::FaultCause::kNone;
-    node::LogLine(faulted ? node::LogLevel::warn : node::LogLevel::info)
-        << "swimbench actuate: client " << drv::describe(state)
-        << (faulted ? std::string(" (") + drv::describe(fault) + ")" : std::string());
+    node::LogLine line(faulted ? node::LogLevel::warn : node::LogLevel::info);
+    line << "swimbench actuate: client " << drv::describe(state);
+    if (faulted) line << " (" << drv::describe(fault) << ")";
+    if (unlogged_changes_ > 0) line << "; " << unlogged_changes_ << " changes before it not logged";
+    unlogged_changes_ = 0;
   }
 
   void on_undecodable(const char* channel) {
@@ -185,6 +198,9 @@ class Actuate {
   bool logged_ = false;
   drv::ClientState logged_state_ = drv::ClientState::kWaitingForNode;
   drv::FaultCause logged_fault_ = drv::FaultCause::kNone;
+  std::uint64_t log_second_ = 0;
+  int logged_this_second_ = 0;
+  long unlogged_changes_ = 0;
 };
 
 }  // namespace
@@ -205,17 +221,19 @@ int run_actuate(const ActuateOptions& o) {
   }
   node::Subscriptions subscriptions(lcm.getUnderlyingLCM());
   subscriptions.add<swimbench_lcm::gait_plan_t>(
-      "GAIT_PLAN", [&a](const swimbench_lcm::gait_plan_t& m) { a.on_plan(m); },
+      node::channel("GAIT_PLAN").c_str(),
+      [&a](const swimbench_lcm::gait_plan_t& m) { a.on_plan(m); },
       [&a] { a.on_undecodable("GAIT_PLAN"); });
   subscriptions.add<swimbench_lcm::actuator_command_t>(
-      "ACTUATOR_COMMAND", [&a](const swimbench_lcm::actuator_command_t& m) { a.on_command(m); },
+      node::channel("ACTUATOR_COMMAND").c_str(),
+      [&a](const swimbench_lcm::actuator_command_t& m) { a.on_command(m); },
       [&a] { a.on_undecodable("ACTUATOR_COMMAND"); });
   // ESTOP vents at once, before anything else this loop does; only a restart of the node (and
   // of the robot's controller, by NMT reset) brings the actuators back.
   bool estop_asked = false;
   std::string estop_why;
   subscriptions.add<swimbench_lcm::estop_t>(
-      "ESTOP",
+      node::channel("ESTOP").c_str(),
       [&](const swimbench_lcm::estop_t& m) {
         estop_asked = true;
         estop_why = "e-stop from " + m.source + (m.reason.empty() ? "" : ": " + m.reason);
@@ -258,12 +276,12 @@ int run_actuate(const ActuateOptions& o) {
     if (now >= next_status) {
       next_status += 50000;
       const auto s = a.actuator_status(now);
-      lcm.publish("ACTUATOR_STATUS", &s);
+      lcm.publish(node::channel("ACTUATOR_STATUS"), &s);
     }
     if (now >= next_node_status) {
       next_node_status += 1000000;
       const auto s = a.node_status();
-      lcm.publish("NODE_STATUS", &s);
+      lcm.publish(node::channel("NODE_STATUS"), &s);
     }
   }
   a.client_.disable(drv::monotonic_now_us(), *transport);  // leave the robot vented
@@ -287,7 +305,7 @@ int run_plan(const PlanOptions& o) {
   }
   swimbench_lcm::gait_plan_t m = to_message(p, static_cast<std::int64_t>(drv::realtime_now_us()));
   m.source = "swimbench plan " + std::to_string(::getpid());
-  lcm.publish("GAIT_PLAN", &m);
+  lcm.publish(node::channel("GAIT_PLAN"), &m);
   std::cout << "GAIT_PLAN " << o.id << " published: " << f.modes.size() << " modes, period "
             << o.period << " s, "
             << (o.cycles == 0 ? std::string("until replaced")

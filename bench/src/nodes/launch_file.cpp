@@ -1,5 +1,7 @@
 #include "swimbench/bench/nodes/launch_file.hpp"
 
+#include "swimbench/bench/nodes/channel_prefix.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <stdexcept>
@@ -21,6 +23,13 @@ LaunchFile read_launch_file(const std::string& path) {
     if (!root["log_dir"].IsScalar() || root["log_dir"].as<std::string>().empty())
       throw std::runtime_error(path + ": log_dir: expected a folder");
     file.log_dir = root["log_dir"].as<std::string>();
+  }
+  if (root["channel_prefix"]) {
+    const YAML::Node p = root["channel_prefix"];
+    const std::string why =
+        p.IsScalar() ? node::channel_prefix_refusal(p.as<std::string>()) : "expected a word";
+    if (!why.empty()) throw std::runtime_error(path + ": channel_prefix: " + why);
+    file.channel_prefix = p.as<std::string>();
   }
   for (std::size_t i = 0; i < root["nodes"].size(); ++i) {
     const YAML::Node n = root["nodes"][i];

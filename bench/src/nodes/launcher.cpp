@@ -23,6 +23,7 @@
 #include <utility>
 
 #include "node_support.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/launch_file.hpp"
 #include "swimbench/bench/nodes/launcher.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
@@ -205,6 +206,11 @@ void stop_all(std::vector<Node>& nodes, const LogFolder& logs) {
 int run_launch(const std::string& path, double seconds, const std::string& log_dir) {
   const LaunchFile file = read_launch_file(path);
   const LogFolder logs(log_dir.empty() ? file.log_dir : log_dir);
+  // The command line's (or the environment's) prefix wins; the nodes inherit it.
+  if (node::channel_prefix().empty() && !file.channel_prefix.empty())
+    node::set_channel_prefix(file.channel_prefix);
+  if (!node::channel_prefix().empty())
+    logs.announce("channel prefix " + node::channel_prefix() + " for every node");
   std::vector<Node> nodes;
   for (const LaunchEntry& e : file.nodes) nodes.emplace_back(e);
   for (auto& n : nodes) n.log = logs.open(n.name);

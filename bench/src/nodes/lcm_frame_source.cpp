@@ -6,6 +6,7 @@
 #include <swimbench_lcm/camera_image_t.hpp>
 
 #include "message_decode.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/lcm_log.hpp"
 
 namespace swimbench::bench {
@@ -145,7 +146,8 @@ std::unique_ptr<vision::FrameSource> open_lcm_frame_source(const std::string& sp
     }
   }
   if (spec.rfind("lcm:", 0) == 0) {
-    const std::string ch = spec.size() > 4 ? spec.substr(4) : channel;
+    // Live channels are this rig's (its prefix); a log's keep the names they were recorded with.
+    const std::string ch = node::channel(spec.size() > 4 ? spec.substr(4) : channel);
     return std::make_unique<LiveFrameSource>(lcm_url, ch, std::move(stop), std::move(idle));
   }
   throw vision::FrameSourceError(spec + ": not lcm:CHANNEL or lcm-log:FILE");

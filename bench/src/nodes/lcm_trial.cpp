@@ -16,6 +16,7 @@
 
 #include "body_state_message.hpp"
 #include "node_support.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/plant/actuator_map.hpp"
 #include "swimbench/bench/trial/trial_sequencer.hpp"
 #include "swimbench/drivers/actuator_client.hpp"
@@ -51,16 +52,17 @@ LcmTrialRunner::LcmTrialRunner(LcmTrialSetup setup) : setup_(std::move(setup)) {
   State* s = state_.get();
   auto bad = [s] { ++s->undecodable; };
   s->subs.add<swimbench_lcm::actuator_status_t>(
-      "ACTUATOR_STATUS",
+      node::channel("ACTUATOR_STATUS").c_str(),
       [s](const swimbench_lcm::actuator_status_t& m) {
         s->status = m;
         s->status_at = drv::monotonic_now_us();
       },
       bad);
   s->subs.add<swimbench_lcm::plant_truth_t>(
-      "PLANT_TRUTH", [s](const swimbench_lcm::plant_truth_t& m) { s->truth = m; }, bad);
+      node::channel("PLANT_TRUTH").c_str(),
+      [s](const swimbench_lcm::plant_truth_t& m) { s->truth = m; }, bad);
   s->subs.add<swimbench_lcm::body_state_t>(
-      "BODY_STATE",
+      node::channel("BODY_STATE").c_str(),
       [s](const swimbench_lcm::body_state_t& m) {
         s->bodies.push_back(m);
         s->body_at = drv::monotonic_now_us();
@@ -89,7 +91,7 @@ class LcmRig : public TrialRig {
       m.utime = static_cast<std::int64_t>(drv::realtime_now_us());
       m.to_centre = true;
       m.pose[0] = m.pose[1] = m.pose[2] = 0.0;
-      s_.lcm.publish("PLANT_RESET", &m);
+      s_.lcm.publish(node::channel("PLANT_RESET"), &m);
       const std::uint64_t until = drv::monotonic_now_us() + 300000;
       while (drv::monotonic_now_us() < until) s_.pump(10);
     } else if (setup_.reposition && !s_.bodies.empty()) {
@@ -144,7 +146,7 @@ class LcmRig : public TrialRig {
     c.count = static_cast<std::int16_t>(u.size());
     c.source = source_;
     c.setpoint = u;
-    s_.lcm.publish("ACTUATOR_COMMAND", &c);
+    s_.lcm.publish(node::channel("ACTUATOR_COMMAND"), &c);
   }
   std::string actuator_problem() override {
     // Another program holds the robot (a plan still running, say): not this trial's motion.
@@ -186,7 +188,7 @@ class LcmRig : public TrialRig {
     e.utime = static_cast<std::int64_t>(drv::realtime_now_us());
     e.source = "swimbench run";
     e.reason = why;
-    s_.lcm.publish("ESTOP", &e);
+    s_.lcm.publish(node::channel("ESTOP"), &e);
   }
 
  private:

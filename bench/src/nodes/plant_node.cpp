@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "node_support.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/nodes/plant_node.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
@@ -139,8 +140,8 @@ class CameraThread {
       m.pixel_format = "GRAY8";
       m.size = static_cast<std::int32_t>(img.total());
       m.data.assign(img.data, img.data + img.total());
-      lcm_.publish("CAMERA", &m);
-      lcm_.publish("PLANT_TRUTH", &job.truth);
+      lcm_.publish(node::channel("CAMERA"), &m);
+      lcm_.publish(node::channel("PLANT_TRUTH"), &job.truth);
     }
   }
   vision::FrameRenderer renderer_;
@@ -287,7 +288,7 @@ int run_plant(const PlantNodeOptions& o) {
   ResetCounts resets;
   node::Subscriptions subs(lcm.getUnderlyingLCM());
   subs.add<swimbench_lcm::plant_reset_t>(
-      "PLANT_RESET",
+      node::channel("PLANT_RESET").c_str(),
       [&](const swimbench_lcm::plant_reset_t& m) { on_reset(m, setup, plant, resets); },
       [&] { ++resets.rejected; });
   CommandArrivals arrivals(setup.plant.controller.protocol);
@@ -338,7 +339,7 @@ int run_plant(const PlantNodeOptions& o) {
     if (now >= next_status) {
       next_status += 1000000;
       const auto s = status_message(plant, rx, resets);
-      lcm.publish("NODE_STATUS", &s);
+      lcm.publish(node::channel("NODE_STATUS"), &s);
     }
   }
   node::info() << "swimbench plant: stopped after " << frames << " camera frames ("
@@ -362,7 +363,7 @@ int run_reset(const std::vector<double>& pose, const std::string& lcm_url) {
   m.utime = static_cast<std::int64_t>(drv::realtime_now_us());
   m.to_centre = pose.empty();
   for (std::size_t i = 0; i < 3; ++i) m.pose[i] = pose.empty() ? 0.0 : pose[i];
-  return lcm.publish("PLANT_RESET", &m) == 0 ? 0 : 1;
+  return lcm.publish(node::channel("PLANT_RESET"), &m) == 0 ? 0 : 1;
 }
 
 }  // namespace swimbench::bench

@@ -15,6 +15,7 @@
 
 #include "body_state_message.hpp"
 #include "node_support.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/lcm_frame_source.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/nodes/track_node.hpp"
@@ -173,7 +174,7 @@ class TrackSession {
     s.messages_in = count_;
     s.messages_rejected = source_ ? source_->lost_frames() : 0;
     s.resident_bytes = node::resident_bytes();
-    lcm_->publish("NODE_STATUS", &s);
+    lcm_->publish(node::channel("NODE_STATUS"), &s);
   }
 
   // The first frames (robot out of view) teach the background; they are reported, not dropped.
@@ -209,7 +210,7 @@ class TrackSession {
       const auto m = body_state_message(
           t,
           frame.utime != 0 ? frame.utime : static_cast<std::int64_t>(drivers::realtime_now_us()));
-      lcm_->publish(o_.publish, &m);
+      lcm_->publish(node::channel(o_.publish), &m);
     }
     if (o_.period > 0 && t.valid) window_.push_back(t);
     ++count_;

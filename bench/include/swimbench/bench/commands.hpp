@@ -24,6 +24,8 @@ void add_estop_command(CLI::App& app, int& status);
 void add_timeline_command(CLI::App& app, int& status);
 // --log-file FILE and --log-level L on a command that runs as a node (nodes/node_log.hpp).
 void add_node_log_options(CLI::App* command);
+// --channel-prefix P on a command that publishes or listens on LCM (nodes/channel_prefix.hpp).
+void add_channel_prefix_option(CLI::App* command);
 // DIR/report.html, or TO/report.html when `to` is given (and a headless-Chromium screenshot when
 // `screenshot` is a path). The experiment itself is only read.
 int write_experiment_report(const std::string& dir, const std::string& screenshot,

@@ -15,6 +15,8 @@ struct LaunchEntry {
 struct LaunchFile {
   std::vector<LaunchEntry> nodes;
   std::string log_dir;  // where each node's log is kept (log_dir:), empty if not asked for
+  std::string
+      channel_prefix;  // the rig's LCM channel prefix (channel_prefix:), handed to the nodes
 };
 
 // Throws std::runtime_error naming the file and the entry's field for a file it cannot use.
