@@ -108,6 +108,32 @@ target_link_libraries(swimbench_lcmtypes INTERFACE PkgConfig::LCM)
 target_compile_options(swimbench_lcmtypes INTERFACE -Wno-maybe-uninitialized -Wno-restrict)
 set(SWIMBENCH_LCM_PYTHON ${SWIMBENCH_LCM_OUT}/python PARENT_SCOPE)
 
+# The same types for Java, in one jar, so that Debian's lcm-spy and a lab's Java tools decode our
+# channels (scripts/lcm-spy.sh). Needs a JDK and liblcm-java's lcm.jar (scripts/install-deps.sh).
+option(SWIMBENCH_LCM_JAVA "Build the LCM message types for Java (swimbench_lcm.jar)" ON)
+if(SWIMBENCH_LCM_JAVA)
+  find_package(Java 11 REQUIRED COMPONENTS Development)
+  find_file(SWIMBENCH_LCM_JAVA_RUNTIME lcm.jar PATHS /usr/share/java NO_DEFAULT_PATH REQUIRED)
+  set(java_dir ${SWIMBENCH_LCM_OUT}/java)
+  set(java_sources "")
+  foreach(f ${SWIMBENCH_LCM_FILES})
+    get_filename_component(name ${f} NAME_WE)
+    list(APPEND java_sources ${java_dir}/swimbench_lcm/${name}.java)
+  endforeach()
+  set(SWIMBENCH_LCM_JAR ${SWIMBENCH_LCM_OUT}/swimbench_lcm.jar)
+  add_custom_command(
+    OUTPUT ${SWIMBENCH_LCM_JAR}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${java_dir}
+    COMMAND ${LCM_GEN} --java --jpath ${java_dir} ${SWIMBENCH_LCM_FILES}
+    COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -encoding UTF-8 -cp ${SWIMBENCH_LCM_JAVA_RUNTIME}
+            -d ${java_dir}/classes ${java_sources}
+    COMMAND ${Java_JAR_EXECUTABLE} cf ${SWIMBENCH_LCM_JAR} -C ${java_dir}/classes .
+    DEPENDS ${SWIMBENCH_LCM_FILES}
+    COMMENT "lcm-gen: Java message types (swimbench_lcm.jar)")
+  add_custom_target(swimbench_lcm_java ALL DEPENDS ${SWIMBENCH_LCM_JAR})
+  set(SWIMBENCH_LCM_JAR ${SWIMBENCH_LCM_JAR} PARENT_SCOPE)
+endif()
+
 # The simulated plant: robot-side controller (drivers/), actuator dynamics, the swimming body.
 add_library(swimbench_plant STATIC
   src/plant/actuator_dynamics.cpp

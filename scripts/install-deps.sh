@@ -12,6 +12,8 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # figures
   libopencv-calib3d-dev libopencv-videoio-dev libopencv-highgui-dev libopencv-contrib-dev  # vision
   liblcm-dev liblcm-bin libglib2.0-dev  # LCM messaging (lcm-gen, lcm-logger); glib for pkg-config lcm
+  default-jdk-headless liblcm-java libjchart2d-java  # the Java types and lcm-spy (scripts/lcm-spy.sh)
+  xvfb xauth           # lcm-spy's window is checked on a virtual display
   libyaml-cpp-dev      # the plant's configuration
   libsqlite3-dev sqlite3  # the trial store (sqlite3: to read it by hand)
   python3              # generated LCM modules decode logs in lab scripts (and a test)

@@ -67,6 +67,15 @@ add_test(NAME timeline_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timeline_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(timeline_lcm PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
+# The Java types: the same log decoded by Java (as lcm-spy does) and by Python; lcm-spy started.
+if(SWIMBENCH_LCM_JAVA)
+  add_test(NAME lcm_java
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lcm_java_test.sh $<TARGET_FILE:swimbench>
+                   ${PROJECT_SOURCE_DIR}/examples ${SWIMBENCH_LCM_JAR} ${SWIMBENCH_LCM_PYTHON}
+                   ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py
+                   ${PROJECT_SOURCE_DIR}/scripts/lcm-spy.sh)
+  set_tests_properties(lcm_java PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
+endif()
 # Two rigs on one network; the closed-loop run on one of them only outside the sanitizer builds,
 # whose real-time nodes fall behind with two simulated rigs on two cores.
 if(SWIMBENCH_SANITIZE)
