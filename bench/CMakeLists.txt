@@ -20,7 +20,6 @@ add_library(swimbench_cli STATIC
   src/nodes/launch_file.cpp
   src/cli/launch_command.cpp
   src/cli/node_options.cpp
-  src/nodes/lcm_frame_source.cpp
   src/nodes/lcm_log.cpp
   src/nodes/node_log.cpp
   src/nodes/channel_prefix.cpp
@@ -65,6 +64,9 @@ add_library(swimbench_cli_imaging STATIC
   src/cli/track_command.cpp
   src/cli/render_command.cpp
   src/nodes/track_node.cpp
+  src/nodes/lcm_frame_source.cpp
+  src/nodes/camera_node.cpp
+  src/cli/camera_command.cpp
   src/cli/reproduce_command.cpp
   src/cli/report_command.cpp
   src/cli/demo_command.cpp

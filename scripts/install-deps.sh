@@ -24,6 +24,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer targets for the CAN decoders
   # kernel tests: Debian's kernel under qemu, with busybox, can-utils' candump, ip and tc
   qemu-system-x86 busybox-static can-utils iproute2 file
+  v4l-utils            # v4l2-ctl: the camera VM test makes vivid drop frames
   chromium             # `swimbench report` is checked in a real browser (headless screenshot)
   hyperfine            # scripts/bench-startup.sh: whole-process start-up timings
 )

@@ -22,6 +22,6 @@ target_link_libraries(swimbench_vision PUBLIC swimbench_opencv_vision PRIVATE nl
 # Cameras, video files and image files: the codecs, video and window modules of OpenCV bring
 # about 250 shared libraries (GDAL, FFmpeg, GStreamer, Qt), so only what reads or shows images
 # links this part (docs/architecture.md, "Commands and their libraries").
-add_library(swimbench_vision_io STATIC src/frame_source.cpp src/board_files.cpp)
+add_library(swimbench_vision_io STATIC src/frame_source.cpp src/board_files.cpp src/image_codec.cpp)
 add_library(swimbench::vision_io ALIAS swimbench_vision_io)
 target_link_libraries(swimbench_vision_io PUBLIC swimbench::vision swimbench_opencv_io PRIVATE swimbench_flags)

@@ -67,6 +67,11 @@ add_test(NAME timeline_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timeline_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(timeline_lcm PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
+# The camera node: rendered frames published raw and as JPEG, tracked offline and live.
+add_test(NAME camera_node_lcm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/camera_node_test.sh $<TARGET_FILE:swimbench>
+                 ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
+set_tests_properties(camera_node_lcm PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
 # The Java types: the same log decoded by Java (as lcm-spy does) and by Python; lcm-spy started.
 if(SWIMBENCH_LCM_JAVA)
   add_test(NAME lcm_java

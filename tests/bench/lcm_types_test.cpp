@@ -11,9 +11,11 @@
 
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 #include "../../bench/src/nodes/body_state_message.hpp"
 #include "swimbench/bench/nodes/lcm_frame_source.hpp"
+#include "swimbench/vision/image_codec.hpp"
 
 namespace {
 
@@ -160,6 +162,76 @@ TEST(LcmTypes, ConsumersRefuseNumbersTheyCannotUse) {
   camera.decode(buf.data(), buf.size(), ok);
   EXPECT_TRUE(ok);
   EXPECT_EQ(camera.gaps(), 3) << "frames 6, 7 and 8 missing";
+}
+
+std::vector<std::uint8_t> encoded_image(const swimbench_lcm::camera_image_t& m) {
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  return buf;
+}
+
+swimbench_lcm::camera_image_t jpeg_message(const cv::Mat& img, int quality) {
+  swimbench_lcm::camera_image_t m;
+  m.utime = 1797160000000000;
+  m.frame = 1;
+  m.width = img.cols;
+  m.height = img.rows;
+  m.stride = 0;
+  m.pixel_format = "JPEG";
+  m.data = swimbench::vision::encode_jpeg(img, quality);
+  m.size = static_cast<std::int32_t>(m.data.size());
+  return m;
+}
+
+TEST(LcmTypes, AJpegFrameDecodesToItsImageAndADamagedOneIsNoFrame) {
+  // A smooth dark ellipse on a light floor, as the camera sees the body: JPEG at quality 90
+  // keeps every pixel within a few grey levels and takes far fewer bytes than raw.
+  cv::Mat img(120, 160, CV_8UC1, cv::Scalar(200));
+  cv::ellipse(img, {80, 60}, {50, 12}, 20, 0, 360, cv::Scalar(40), -1, cv::LINE_AA);
+  cv::GaussianBlur(img, img, {5, 5}, 1.5);
+  auto m = jpeg_message(img, 90);
+  EXPECT_LT(m.data.size(), img.total() / 4);
+  swimbench::bench::CameraImageDecoder camera;
+  bool ok = false;
+  auto buf = encoded_image(m);
+  const auto f = camera.decode(buf.data(), buf.size(), ok);
+  ASSERT_TRUE(ok);
+  ASSERT_EQ(f.image.size(), img.size());
+  ASSERT_EQ(f.image.type(), CV_8UC1);
+  cv::Mat diff;
+  cv::absdiff(f.image, img, diff);
+  double worst = 0;
+  cv::minMaxLoc(diff, nullptr, &worst);
+  EXPECT_LE(worst, 12);
+  EXPECT_LT(cv::mean(diff)[0], 1.5);
+
+  auto wrong_size = m;  // the header says one size, the JPEG holds another
+  wrong_size.width = 161;
+  buf = encoded_image(wrong_size);
+  EXPECT_TRUE(camera.decode(buf.data(), buf.size(), ok).image.empty());
+  EXPECT_FALSE(ok);
+  auto cut = m;  // a JPEG cut off in its first third: no frame, not half a frame
+  cut.data.resize(cut.data.size() / 3);
+  cut.size = static_cast<std::int32_t>(cut.data.size());
+  buf = encoded_image(cut);
+  camera.decode(buf.data(), buf.size(), ok);
+  EXPECT_FALSE(ok);
+  auto forged = m;  // a start-of-frame claiming 60000 x 60000 pixels is refused before decoding
+  for (std::size_t i = 2; i + 9 < forged.data.size(); ++i)
+    if (forged.data[i] == 0xFF && forged.data[i + 1] == 0xC0) {
+      forged.data[i + 5] = forged.data[i + 7] = 0xEA;
+      forged.data[i + 6] = forged.data[i + 8] = 0x60;
+      break;
+    }
+  buf = encoded_image(forged);
+  camera.decode(buf.data(), buf.size(), ok);
+  EXPECT_FALSE(ok);
+  auto garbage = m;
+  garbage.data.assign(200, 0xAB);
+  garbage.size = 200;
+  buf = encoded_image(garbage);
+  camera.decode(buf.data(), buf.size(), ok);
+  EXPECT_FALSE(ok);
 }
 
 }  // namespace

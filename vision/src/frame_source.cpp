@@ -1,6 +1,8 @@
 #include "swimbench/vision/frame_source.hpp"
 
+#include <time.h>
 #include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -75,17 +77,34 @@ class CaptureSource final : public FrameSource {
     }
     const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
     f.t = live_ || !(ms > 0) ? static_cast<double>(f.index) / fps_ : ms / 1000.0;
-    if (live_) {
-      const double now = static_cast<double>(cv::getTickCount()) / cv::getTickFrequency();
-      if (start_ < 0) start_ = now;
-      f.t = now - start_;
-    }
+    if (live_) stamp_live(f, ms);
     f.image = img;
     return f;
   }
   std::string describe() const override { return name_; }
+  bool live() const override { return live_; }
 
  private:
+  // For a V4L2 camera OpenCV's POS_MSEC is the driver's buffer time stamp (CLOCK_MONOTONIC):
+  // the moment of capture, not of this read. Used where it is a plausible age (under 2 s; a
+  // driver that stamps a frame's nominal time, as vivid does, may be up to a frame ahead),
+  // else the read's time.
+  void stamp_live(Frame& f, double driver_ms) {
+    timespec mono{}, real{};
+    clock_gettime(CLOCK_MONOTONIC, &mono);
+    clock_gettime(CLOCK_REALTIME, &real);
+    const double mono_s =
+        static_cast<double>(mono.tv_sec) + 1e-9 * static_cast<double>(mono.tv_nsec);
+    const double real_s =
+        static_cast<double>(real.tv_sec) + 1e-9 * static_cast<double>(real.tv_nsec);
+    const double age = mono_s - driver_ms / 1000.0;
+    f.driver_time = driver_ms > 0 && age > -0.25 && age < 2.0;
+    const double captured = f.driver_time ? driver_ms / 1000.0 : mono_s;
+    if (start_ < 0) start_ = captured;
+    f.t = captured - start_;
+    f.utime = static_cast<std::int64_t>(std::llround((real_s - (mono_s - captured)) * 1e6));
+  }
+
   cv::VideoCapture capture_;
   std::string name_;
   bool live_;
@@ -116,6 +135,7 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const 
       const bool manual = cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);
       exposure_refused = !cap.set(cv::CAP_PROP_EXPOSURE, cam.exposure) || !manual;
     }
+    const bool gain_refused = cam.gain >= 0 && !cap.set(cv::CAP_PROP_GAIN, cam.gain);
     // Say what the driver actually gave: a camera may round a size or rate it cannot do.
     const int w = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH));
     const int h = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT));
@@ -127,6 +147,7 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const 
     if (cam.fps > 0 && fps > 0 && std::abs(fps - cam.fps) > 0.5)
       name += "; asked " + std::to_string(static_cast<int>(std::lround(cam.fps))) + " fps";
     if (exposure_refused) name += "; manual exposure refused by the camera";
+    if (gain_refused) name += "; gain refused by the camera";
     name += ")";
     return std::make_unique<CaptureSource>(std::move(cap), name, true);
   }

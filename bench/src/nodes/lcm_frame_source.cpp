@@ -8,6 +8,7 @@
 #include "message_decode.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/lcm_log.hpp"
+#include "swimbench/vision/image_codec.hpp"
 
 namespace swimbench::bench {
 
@@ -23,10 +24,12 @@ vision::Frame CameraImageDecoder::decode(const unsigned char* data, std::size_t 
     f.index = last_frame_ + 1;
     return f;
   }
+  const bool jpeg = m.pixel_format == "JPEG";
   const int channels = m.pixel_format == "GRAY8" ? 1 : m.pixel_format == "BGR8" ? 3 : 0;
-  ok = channels > 0 && m.width > 0 && m.height > 0 && m.width <= 16384 && m.height <= 16384 &&
-       m.stride >= m.width * channels &&
-       static_cast<std::int64_t>(m.stride) * m.height <= static_cast<std::int64_t>(m.data.size());
+  ok = (channels > 0 || jpeg) && m.width > 0 && m.height > 0 && m.width <= 16384 &&
+       m.height <= 16384 &&
+       (jpeg || (m.stride >= m.width * channels && static_cast<std::int64_t>(m.stride) * m.height <=
+                                                       static_cast<std::int64_t>(m.data.size())));
   f.index = m.frame;
   f.utime = m.utime;
   if (first_utime_ < 0) first_utime_ = m.utime;
@@ -34,6 +37,13 @@ vision::Frame CameraImageDecoder::decode(const unsigned char* data, std::size_t 
   if (last_frame_ >= 0 && m.frame > last_frame_ + 1) gaps_ += m.frame - last_frame_ - 1;
   last_frame_ = std::max<long>(last_frame_, m.frame);
   if (!ok) return f;
+  if (jpeg) {
+    // The size the message declares must be the size the JPEG holds: a mismatch is no frame.
+    cv::Mat img = vision::decode_jpeg(m.data.data(), m.data.size());
+    ok = !img.empty() && img.cols == m.width && img.rows == m.height;
+    if (ok) f.image = std::move(img);
+    return f;
+  }
   const cv::Mat view(m.height, m.width, channels == 1 ? CV_8UC1 : CV_8UC3, m.data.data(),
                      static_cast<std::size_t>(m.stride));
   f.image = view.clone();

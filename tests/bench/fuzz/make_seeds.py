@@ -43,6 +43,17 @@ image = camera_image_t()
 image.utime, image.frame, image.width, image.height, image.stride = 1, 1, 4, 2, 4
 image.pixel_format, image.size, image.data = "GRAY8", 8, bytes(range(8))
 
+# The same as a JPEG frame (a 16x8 gradient, written by Pillow: python3-pil, which Debian's
+# matplotlib brings), so that the fuzzer starts inside the JPEG path.
+import io  # noqa: E402
+from PIL import Image as PilImage  # noqa: E402
+jpeg_file = io.BytesIO()
+PilImage.frombytes("L", (16, 8), bytes(i * 2 for i in range(128))).save(jpeg_file, "JPEG", quality=80)
+jpeg = camera_image_t()
+jpeg.utime, jpeg.frame, jpeg.width, jpeg.height, jpeg.stride = 1, 2, 16, 8, 0
+jpeg.pixel_format, jpeg.data = "JPEG", jpeg_file.getvalue()
+jpeg.size = len(jpeg.data)
+
 reset = plant_reset_t()
 reset.utime, reset.to_centre, reset.pose = 1, False, [0.1, 0.2, 0.3]
 
@@ -51,6 +62,7 @@ messages = {
     "lcm-command": [chunk(1, command)],
     "lcm-body": [chunk(2, body)],
     "lcm-images": [chunk(3, image), chunk(3, image)],
+    "lcm-jpeg": [chunk(3, jpeg), chunk(3, image)],
     "lcm-reset": [chunk(4, reset)],
     "lcm-others": [chunk(5, actuator_status_t()), chunk(6, plant_truth_t()),
                    chunk(7, node_status_t()), chunk(8, estop_t()), chunk(9, trial_result_t())],

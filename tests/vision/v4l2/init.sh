@@ -29,6 +29,52 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
   echo "track exit $?"; cat /track.out
   grep -q "20 frames from /dev/video0 (camera, 640x480" /track.out && echo "CHECK track_camera PASS" \
     || echo "CHECK track_camera FAIL"
+  # The camera node: JPEG frames into an LCM log file (LCM's file provider: no network in
+  # here), stamped with vivid's buffer times, then tracked from that log.
+  mount -t tmpfs scratch /host/mnt
+  chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --fps 30 --jpeg 80 \
+    --max-frames 30 --lcm-url "file:///mnt/camera.lcm?mode=w" > /camera.out 2>&1
+  echo "camera exit $?"; cat /camera.out
+  grep -q "30 frames published, .*driver time stamps" /camera.out && echo "CHECK camera_node PASS" \
+    || echo "CHECK camera_node FAIL"
+  chroot /host "$swimbench" track lcm-log:/mnt/camera.lcm --calib "$calib" --out /dev/null \
+    > /camlog.out 2>&1
+  cat /camlog.out
+  grep -q "30 frames from /mnt/camera.lcm: 3[0-9] events (CAMERA)" /camlog.out \
+    && echo "CHECK camera_jpeg_log PASS" || echo "CHECK camera_jpeg_log FAIL"
+  # vivid drops a quarter of its buffers on request: the node must count them from the gaps in
+  # the time stamps, and the tracker must see exactly that many frame numbers missing.
+  chroot /host v4l2-ctl -d /dev/video0 -L | grep -i dropped
+  chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=25
+  chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --jpeg 80 \
+    --max-frames 40 --lcm-url "file:///mnt/dropping.lcm?mode=w" > /dropping.out 2>&1
+  cat /dropping.out
+  chroot /host "$swimbench" track lcm-log:/mnt/dropping.lcm --calib "$calib" --out /dev/null \
+    > /droplog.out 2>&1
+  cat /droplog.out
+  dropped=$(sed -n 's/.* \([0-9]*\) dropped by the camera.*/\1/p' /dropping.out | tail -1)
+  if [ -n "$dropped" ] && [ "$dropped" -ge 3 ] && [ "$dropped" -le 40 ] &&
+     grep -q "40 frames from /mnt/dropping.lcm: .*, $dropped frame numbers missing" /droplog.out; then
+    echo "CHECK camera_drops_counted PASS $dropped dropped of 40 published"
+  else
+    echo "CHECK camera_drops_counted FAIL dropped=$dropped"
+  fi
+  # Last, since it takes the device away: vivid's disconnect control unplugs the camera while
+  # the node streams; the node must say so and exit 1 within seconds.
+  chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=0
+  chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --jpeg 80 \
+    --lcm-url "file:///mnt/unplugged.lcm?mode=w" > /unplugged.out 2>&1 &
+  node=$!
+  sleep 4
+  chroot /host v4l2-ctl -d /dev/video0 -c disconnect=1
+  waited=0
+  while kill -0 $node 2>/dev/null && [ $waited -lt 60 ]; do sleep 1; waited=$((waited + 1)); done
+  kill -9 $node 2>/dev/null
+  wait $node; rc=$?
+  cat /unplugged.out
+  grep -q "stopped delivering frames" /unplugged.out && [ $rc = 1 ] \
+    && echo "CHECK camera_unplugged PASS exit $rc after ${waited} s" \
+    || echo "CHECK camera_unplugged FAIL exit $rc after ${waited} s"
 else
   echo "CHECK host_root FAIL 9p mount"
 fi

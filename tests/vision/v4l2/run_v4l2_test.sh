@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Live V4L2 capture on a real kernel: boots Debian's stock kernel under qemu (TCG) with the vivid
 # virtual camera and this machine's root shared read-only over 9p, then runs the camera probe
-# (vision's FrameSource on /dev/video0) and `swimbench track /dev/video0` inside it. Fails,
+# (vision's FrameSource on /dev/video0), `swimbench track /dev/video0` and the camera node
+# (`swimbench camera /dev/video0 --jpeg`, into an LCM log file) inside it. Fails,
 # saying what is missing, when qemu, busybox-static or the kernel and its modules
 # (scripts/fetch-kernel.sh) are not there: it never passes silently.
 # Usage: run_v4l2_test.sh PROBE SWIMBENCH
@@ -41,7 +42,8 @@ timeout 300 qemu-system-x86_64 -accel tcg -m 1024 -smp 2 -nographic -no-reboot -
 echo "VM ran $(( $(date +%s) - start )) s ($(cat "$kernel_dir/version" 2>/dev/null))"
 tr -d '\r' < "$log" | grep -v '^\s*$' | grep -E -v '^\[ *[0-9.]+\]' || true
 expected=(vivid_device host_root v4l2_open v4l2_format v4l2_colour_bars v4l2_timing v4l2_resize
-          v4l2_exposure_refusal_reported v4l2_missing_device track_camera)
+          v4l2_exposure_refusal_reported v4l2_missing_device track_camera camera_node
+          camera_jpeg_log camera_drops_counted camera_unplugged)
 status=0
 for name in "${expected[@]}"; do
   line=$(tr -d '\r' < "$log" | grep -o -m1 "CHECK $name .*" || true)

@@ -22,6 +22,7 @@ struct Frame {
   long index = 0;
   double t = 0;            // seconds from the first frame
   std::int64_t utime = 0;  // capture time, microseconds since the epoch, where the source knows it
+  bool driver_time = false;  // utime is the driver's capture time (V4L2 buffer), not the read's
 };
 
 class FrameSource {
@@ -31,6 +32,8 @@ class FrameSource {
   // empty image (the tracker reports it invalid; the stream goes on).
   virtual std::optional<Frame> next() = 0;
   virtual std::string describe() const = 0;
+  // A camera (frames come when they are taken), not a file or folder read as fast as asked.
+  virtual bool live() const { return false; }
   long lost_frames() const { return lost_; }
 
  protected:
@@ -41,6 +44,7 @@ struct CameraSettings {
   int width = 0, height = 0;  // 0: leave as the device has it
   double fps = 0;
   double exposure = 0;  // 0: automatic; else the driver's exposure units
+  double gain = -1;     // negative: leave as the device has it; else the driver's gain units
 };
 
 // SOURCE: /dev/videoN or an integer (camera), a directory (images in name order, at `fps`), or a

@@ -1,8 +1,9 @@
 #pragma once
 // Camera frames from LCM (camera_image_t) behind vision's FrameSource, so `swimbench track`
 // follows the plant's or the tank's CAMERA channel live, or re-tracks a recorded session from an
-// lcm-logger log offline. A message that is not a well-formed GRAY8 or BGR8 image is returned as
-// an unreadable frame (counted, reported invalid by the tracker), never dropped silently.
+// lcm-logger log offline. A message that is not a well-formed GRAY8, BGR8 or JPEG image (JPEG:
+// `data` holds the file, `stride` is not used, the declared size must be the JPEG's) is returned
+// as an unreadable frame (counted, reported invalid by the tracker), never dropped silently.
 #include <functional>
 #include <memory>
 #include <string>
