@@ -5,12 +5,33 @@
 #include <fstream>
 
 #include "run_cli.hpp"
+#include "swimbench/bench/nodes/launch_file.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
 
 namespace {
 
 using swimbench::test::run;
 namespace fs = std::filesystem;
+
+// Every shipped launch file reads, and each swimbench command in it is one swimbench has.
+TEST(Launch, TheShippedLaunchFilesReadAndNameRealCommands) {
+  const std::string commands = run("--help").out;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(SWIMBENCH_EXAMPLES_DIR)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() < 12 || name.substr(name.size() - 12) != ".launch.yaml") continue;
+    ++files;
+    const auto launch = swimbench::bench::read_launch_file(e.path().string());
+    EXPECT_FALSE(launch.nodes.empty()) << name;
+    for (const auto& node : launch.nodes) {
+      ASSERT_GE(node.command.size(), 2u) << name << ": " << node.name;
+      if (node.command[0] != "swimbench") continue;
+      EXPECT_NE(commands.find("\n  " + node.command[1] + " "), std::string::npos)
+          << name << ": " << node.name << " runs swimbench " << node.command[1];
+    }
+  }
+  EXPECT_GE(files, 2) << "sim.launch.yaml and tank.launch.yaml";
+}
 
 TEST(Launch, RestartsCrashedNodesAndStopsInReverseOrder) {
   const fs::path file =
