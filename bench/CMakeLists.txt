@@ -67,6 +67,11 @@ add_library(swimbench_cli_imaging STATIC
   src/nodes/lcm_frame_source.cpp
   src/nodes/camera_node.cpp
   src/cli/camera_command.cpp
+  src/nodes/monitor_state.cpp
+  src/nodes/monitor_listener.cpp
+  src/nodes/monitor_node.cpp
+  src/nodes/monitor_page.cpp
+  src/cli/monitor_command.cpp
   src/cli/reproduce_command.cpp
   src/cli/report_command.cpp
   src/cli/demo_command.cpp
@@ -76,9 +81,12 @@ add_library(swimbench_cli_imaging STATIC
 add_library(swimbench::cli_imaging ALIAS swimbench_cli_imaging)
 target_compile_definitions(swimbench_cli_imaging PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
                                                          SWIMBENCH_VERSION="${PROJECT_VERSION}")
+# The operator page's HTTP server: cpp-httplib, Debian's build (a compiled library, so only
+# its declarations are parsed here).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(swimbench_cli_imaging PUBLIC swimbench::cli swimbench::vision_io
                                             PRIVATE swimbench_flags swimbench_opencv_io
-                                                    nlohmann_json::nlohmann_json)
+                                                    nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 
 # LCM message types: C++11 headers and Python modules generated from the same .lcm files; the
 # C++ decoders hardened against lengths and counts a message cannot hold (harden_decoders.cmake).

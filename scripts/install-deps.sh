@@ -14,6 +14,7 @@ packages=(
   liblcm-dev liblcm-bin libglib2.0-dev  # LCM messaging (lcm-gen, lcm-logger); glib for pkg-config lcm
   default-jdk-headless liblcm-java libjchart2d-java  # the Java types and lcm-spy (scripts/lcm-spy.sh)
   xvfb xauth           # lcm-spy's window is checked on a virtual display
+  libcpp-httplib-dev   # the operator page's HTTP server (swimbench monitor)
   libyaml-cpp-dev      # the plant's configuration
   libsqlite3-dev sqlite3  # the trial store (sqlite3: to read it by hand)
   python3              # generated LCM modules decode logs in lab scripts (and a test)
@@ -49,3 +50,16 @@ fi
 
 # The kernel the SocketCAN tests boot (extracted to a cache, not installed).
 $SUDO bash "$(dirname "$0")/fetch-kernel.sh"
+
+# The browser test of the operator page drives Debian's Chromium with puppeteer-core, from the
+# npm registry at the version package-lock.json pins (it downloads no browser). Node.js and npm
+# from Debian where the machine has no Node.js of its own.
+if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+browser_tests="$(cd "$(dirname "$0")/.." && pwd)/tests/bench/browser"
+if [ ! -d "$browser_tests/node_modules/puppeteer-core" ]; then
+  PUPPETEER_SKIP_DOWNLOAD=1 npm ci --prefix "$browser_tests" --no-audit --no-fund --loglevel=error
+fi

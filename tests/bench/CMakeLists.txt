@@ -72,6 +72,12 @@ add_test(NAME camera_node_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/camera_node_test.sh $<TARGET_FILE:swimbench>
                  ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(camera_node_lcm PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
+# The operator page in headless Chromium against the simulated set; its e-stop vents the plant.
+add_test(NAME monitor_browser
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/browser
+                 ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
+set_tests_properties(monitor_browser PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE)
 # The Java types: the same log decoded by Java (as lcm-spy does) and by Python; lcm-spy started.
 if(SWIMBENCH_LCM_JAVA)
   add_test(NAME lcm_java

@@ -27,6 +27,7 @@ void add_camera_command(CLI::App& app, int& status) {
       ->check(CLI::NonNegativeNumber);
   c->add_option("--jpeg", o->jpeg_quality, "publish JPEG at this quality (1 to 100), not raw")
       ->check(CLI::Range(1, 100));
+  c->add_flag("--gray", o->gray, "publish a colour camera's frames as grey (a third the bytes)");
   c->add_option("--folder-fps", o->folder_fps, "frame rate of a folder of images")
       ->check(CLI::PositiveNumber);
   c->add_option("--max-frames", o->max_frames, "stop after N frames")->check(CLI::PositiveNumber);

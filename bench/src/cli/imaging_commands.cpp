@@ -16,6 +16,7 @@ const std::vector<ImagingCommand>& imaging_commands() {
       {"reproduce", "Run the paper's comparison at low and high Re"},
       {"track", "Track the body curve from a camera, video file or image folder"},
       {"camera", "Publish a camera's frames on LCM (the camera node), raw or as JPEG"},
+      {"monitor", "Serve the operator's live page: camera, nodes, actuators, e-stop button"},
       {"render", "Write rendered camera frames of a swimming body with known truth"},
       {"calibrate", "Calibrate the tank camera (docs/tank-guide.md)"},
       {"report", "Write an experiment's HTML report with its figures (DIR/report.html)"},

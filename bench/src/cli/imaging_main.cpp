@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   b::add_reproduce_command(app, status);
   b::add_track_command(app, status);
   b::add_camera_command(app, status);
+  b::add_monitor_command(app, status);
   b::add_render_command(app, status);
   b::add_calibrate_command(app, status);
   b::add_report_command(app, status);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <swimbench_lcm/camera_image_t.hpp>
 #include <swimbench_lcm/node_status_t.hpp>
@@ -70,8 +71,10 @@ class CameraNode {
     return first || period_ <= 0 ? 0 : std::max(0L, std::lround(dt / period_) - 1);
   }
 
-  void publish(const vis::Frame& f) {
-    dropped_ += count_dropped(f);
+  void publish(const vis::Frame& frame) {
+    dropped_ += count_dropped(frame);
+    vis::Frame f = frame;
+    if (o_.gray && f.image.channels() == 3) cv::cvtColor(frame.image, f.image, cv::COLOR_BGR2GRAY);
     swimbench_lcm::camera_image_t m;
     m.utime = f.utime > 0 ? f.utime : static_cast<std::int64_t>(drv::realtime_now_us());
     m.frame = published_ + dropped_;

@@ -43,10 +43,11 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
   grep -q "30 frames from /mnt/camera.lcm: 3[0-9] events (CAMERA)" /camlog.out \
     && echo "CHECK camera_jpeg_log PASS" || echo "CHECK camera_jpeg_log FAIL"
   # vivid drops a quarter of its buffers on request: the node must count them from the gaps in
-  # the time stamps, and the tracker must see exactly that many frame numbers missing.
+  # the time stamps, and the tracker must see exactly that many frame numbers missing. Raw and
+  # grey this time.
   chroot /host v4l2-ctl -d /dev/video0 -L | grep -i dropped
   chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=25
-  chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --jpeg 80 \
+  chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --gray \
     --max-frames 40 --lcm-url "file:///mnt/dropping.lcm?mode=w" > /dropping.out 2>&1
   cat /dropping.out
   chroot /host "$swimbench" track lcm-log:/mnt/dropping.lcm --calib "$calib" --out /dev/null \
@@ -59,6 +60,9 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
   else
     echo "CHECK camera_drops_counted FAIL dropped=$dropped"
   fi
+  # vivid's frames are colour: with --gray each raw frame is 640 x 480 bytes, not three times that.
+  grep -q "mean 307200 bytes a frame" /dropping.out && echo "CHECK camera_gray PASS" \
+    || echo "CHECK camera_gray FAIL"
   # Last, since it takes the device away: vivid's disconnect control unplugs the camera while
   # the node streams; the node must say so and exit 1 within seconds.
   chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=0

@@ -12,6 +12,7 @@ void add_reproduce_command(CLI::App& app, int& status);
 void add_can_command(CLI::App& app, int& status);
 void add_track_command(CLI::App& app, int& status);
 void add_camera_command(CLI::App& app, int& status);
+void add_monitor_command(CLI::App& app, int& status);
 void add_render_command(CLI::App& app, int& status);
 void add_calibrate_command(CLI::App& app, int& status);
 void add_plant_command(CLI::App& app, int& status);

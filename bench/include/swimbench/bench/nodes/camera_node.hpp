@@ -18,6 +18,7 @@ struct CameraNodeOptions {
   double folder_fps = 60;  // a folder of images: their frame rate
   std::string lcm_url, publish = "CAMERA";
   int jpeg_quality = 0;  // 1 to 100; 0 publishes raw pixels
+  bool gray = false;     // a colour camera's frames as grey (what the tracker uses)
   long max_frames = 0;   // stop after this many frames (0: until stopped or the source ends)
 };
 

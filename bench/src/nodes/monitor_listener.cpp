@@ -1,0 +1,131 @@
+#include "monitor_listener.hpp"
+
+#include <swimbench_lcm/actuator_status_t.hpp>
+#include <swimbench_lcm/body_state_t.hpp>
+#include <swimbench_lcm/estop_t.hpp>
+#include <swimbench_lcm/gait_plan_t.hpp>
+#include <swimbench_lcm/node_status_t.hpp>
+#include <swimbench_lcm/trial_result_t.hpp>
+
+#include "node_support.hpp"
+#include "swimbench/bench/nodes/channel_prefix.hpp"
+#include "swimbench/bench/nodes/lcm_frame_source.hpp"
+
+namespace swimbench::bench::monitor {
+namespace {
+
+namespace lt = swimbench_lcm;
+
+void take(RigState& s, const lt::node_status_t& m) {
+  NodeSeen& n = s.nodes[m.node.empty() ? "(unnamed)" : m.node];
+  n = {m.state, m.detail, m.utime, m.messages_in, m.messages_rejected, m.resident_bytes};
+}
+
+void take(RigState& s, const lt::actuator_status_t& m) {
+  ActuatorsSeen& a = s.actuators;
+  a = {m.utime,      m.plan_id,     m.magnitude_clamps, m.slew_clamps, m.client_state, m.fault,
+       m.node_state, m.vent_reason, m.commander,        m.sent,        m.measured};
+}
+
+void take(RigState& s, const lt::body_state_t& m) {
+  s.body = {m.utime, m.frame, m.valid != 0, m.reason, m.backbone_x, m.backbone_y, m.curvature};
+}
+
+std::string describe(const lt::gait_plan_t& m) {
+  return "plan " + std::to_string(m.plan_id) + " from " + m.source + ": period " +
+         std::to_string(m.period_s) + " s, " +
+         (m.cycles > 0 ? std::to_string(m.cycles) + " cycles" : "until replaced");
+}
+
+std::string describe(const lt::trial_result_t& m) {
+  return "plan " + std::to_string(m.plan_id) + ", " + std::to_string(m.cycles) + " cycles: " +
+         (m.valid ? "efficiency " + std::to_string(m.efficiency) : "invalid (" + m.reason + ")");
+}
+
+}  // namespace
+
+RigListener::RigListener(const std::string& url, RigState& state) : state_(state) {
+  lcm_ = lcm_create(url.empty() ? nullptr : url.c_str());
+  if (lcm_ == nullptr)
+    throw vision::FrameSourceError("LCM provider did not start (is there a multicast route?)");
+  camera_ = open_lcm_frame_source(
+      "lcm:CAMERA", url, "CAMERA", [this] { return quit_.load(); }, nullptr);
+  status_thread_ = std::thread([this] { status_loop(); });
+  camera_thread_ = std::thread([this] { camera_loop(); });
+}
+
+RigListener::~RigListener() {
+  quit_ = true;
+  status_thread_.join();
+  camera_thread_.join();
+  camera_.reset();
+  lcm_destroy(lcm_);
+}
+
+bool RigListener::publish_estop(const std::string& source, const std::string& reason) {
+  lt::estop_t m;
+  m.utime = static_cast<std::int64_t>(drivers::realtime_now_us());
+  m.source = source;
+  m.reason = reason;
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  return lcm_publish(lcm_, node::channel("ESTOP").c_str(), buf.data(),
+                     static_cast<unsigned>(buf.size())) == 0;
+}
+
+void RigListener::status_loop() {
+  node::Subscriptions subs(lcm_);
+  const auto undecodable = [this] {
+    std::lock_guard<std::mutex> lock(state_.mutex);
+    ++state_.undecodable;
+  };
+  const auto keep = [this](const auto& m) {
+    std::lock_guard<std::mutex> lock(state_.mutex);
+    take(state_, m);
+  };
+  const std::string nodes = node::channel("NODE_STATUS"), act = node::channel("ACTUATOR_STATUS"),
+                    body = node::channel("BODY_STATE"), plan = node::channel("GAIT_PLAN"),
+                    trial = node::channel("TRIAL_RESULT"), estop = node::channel("ESTOP");
+  subs.add<lt::node_status_t>(nodes.c_str(), keep, undecodable);
+  subs.add<lt::actuator_status_t>(act.c_str(), keep, undecodable);
+  subs.add<lt::body_state_t>(body.c_str(), keep, undecodable);
+  subs.add<lt::gait_plan_t>(
+      plan.c_str(),
+      [this](const lt::gait_plan_t& m) {
+        std::lock_guard<std::mutex> lock(state_.mutex);
+        state_.plan = describe(m);
+      },
+      undecodable);
+  subs.add<lt::trial_result_t>(
+      trial.c_str(),
+      [this](const lt::trial_result_t& m) {
+        std::lock_guard<std::mutex> lock(state_.mutex);
+        state_.last_trial = describe(m);
+      },
+      undecodable);
+  subs.add<lt::estop_t>(
+      estop.c_str(),
+      [this](const lt::estop_t& m) {
+        std::lock_guard<std::mutex> lock(state_.mutex);
+        state_.last_estop = "from " + m.source + ": " + m.reason;
+      },
+      [this] {
+        std::lock_guard<std::mutex> lock(state_.mutex);
+        state_.last_estop = "an undecodable ESTOP (taken as an e-stop by the nodes)";
+      });
+  while (!quit_) lcm_handle_timeout(lcm_, 100);
+}
+
+void RigListener::camera_loop() {
+  while (auto f = camera_->next()) {
+    std::lock_guard<std::mutex> lock(state_.mutex);
+    ++state_.frames;
+    state_.frames_lost = camera_->lost_frames();
+    if (f->image.empty()) continue;
+    state_.frame = f->image;
+    state_.frame_number = f->index;
+    state_.frame_utime = f->utime;
+  }
+}
+
+}  // namespace swimbench::bench::monitor

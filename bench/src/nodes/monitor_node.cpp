@@ -1,0 +1,160 @@
+#include "swimbench/bench/nodes/monitor_node.hpp"
+
+#include <strings.h>
+#include <unistd.h>
+
+#include <httplib.h>
+#include <chrono>
+#include <csignal>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <thread>
+
+#include "monitor_listener.hpp"
+#include "node_support.hpp"
+#include "swimbench/bench/nodes/node_log.hpp"
+#include "swimbench/vision/camera_calibration.hpp"
+#include "swimbench/vision/image_codec.hpp"
+
+namespace swimbench::bench {
+
+namespace monitor {
+const char* page_html();
+}
+
+namespace {
+
+namespace vis = swimbench::vision;
+using monitor::RigState;
+
+// HOST:PORT with a port in 1..65535; nothing if it is not that.
+std::optional<std::pair<std::string, int>> parse_bind(const std::string& bind) {
+  const auto colon = bind.rfind(':');
+  if (colon == std::string::npos || colon == 0) return std::nullopt;
+  const std::string port = bind.substr(colon + 1);
+  if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
+  const int p = std::stoi(port);
+  if (p < 1 || p > 65535) return std::nullopt;
+  return std::make_pair(bind.substr(0, colon), p);
+}
+
+// The newest frame as JPEG, with the tracked midline (green, head dot) when the calibration is
+// known and the body state is of a frame at most a few frames older.
+std::vector<unsigned char> frame_jpeg(RigState& s, const vis::CameraCalibration* cal) {
+  cv::Mat img;
+  std::vector<cv::Point2d> midline;
+  {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    if (s.frame.empty()) return {};
+    img = s.frame.clone();
+    if (cal != nullptr && s.body.valid && s.body.frame >= s.frame_number - 5)
+      for (std::size_t i = 0; i < s.body.x.size() && i < s.body.y.size(); ++i)
+        midline.emplace_back(s.body.x[i], s.body.y[i]);
+  }
+  if (img.channels() == 1) cv::cvtColor(img, img, cv::COLOR_GRAY2BGR);
+  if (midline.size() >= 2 && cal->image_width == img.cols && cal->image_height == img.rows) {
+    const auto px = cal->tank_to_pixels(midline);
+    std::vector<cv::Point> poly(px.begin(), px.end());
+    cv::polylines(img, poly, false, cv::Scalar(40, 220, 40), 2, cv::LINE_AA);
+    cv::circle(img, poly.back(), 5, cv::Scalar(40, 40, 230), -1, cv::LINE_AA);
+  }
+  return vis::encode_jpeg(img, 75);
+}
+
+void add_routes(httplib::Server& http, RigState& s, monitor::RigListener& ears,
+                const vis::CameraCalibration* cal) {
+  http.Get("/", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(monitor::page_html(), "text/html; charset=utf-8");
+  });
+  http.Get("/state.json", [&s](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(monitor::state_json(s, static_cast<std::int64_t>(drivers::realtime_now_us())),
+                    "application/json");
+  });
+  http.Get("/frame.jpg", [&s, cal](const httplib::Request&, httplib::Response& res) {
+    const auto jpeg = frame_jpeg(s, cal);
+    res.set_header("Cache-Control", "no-store");
+    if (jpeg.empty()) {
+      res.status = 503;
+      res.set_content("no camera frame yet", "text/plain");
+      return;
+    }
+    res.set_content(reinterpret_cast<const char*>(jpeg.data()), jpeg.size(), "image/jpeg");
+  });
+  http.Post("/estop", [&ears](const httplib::Request& req, httplib::Response& res) {
+    const std::string source =
+        "monitor (pid " + std::to_string(::getpid()) + "), operator at " + req.remote_addr;
+    const bool sent = ears.publish_estop(source, "e-stop pressed on the operator page");
+    node::warn() << "swimbench monitor: e-stop pressed by " << req.remote_addr
+                 << (sent ? "; ESTOP published" : "; ESTOP could not be published");
+    res.status = sent ? 200 : 500;
+    res.set_content(sent ? "{\"published\": true}" : "{\"published\": false}", "application/json");
+  });
+}
+
+void count_requests(httplib::Server& http, RigState& s) {
+  http.set_logger([&s](const httplib::Request&, const httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    if (res.status >= 400 && res.status < 500)
+      ++s.refused[res.status];
+    else
+      ++s.served;
+  });
+  http.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+    res.set_content("refused: " + std::to_string(res.status) + "\n", "text/plain");
+  });
+  // cpp-httplib reads a Content-Length that is no number as 0: refused here, so that a broken
+  // request never reaches a handler (least of all the e-stop's).
+  http.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+    for (const auto& [name, value] : req.headers) {
+      const bool length = name.size() == 14 && strcasecmp(name.c_str(), "Content-Length") == 0;
+      if (length && (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)) {
+        res.status = 400;
+        return httplib::Server::HandlerResponse::Handled;
+      }
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  http.set_payload_max_length(4096);  // the page posts nothing larger than an empty e-stop
+  http.set_read_timeout(2, 0);
+  http.set_keep_alive_max_count(1000);
+}
+
+}  // namespace
+
+int run_monitor(const MonitorOptions& o) {
+  const auto bind = parse_bind(o.bind);
+  if (!bind) {
+    node::error() << "swimbench monitor: --bind '" << o.bind << "': expected HOST:PORT";
+    return 2;
+  }
+  std::optional<vis::CameraCalibration> cal;
+  if (!o.calib.empty()) cal = vis::read_calibration(o.calib);
+  node::prepare_process();
+  std::signal(SIGPIPE, SIG_IGN);  // a browser that goes away mid-answer must not end the node
+  RigState state;
+  monitor::RigListener ears(o.lcm_url, state);
+  httplib::Server http;
+  add_routes(http, state, ears, cal ? &*cal : nullptr);
+  count_requests(http, state);
+  if (!http.bind_to_port(bind->first, bind->second)) {
+    node::error() << "swimbench monitor: cannot listen on " << o.bind;
+    return 2;
+  }
+  node::info() << "swimbench monitor: http://" << o.bind << "/";
+  std::thread server([&http] { http.listen_after_bind(); });
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.seconds);
+  while (!node::stop_flag() && (o.seconds <= 0 || std::chrono::steady_clock::now() < end))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  http.stop();
+  server.join();
+  std::lock_guard<std::mutex> lock(state.mutex);
+  std::int64_t refused = 0;
+  for (const auto& [status, n] : state.refused) refused += n;
+  node::info() << "swimbench monitor: " << state.served << " requests served, " << refused
+               << " refused";
+  return 0;
+}
+
+}  // namespace swimbench::bench

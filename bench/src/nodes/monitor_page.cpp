@@ -1,0 +1,133 @@
+// The operator page: one file, no outside scripts, so that it opens at a tank without network.
+// It polls /state.json five times a second and fetches /frame.jpg whenever a new frame is
+// there (one request at a time, so a slow link shows fewer frames rather than older ones).
+namespace swimbench::bench::monitor {
+
+const char* page_html() {
+  return R"HTML(<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>swimbench monitor</title>
+<style>
+body { font: 14px system-ui, sans-serif; margin: 0; background: #f4f4f2; color: #222; }
+header { display: flex; align-items: center; gap: 1em; padding: 8px 16px; background: #263238; color: #fff; }
+header h1 { font-size: 18px; margin: 0; flex: 1; }
+#estop { font-size: 28px; font-weight: bold; padding: 18px 40px; background: #d50000; color: #fff;
+         border: 4px solid #7f0000; border-radius: 12px; cursor: pointer; }
+#estop:active { background: #7f0000; }
+main { display: grid; grid-template-columns: minmax(320px, 640px) 1fr; gap: 16px; padding: 16px; }
+section { background: #fff; border-radius: 6px; padding: 10px 14px; box-shadow: 0 1px 2px #0002; }
+h2 { font-size: 15px; margin: 0 0 6px; }
+table { border-collapse: collapse; width: 100%; }
+td, th { text-align: left; padding: 2px 8px 2px 0; vertical-align: top; }
+#camera { width: 100%; background: #000; display: block; }
+.stale { color: #b00; }
+.bad { color: #b00; font-weight: bold; }
+</style></head>
+<body>
+<header><h1>swimbench monitor</h1><span id="link">connecting...</span>
+<button id="estop" title="Space or E">E-STOP</button></header>
+<main>
+<div>
+<section><h2>Camera <span id="frameinfo"></span></h2><img id="camera" alt="camera">
+<div id="bodyinfo"></div></section>
+<section><h2>Curvature along the body (1/m, tail to head)</h2>
+<canvas id="curvature" width="620" height="160"></canvas></section>
+</div>
+<div>
+<section><h2>Nodes</h2><table id="nodes"><tr><th>node</th><th>state</th><th>detail</th><th>age</th></tr></table></section>
+<section><h2>Actuators</h2><div id="actstate"></div>
+<table id="actuators"><tr><th>#</th><th>setpoint sent</th><th>measured</th></tr></table>
+<div id="clamps"></div></section>
+<section><h2>Gait and trials</h2><div id="plan"></div><div id="trial"></div>
+<div id="lastestop"></div><div id="requests"></div></section>
+</div>
+</main>
+<script>
+"use strict";
+const $ = (id) => document.getElementById(id);
+let shownFrame = -1, loading = false;
+window.lastEstopClick = null;
+function estop() {
+  window.lastEstopClick = Date.now();
+  fetch("/estop", { method: "POST" }).then((r) => {
+    $("estop").textContent = r.ok ? "E-STOP SENT" : "E-STOP FAILED";
+  }).catch(() => { $("estop").textContent = "E-STOP FAILED"; });
+}
+$("estop").addEventListener("click", estop);
+document.addEventListener("keydown", (e) => {
+  if (e.code === "Space" || e.key === "e" || e.key === "E") { e.preventDefault(); estop(); }
+});
+const text = (v) => (v === null || v === undefined ? "-" : String(v));
+const fixed = (v) => (typeof v === "number" ? v.toFixed(3) : "-");
+const age = (a) => (a < 0 ? "never" : a.toFixed(1) + " s");
+function row(cells, cls) {
+  const tr = document.createElement("tr");
+  for (const c of cells) { const td = document.createElement("td"); td.textContent = c; tr.appendChild(td); }
+  if (cls) tr.className = cls;
+  return tr;
+}
+function table(id, rows) {
+  const t = $(id);
+  while (t.rows.length > 1) t.deleteRow(1);
+  for (const r of rows) t.appendChild(r);
+}
+function drawCurvature(k) {
+  const c = $("curvature"), g = c.getContext("2d");
+  g.clearRect(0, 0, c.width, c.height);
+  g.strokeStyle = "#999"; g.beginPath(); g.moveTo(0, c.height / 2); g.lineTo(c.width, c.height / 2); g.stroke();
+  const v = k.filter((x) => x !== null);
+  if (v.length < 2) return;
+  const m = Math.max(1, ...v.map(Math.abs));
+  g.strokeStyle = "#1565c0"; g.lineWidth = 2; g.beginPath();
+  k.forEach((x, i) => {
+    if (x === null) return;
+    const px = (i / (k.length - 1)) * c.width, py = c.height / 2 - (x / m) * (c.height / 2 - 4);
+    if (i === 0) g.moveTo(px, py); else g.lineTo(px, py);
+  });
+  g.stroke();
+  g.fillStyle = "#555"; g.fillText("+/-" + m.toFixed(1), 4, 12);
+}
+function show(s) {
+  $("link").textContent = "live";
+  const cam = s.camera;
+  $("frameinfo").textContent = cam.frame < 0 ? "(no frame yet)" :
+    "frame " + cam.frame + ", " + age(cam.age_s) + " old, " + cam.lost + " lost";
+  if (cam.frame >= 0 && cam.frame !== shownFrame && !loading) {
+    loading = true;
+    const img = $("camera");
+    img.onload = img.onerror = () => { loading = false; };
+    img.src = "/frame.jpg?f=" + cam.frame;
+    img.dataset.frame = cam.frame;
+    shownFrame = cam.frame;
+  }
+  const b = s.body;
+  $("bodyinfo").textContent = b.frame < 0 ? "no body state yet" :
+    (b.valid ? "tracked, frame " + b.frame : "not tracked: " + b.reason) + " (" + age(b.age_s) + ")";
+  drawCurvature(b.valid ? b.curvature : []);
+  table("nodes", Object.entries(s.nodes).map(([name, n]) =>
+    row([name, n.state, n.detail, age(n.age_s)], n.age_s > 3 ? "stale" : "")));
+  const a = s.actuators;
+  $("actstate").textContent = a.age_s < 0 ? "no ACTUATOR_STATUS yet" :
+    "client " + a.client_state + ", fault " + a.fault + ", node " + a.node_state +
+    (a.vent_reason && a.vent_reason !== "none" ? ", vented: " + a.vent_reason : "") +
+    ", plan " + a.plan_id + (a.commander ? ", following " + a.commander : "");
+  $("actstate").className = a.client_state === "streaming" ? "" : "bad";
+  table("actuators", a.sent.map((x, i) => row([String(i), fixed(x), fixed(a.measured[i])])));
+  $("clamps").textContent = "clamps: magnitude " + a.magnitude_clamps + ", slew " + a.slew_clamps;
+  $("plan").textContent = "gait plan: " + (s.plan || "none seen");
+  $("trial").textContent = "last trial: " + (s.last_trial || "none seen");
+  $("lastestop").textContent = "last e-stop: " + (s.last_estop || "none");
+  $("lastestop").className = s.last_estop ? "bad" : "";
+  $("requests").textContent = "requests: " + s.requests.served + " served, " + s.requests.refused + " refused";
+}
+function poll() {
+  fetch("/state.json").then((r) => r.json()).then(show)
+    .catch(() => { $("link").textContent = "no connection"; })
+    .finally(() => setTimeout(poll, 200));
+}
+poll();
+</script>
+</body></html>
+)HTML";
+}
+
+}  // namespace swimbench::bench::monitor

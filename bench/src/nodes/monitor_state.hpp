@@ -1,0 +1,49 @@
+#pragma once
+// What the monitor knows of the rig, from LCM, as the newest message of each kind: written by
+// the LCM threads, read by the HTTP handlers, under one mutex.
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace swimbench::bench::monitor {
+
+struct NodeSeen {
+  std::string state, detail;
+  std::int64_t utime = 0, messages_in = 0, messages_rejected = 0, resident_bytes = 0;
+};
+
+struct ActuatorsSeen {
+  std::int64_t utime = 0, plan_id = -1, magnitude_clamps = 0, slew_clamps = 0;
+  std::string client_state, fault, node_state, vent_reason, commander;
+  std::vector<double> sent, measured;
+};
+
+struct BodySeen {
+  std::int64_t utime = 0, frame = -1;
+  bool valid = false;
+  std::string reason;
+  std::vector<double> x, y, curvature;
+};
+
+struct RigState {
+  std::mutex mutex;
+  std::map<std::string, NodeSeen> nodes;
+  ActuatorsSeen actuators;
+  BodySeen body;
+  cv::Mat frame;  // the newest camera image
+  std::int64_t frame_number = -1, frame_utime = 0, frames = 0, frames_lost = 0;
+  std::string plan, last_trial, last_estop;
+  std::int64_t undecodable = 0;
+  // Requests refused, by status; those served.
+  std::map<int, std::int64_t> refused;
+  std::int64_t served = 0;
+};
+
+// The state as the page's JSON (times as ages in seconds against `now_utime`).
+std::string state_json(RigState& s, std::int64_t now_utime);
+
+}  // namespace swimbench::bench::monitor

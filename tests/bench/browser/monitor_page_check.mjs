@@ -1,0 +1,59 @@
+// The operator page in headless Chromium (Debian's, through puppeteer-core): the camera image
+// must load and change, every node of the simulated set must be listed with a fresh status, and
+// a click on the e-stop must publish (the page then says so). Prints one JSON line with what it
+// saw and the click's wall-clock time in microseconds, for the shell test to line up with
+// PLANT_TRUTH. Usage: [SCREENSHOT=page.png] node monitor_page_check.mjs URL NODE...
+import puppeteer from "puppeteer-core";
+
+const [url, ...nodes] = process.argv.slice(2);
+const browser = await puppeteer.launch({
+  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+  headless: true,
+  args: ["--no-sandbox", "--disable-gpu", "--no-first-run", "--no-default-browser-check"],
+});
+const result = { ok: false };
+try {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(url, { waitUntil: "load", timeout: 20000 });
+  // Frames that change: three different frame numbers shown in a loaded image.
+  const frames = new Set();
+  const until = Date.now() + 15000;
+  while (frames.size < 3 && Date.now() < until) {
+    const shown = await page.$eval("#camera", (img) =>
+      img.complete && img.naturalWidth > 0 ? [img.dataset.frame, img.naturalWidth, img.naturalHeight] : null);
+    if (shown) frames.add(shown.join("x"));
+    await new Promise((r) => setTimeout(r, 150));
+  }
+  result.frames = [...frames];
+  await page.waitForFunction(
+    (want) => {
+      const rows = [...document.querySelectorAll("#nodes tr")].slice(1);
+      const fresh = rows.filter((r) => r.className !== "stale").map((r) => r.cells[0].textContent);
+      return want.every((n) => fresh.includes(n));
+    },
+    { timeout: 15000 }, nodes);
+  result.nodes = await page.$$eval("#nodes tr", (rows) =>
+    rows.slice(1).map((r) => [...r.cells].map((c) => c.textContent).join(" | ")));
+  result.actuators = await page.$eval("#actstate", (e) => e.textContent);
+  if (process.env.SCREENSHOT) {
+    await page.setViewport({ width: 1280, height: 900 });
+    await new Promise((r) => setTimeout(r, 500));
+    await page.screenshot({ path: process.env.SCREENSHOT });
+  }
+  await page.click("#estop");
+  result.click_utime = (await page.evaluate(() => window.lastEstopClick)) * 1000;
+  await page.waitForFunction(() => document.getElementById("estop").textContent === "E-STOP SENT",
+    { timeout: 5000 });
+  await page.waitForFunction(() => /^last e-stop: from monitor/.test(document.getElementById("lastestop").textContent),
+    { timeout: 5000 });
+  result.errors = errors;
+  result.ok = frames.size >= 3 && errors.length === 0;
+} catch (e) {
+  result.error = String(e);
+} finally {
+  await browser.close();
+}
+console.log(JSON.stringify(result));
+process.exit(result.ok ? 0 : 1);

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The operator page, in a private network namespace, against the simulated set swimming a gait:
+# headless Chromium (tests/bench/browser/monitor_page_check.mjs) must see camera frames that
+# change and every node's status, and its click on the e-stop must stop the plant's controller
+# within 150 ms of the click (the first PLANT_TRUTH that says so, by the clock both share); then
+# at least 20 malformed or unserved requests are refused (4xx, counted) and the server stays up.
+# A --bind it cannot use is refused with status 2.
+# Usage: monitor_test.sh SWIMBENCH EXAMPLES_DIR BROWSER_DIR LCM_TYPES_DIR DECODE_PY
+set -euo pipefail
+if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
+  exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
+fi
+swimbench=$1 examples=$2 browser=$3 types=$4 decode=$5
+[ -d "$browser/node_modules/puppeteer-core" ] || {
+  echo "FAIL: puppeteer-core is not installed in $browser (scripts/install-deps.sh runs npm ci there)"
+  exit 1
+}
+source "$(dirname "$0")/../../scripts/lcm-netns.sh"
+fail=0
+port=18080
+cat > "$dir/set.yaml" <<YAML
+nodes:
+  - name: plant
+    command: [swimbench, plant, --can, "udp:127.0.0.1:29701@29700", --config, $examples/plant.yaml,
+              --write-calibration, $dir/calibration.yaml]
+  - name: actuate
+    command: [swimbench, actuate, --can, "udp:127.0.0.1:29700@29701", --config, $examples/actuate.yaml]
+  - name: track
+    command: [swimbench, track, "lcm:CAMERA", --calib, $dir/calibration.yaml, --publish, BODY_STATE,
+              --out, /dev/null]
+    delay: 0.8
+  - name: monitor
+    command: [swimbench, monitor, --bind, "127.0.0.1:$port", --calib, $dir/calibration.yaml]
+    delay: 1.0
+YAML
+lcm-logger -q "$dir/session.lcm" &
+logger=$!
+"$swimbench" launch "$dir/set.yaml" --seconds 60 --log-dir "$dir/logs" > /dev/null 2>&1 &
+launch=$!
+sleep 1.5
+"$swimbench" plan "$examples/serpenoid_low_re_a6.5.json" --period 1.0 --id 3 > /dev/null
+SCREENSHOT=${SCREENSHOT:-} node "$browser/monitor_page_check.mjs" "http://127.0.0.1:$port/" plant actuate track \
+  > "$dir/browser.json" 2> "$dir/browser.err" || { echo "FAIL: the page check failed"; fail=1; }
+cat "$dir/browser.json" "$dir/browser.err"
+sleep 0.5
+python3 "$(dirname "$0")/monitor_bad_requests.py" 127.0.0.1 $port || { echo "FAIL: bad requests"; fail=1; }
+kill -TERM "$launch"
+wait "$launch" || true
+sleep 0.3
+kill "$logger"; wait "$logger" || true
+cat "$dir/logs/monitor.log"
+
+python3 "$decode" --types "$types" --channel PLANT_TRUTH "$dir/session.lcm" > "$dir/truth.jsonl"
+python3 - "$dir/browser.json" "$dir/truth.jsonl" <<'PY' || fail=1
+import json, sys
+seen = json.load(open(sys.argv[1]))
+click = seen.get("click_utime")
+if not click:
+    print("FAIL: the page never clicked the e-stop"); sys.exit(1)
+truth = [json.loads(l) for l in open(sys.argv[2])]
+before = [t for t in truth if t["fields"]["utime"] < click]
+if not before or before[-1]["fields"]["controller_state"] != "operational":
+    print("FAIL: the plant was not operational before the click"); sys.exit(1)
+after = [t for t in truth if t["fields"]["utime"] >= click and t["fields"]["controller_state"] == "stopped"]
+if not after:
+    print("FAIL: no PLANT_TRUTH after the click says the controller stopped"); sys.exit(1)
+latency_ms = (after[0]["fields"]["utime"] - click) / 1000
+print(f"e-stop click to a stopped controller in PLANT_TRUTH: {latency_ms:.1f} ms "
+      f"(vent reason: {after[0]['fields']['vent_reason']})")
+sys.exit(0 if latency_ms < 150 else 1)
+PY
+
+set +e
+"$swimbench" monitor --bind nonsense > /dev/null 2> "$dir/bad.err"; rc1=$?
+"$swimbench" monitor --bind 127.0.0.1:99999 > /dev/null 2>> "$dir/bad.err"; rc2=$?
+set -e
+cat "$dir/bad.err"
+[ "$rc1$rc2" = 22 ] || { echo "FAIL: bad --bind gave $rc1 $rc2, expected 2 2"; fail=1; }
+[ "$fail" -eq 0 ] && echo PASS
