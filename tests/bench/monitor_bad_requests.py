@@ -15,6 +15,7 @@ CASES = [
     ("a page it has not", b"GET /index.html HTTP/1.1\r\nHost: x\r\n\r\n"),
     ("HEAD of nothing", b"HEAD /nothing HTTP/1.1\r\nHost: x\r\n\r\n"),
     ("e-stop by GET", b"GET /estop HTTP/1.1\r\nHost: x\r\n\r\n"),
+    ("a frame after no number", b"GET /frame.jpg?after=abc HTTP/1.1\r\nHost: x\r\n\r\n"),
     ("PUT", b"PUT / HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\n\r\n"),
     ("DELETE", b"DELETE /state.json HTTP/1.1\r\nHost: x\r\n\r\n"),
     ("POST to the state", b"POST /state.json HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\n\r\n"),

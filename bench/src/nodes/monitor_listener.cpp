@@ -125,6 +125,7 @@ void RigListener::camera_loop() {
     state_.frame = f->image;
     state_.frame_number = f->index;
     state_.frame_utime = f->utime;
+    state_.frame_arrived.notify_all();
   }
 }
 

@@ -25,6 +25,7 @@ const char* page_html();
 namespace {
 
 namespace vis = swimbench::vision;
+using monitor::FrameCache;
 using monitor::RigState;
 
 // HOST:PORT with a port in 1..65535; nothing if it is not that.
@@ -40,14 +41,17 @@ std::optional<std::pair<std::string, int>> parse_bind(const std::string& bind) {
 }
 
 // The newest frame as JPEG, with the tracked midline (green, head dot) when the calibration is
-// known and the body state is of a frame at most a few frames older.
-std::vector<unsigned char> frame_jpeg(RigState& s, const vis::CameraCalibration* cal) {
+// known and the body state is of a frame at most a few frames older; its frame number.
+std::pair<std::int64_t, std::vector<unsigned char>> draw_frame(RigState& s,
+                                                               const vis::CameraCalibration* cal) {
   cv::Mat img;
+  std::int64_t number = -1;
   std::vector<cv::Point2d> midline;
   {
     std::lock_guard<std::mutex> lock(s.mutex);
-    if (s.frame.empty()) return {};
+    if (s.frame.empty()) return {-1, {}};
     img = s.frame.clone();
+    number = s.frame_number;
     if (cal != nullptr && s.body.valid && s.body.frame >= s.frame_number - 5)
       for (std::size_t i = 0; i < s.body.x.size() && i < s.body.y.size(); ++i)
         midline.emplace_back(s.body.x[i], s.body.y[i]);
@@ -59,11 +63,33 @@ std::vector<unsigned char> frame_jpeg(RigState& s, const vis::CameraCalibration*
     cv::polylines(img, poly, false, cv::Scalar(40, 220, 40), 2, cv::LINE_AA);
     cv::circle(img, poly.back(), 5, cv::Scalar(40, 40, 230), -1, cv::LINE_AA);
   }
-  return vis::encode_jpeg(img, 75);
+  return {number, vis::encode_jpeg(img, 75)};
 }
 
-void add_routes(httplib::Server& http, RigState& s, monitor::RigListener& ears,
-                const vis::CameraCalibration* cal) {
+// A frame newer than `after`: waited for up to a second (so that a page asks again as soon as
+// it has shown one, at the camera's rate), then drawn once for every page that asks.
+std::pair<std::int64_t, std::vector<unsigned char>> next_frame(RigState& s, FrameCache& cache,
+                                                               std::int64_t after,
+                                                               const vis::CameraCalibration* cal) {
+  {
+    std::unique_lock<std::mutex> lock(s.mutex);
+    s.frame_arrived.wait_for(lock, std::chrono::seconds(1),
+                             [&] { return s.frame_number > after && !s.frame.empty(); });
+    if (s.frame.empty() || s.frame_number <= after) return {-1, {}};
+  }
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  {
+    std::lock_guard<std::mutex> state_lock(s.mutex);
+    if (cache.frame == s.frame_number) return {cache.frame, cache.jpeg};
+  }
+  auto [number, jpeg] = draw_frame(s, cal);
+  cache.frame = number;
+  cache.jpeg = jpeg;
+  return {number, std::move(jpeg)};
+}
+
+void add_routes(httplib::Server& http, RigState& s, monitor::FrameCache& cache,
+                monitor::RigListener& ears, const vis::CameraCalibration* cal) {
   http.Get("/", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(monitor::page_html(), "text/html; charset=utf-8");
   });
@@ -72,14 +98,23 @@ void add_routes(httplib::Server& http, RigState& s, monitor::RigListener& ears,
     res.set_content(monitor::state_json(s, static_cast<std::int64_t>(drivers::realtime_now_us())),
                     "application/json");
   });
-  http.Get("/frame.jpg", [&s, cal](const httplib::Request&, httplib::Response& res) {
-    const auto jpeg = frame_jpeg(s, cal);
+  http.Get("/frame.jpg", [&s, &cache, cal](const httplib::Request& req, httplib::Response& res) {
+    std::int64_t after = -1;
+    if (req.has_param("after")) {
+      const std::string v = req.get_param_value("after");
+      if (v.empty() || v.size() > 18 || v.find_first_not_of("0123456789") != std::string::npos) {
+        res.status = 400;
+        return;
+      }
+      after = std::stoll(v);
+    }
+    const auto [number, jpeg] = next_frame(s, cache, after, cal);
     res.set_header("Cache-Control", "no-store");
     if (jpeg.empty()) {
-      res.status = 503;
-      res.set_content("no camera frame yet", "text/plain");
+      res.status = 204;  // no newer frame within a second: ask again
       return;
     }
+    res.set_header("X-Frame", std::to_string(number));
     res.set_content(reinterpret_cast<const char*>(jpeg.data()), jpeg.size(), "image/jpeg");
   });
   http.Post("/estop", [&ears](const httplib::Request& req, httplib::Response& res) {
@@ -136,7 +171,8 @@ int run_monitor(const MonitorOptions& o) {
   RigState state;
   monitor::RigListener ears(o.lcm_url, state);
   httplib::Server http;
-  add_routes(http, state, ears, cal ? &*cal : nullptr);
+  FrameCache cache;
+  add_routes(http, state, cache, ears, cal ? &*cal : nullptr);
   count_requests(http, state);
   if (!http.bind_to_port(bind->first, bind->second)) {
     node::error() << "swimbench monitor: cannot listen on " << o.bind;

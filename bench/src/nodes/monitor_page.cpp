@@ -1,6 +1,6 @@
 // The operator page: one file, no outside scripts, so that it opens at a tank without network.
-// It polls /state.json five times a second and fetches /frame.jpg whenever a new frame is
-// there (one request at a time, so a slow link shows fewer frames rather than older ones).
+// It polls /state.json five times a second and asks for each next camera frame as soon as it
+// has shown the last (one request at a time, so a slow link shows fewer frames, not older ones).
 namespace swimbench::bench::monitor {
 
 const char* page_html() {
@@ -44,7 +44,7 @@ td, th { text-align: left; padding: 2px 8px 2px 0; vertical-align: top; }
 <script>
 "use strict";
 const $ = (id) => document.getElementById(id);
-let shownFrame = -1, loading = false;
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 window.lastEstopClick = null;
 function estop() {
   window.lastEstopClick = Date.now();
@@ -91,14 +91,6 @@ function show(s) {
   const cam = s.camera;
   $("frameinfo").textContent = cam.frame < 0 ? "(no frame yet)" :
     "frame " + cam.frame + ", " + age(cam.age_s) + " old, " + cam.lost + " lost";
-  if (cam.frame >= 0 && cam.frame !== shownFrame && !loading) {
-    loading = true;
-    const img = $("camera");
-    img.onload = img.onerror = () => { loading = false; };
-    img.src = "/frame.jpg?f=" + cam.frame;
-    img.dataset.frame = cam.frame;
-    shownFrame = cam.frame;
-  }
   const b = s.body;
   $("bodyinfo").textContent = b.frame < 0 ? "no body state yet" :
     (b.valid ? "tracked, frame " + b.frame : "not tracked: " + b.reason) + " (" + age(b.age_s) + ")";
@@ -124,7 +116,28 @@ function poll() {
     .catch(() => { $("link").textContent = "no connection"; })
     .finally(() => setTimeout(poll, 200));
 }
+// Frames in their own loop: the next one is asked for as soon as this one is shown, and the
+// server answers when there is a newer one, so the page follows the camera as fast as it can.
+async function frames() {
+  let after = -1;
+  const img = $("camera");
+  for (;;) {
+    try {
+      const r = await fetch(after < 0 ? "/frame.jpg" : "/frame.jpg?after=" + after, { cache: "no-store" });
+      if (r.status !== 200) { await sleep(r.status === 204 ? 0 : 500); continue; }
+      const n = Number(r.headers.get("X-Frame"));
+      const url = URL.createObjectURL(await r.blob());
+      await new Promise((done) => { img.onload = img.onerror = done; img.src = url; });
+      img.dataset.frame = n;
+      URL.revokeObjectURL(url);
+      after = n;
+    } catch (e) {
+      await sleep(500);
+    }
+  }
+}
 poll();
+frames();
 </script>
 </body></html>
 )HTML";

@@ -1,6 +1,7 @@
 #pragma once
 // What the monitor knows of the rig, from LCM, as the newest message of each kind: written by
 // the LCM threads, read by the HTTP handlers, under one mutex.
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -36,11 +37,20 @@ struct RigState {
   BodySeen body;
   cv::Mat frame;  // the newest camera image
   std::int64_t frame_number = -1, frame_utime = 0, frames = 0, frames_lost = 0;
+  std::condition_variable frame_arrived;  // for pages that wait for the next frame
   std::string plan, last_trial, last_estop;
   std::int64_t undecodable = 0;
   // Requests refused, by status; those served.
   std::map<int, std::int64_t> refused;
   std::int64_t served = 0;
+};
+
+// The newest frame drawn and encoded once for every page that asks for it (the camera's rate
+// times the pages would otherwise be as many encodings).
+struct FrameCache {
+  std::mutex mutex;
+  std::int64_t frame = -1;
+  std::vector<unsigned char> jpeg;
 };
 
 // The state as the page's JSON (times as ages in seconds against `now_utime`).
