@@ -5,6 +5,7 @@
 
 #include <httplib.h>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <opencv2/imgproc.hpp>
 #include <optional>
@@ -52,9 +53,12 @@ std::pair<std::int64_t, std::vector<unsigned char>> draw_frame(RigState& s,
     if (s.frame.empty()) return {-1, {}};
     img = s.frame.clone();
     number = s.frame_number;
+    // Only points in the tank's plane (a forged BODY_STATE may carry NaN or 1e300).
     if (cal != nullptr && s.body.valid && s.body.frame >= s.frame_number - 5)
       for (std::size_t i = 0; i < s.body.x.size() && i < s.body.y.size(); ++i)
-        midline.emplace_back(s.body.x[i], s.body.y[i]);
+        if (std::isfinite(s.body.x[i]) && std::isfinite(s.body.y[i]) &&
+            std::abs(s.body.x[i]) < 100 && std::abs(s.body.y[i]) < 100)
+          midline.emplace_back(s.body.x[i], s.body.y[i]);
   }
   if (img.channels() == 1) cv::cvtColor(img, img, cv::COLOR_GRAY2BGR);
   if (midline.size() >= 2 && cal->image_width == img.cols && cal->image_height == img.rows) {
