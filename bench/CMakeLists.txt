@@ -25,6 +25,7 @@ add_library(swimbench_cli STATIC
   src/nodes/channel_prefix.cpp
   src/nodes/log_timeline.cpp
   src/cli/timeline_command.cpp
+  src/cli/design_command.cpp
   src/nodes/lcm_trial.cpp
   src/nodes/log_replay.cpp
   src/cli/replay_command.cpp
@@ -77,6 +78,7 @@ add_library(swimbench_cli_imaging STATIC
   src/cli/demo_command.cpp
   src/figures/paper_figures.cpp
   src/figures/experiment_figures.cpp
+  src/figures/next_build_section.cpp
 )
 add_library(swimbench::cli_imaging ALIAS swimbench_cli_imaging)
 target_compile_definitions(swimbench_cli_imaging PRIVATE SWIMBENCH_EXAMPLES_DIR="${SWIMBENCH_EXAMPLES_DIR}"
@@ -171,7 +173,8 @@ add_library(swimbench_trial STATIC src/trial/simulated_trial.cpp src/trial/trial
                                    src/trial/frequency_response.cpp src/trial/response_planner.cpp
                                    src/trial/gait_refiner.cpp src/trial/bayes_refiner.cpp
                                    src/trial/constrained_refiner.cpp src/trial/experiment.cpp
-                                   src/trial/experiment_config.cpp
+                                   src/trial/experiment_config.cpp src/trial/experiment_identification.cpp
+                                   src/trial/body_response_model.cpp src/trial/next_build.cpp src/trial/next_build_files.cpp
                                    src/trial/trial_measurement.cpp)
 add_library(swimbench::trial ALIAS swimbench_trial)
 target_include_directories(swimbench_trial PUBLIC include)

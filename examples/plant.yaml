@@ -13,6 +13,8 @@ fluid:
 actuators:
   count: 2
   shapes: serpenoid      # serpenoid (count 2) | segments (count smooth bumps along the body)
+  # footprints: [[0.0, 0.3], [0.35, 0.65], [0.7, 1.0]]  # segments only: [start, end] each, tail 0
+  # profile: cosine      # with footprints: cosine (a raised-cosine bump) | flat (ramps over a fifth)
   amplitude: 6.5         # curvature per unit state, 1/L
   time_constant: 0.08    # seconds
   gain: [0.92, 1.05]     # one number or one per actuator

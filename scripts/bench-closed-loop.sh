@@ -26,10 +26,7 @@ for plant in "${plants[@]}"; do
   gait=two_mode_low_re.json settle=1
   # At high Re the body coasts: three cycles at full amplitude before measuring.
   grep -q "re: high" "examples/$plant.yaml" && gait=serpenoid_high_re_a6.5.json settle=3
-  views="$dir/$plant-views" cal="$dir/$plant-views/calibration.yaml"
-  "$build/swimbench" calibrate views "examples/$plant.yaml" --out "$views" > /dev/null
-  "$build/swimbench" calibrate intrinsics "$views"/board-*.png --board chessboard:9x6:0.025 --out "$cal" > /dev/null
-  "$build/swimbench" calibrate tank "$views/tank-floor.png" --markers "$views/markers.json" --calib "$cal" --out "$cal" > /dev/null
+  cal=$(scripts/calibrate-plant-camera.sh "$build" "examples/$plant.yaml" "$dir/$plant-views")
   for objective in geometric energy; do
     cat > "$dir/$plant-$objective.yaml" <<YAML
 plant: $PWD/examples/$plant.yaml

@@ -57,6 +57,14 @@ swimbench_test(actuator_identification_tests integration actuator_identification
 target_link_libraries(actuator_identification_tests PRIVATE swimbench::trial)
 swimbench_test(frequency_response_tests integration frequency_response_test.cpp)
 target_link_libraries(frequency_response_tests PRIVATE swimbench::trial)
+swimbench_test(body_response_model_tests unit body_response_model_test.cpp)
+target_link_libraries(body_response_model_tests PRIVATE swimbench::trial)
+# A design runs the planner some thousand times: too slow under the sanitizers.
+if(NOT SWIMBENCH_SANITIZE)
+  swimbench_test(next_build_tests integration next_build_test.cpp)
+  target_link_libraries(next_build_tests PRIVATE swimbench::trial nlohmann_json::nlohmann_json)
+  add_dependencies(next_build_tests swimbench)
+endif()
 swimbench_test(experiment_tests integration experiment_test.cpp)
 target_link_libraries(experiment_tests PRIVATE swimbench::trial nlohmann_json::nlohmann_json)
 add_test(NAME estop_lcm
@@ -104,7 +112,8 @@ set_tests_properties(two_rigs_lcm PROPERTIES LABELS integration TIMEOUT 180 RUN_
 # over LCM (LcmTrialRunner) runs in the release and ci builds only.
 if(NOT SWIMBENCH_SANITIZE)
   add_test(NAME demo_multiprocess
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_multiprocess_test.sh $<TARGET_FILE:swimbench>)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_multiprocess_test.sh $<TARGET_FILE:swimbench>
+                   ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
   set_tests_properties(demo_multiprocess PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
   add_test(NAME rig_lost
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_lost_test.sh $<TARGET_FILE:swimbench>)

@@ -5,9 +5,11 @@
 # in 7 trials (the open loop, one identification trial per actuator, the plan on the identified
 # response, one measured step; a smoke test, so less than the deterministic in-process demo's
 # 15 %), and each trial's measured displacement per cycle (camera, tracker, BODY_STATE) must
-# agree with the plant's own (PLANT_TRUTH) within 2 %. Usage: demo_multiprocess_test.sh SWIMBENCH
+# agree with the plant's own (PLANT_TRUTH) within 2 %. Every trial's outcome goes out on
+# TRIAL_RESULT as it ends, with the numbers the store keeps.
+# Usage: demo_multiprocess_test.sh SWIMBENCH LCM_PYTHON_TYPES DECODE_LCM_LOG
 set -euo pipefail
-swimbench=$1
+swimbench=$1 types=$2 decode=$3
 dir=$(mktemp -d)
 trap 'rm -rf "$dir" || true' EXIT
 if ! "$swimbench" demo --multiprocess --out "$dir/demo" --trials 7 > "$dir/out" 2> "$dir/err"; then
@@ -37,5 +39,20 @@ for trial, measured, truth in rows:
     if err > 0.02: sys.exit("FAIL: trial %d measured off the truth by %.2f %%" % (trial + 1, 100 * err))
     checked += 1
 if checked < 3: sys.exit("FAIL: only %d trials compared with the truth" % checked)
+PY
+python3 "$decode" --types "$types" "$dir/demo/session.lcm" --channel TRIAL_RESULT > "$dir/results.jsonl"
+python3 - "$dir/demo" "$dir/results.jsonl" <<'PY'
+import json, math, sqlite3, sys
+d, results = sys.argv[1:]
+sent = [json.loads(l)["fields"] for l in open(results) if l.strip()]
+stored = sqlite3.connect(d + "/trials.sqlite").execute(
+    "SELECT trial, kind, valid, efficiency FROM trials ORDER BY trial").fetchall()
+if len(sent) != len(stored): sys.exit("FAIL: %d TRIAL_RESULT messages for %d trials" % (len(sent), len(stored)))
+for m, (trial, kind, valid, eff) in zip(sent, stored):
+    if m["trial"] != trial + 1 or m["budget"] != 7 or m["kind"] != kind or bool(m["valid"]) != bool(valid):
+        sys.exit("FAIL: TRIAL_RESULT %s does not match trial %d (%s, valid %d)" % (m, trial + 1, kind, valid))
+    if valid and not math.isclose(m["efficiency"], eff, rel_tol=1e-9):
+        sys.exit("FAIL: trial %d sent efficiency %r, stored %r" % (trial + 1, m["efficiency"], eff))
+print("TRIAL_RESULT: %d messages, one per trial, as stored" % len(sent))
 PY
 echo PASS

@@ -105,6 +105,7 @@ TEST(ElasticPlant, BadKeysAreRefusedByName) {
       {"fd: false", "fd: nope", "controller.fd"},
       {"shapes: serpenoid", "shapes: serpenoid\n  footprints: [[0, 0.5], [0.5, 1]]",
        "actuators.footprints"},
+      {"shapes: serpenoid", "shapes: serpenoid\n  profile: flat", "actuators.profile"},
   };
   const auto path = std::filesystem::temp_directory_path() /
                     ("sb-elastic-config-" + std::to_string(::getpid()) + ".yaml");
@@ -131,7 +132,31 @@ TEST(ElasticPlant, BadKeysAreRefusedByName) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "actuators.footprints[1][1]") << e.what();
   }
+  std::ofstream(path) << std::regex_replace(
+      text, std::regex("count: 2\n  shapes: serpenoid"),
+      "count: 2\n  shapes: segments\n  footprints: [[0, 0.5], [0.5, 1]]\n  profile: square");
+  try {
+    read_plant_config(path.string());
+    ADD_FAILURE() << "accepted profile: square";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "actuators.profile") << e.what();
+  }
   std::filesystem::remove(path);
+}
+
+// A flat profile bends the body evenly over the middle three fifths of its footprint, rises over
+// a fifth at each end and is nothing outside it; a cosine one peaks at the middle only.
+TEST(ElasticPlant, AFlatFootprintBendsEvenlyWhereItSits) {
+  const optimizer::Design flat = footprint_bumps({{0.2, 0.6}}, 9.0, FootprintProfile::kFlat);
+  const optimizer::Design cosine = footprint_bumps({{0.2, 0.6}}, 9.0, FootprintProfile::kCosine);
+  for (double s = 0.29; s <= 0.51; s += 0.01) EXPECT_NEAR(flat[0].curvature(s), 9.0, 0.05) << s;
+  // (The cosine bump's ten control points let its spline ring outside it by 5 % of its peak;
+  // the flat profile's hundred keep it to a few thousandths.)
+  for (double s : {0.0, 0.1, 0.18, 0.62, 0.8, 1.0})
+    EXPECT_NEAR(flat[0].curvature(s), 0.0, 0.05) << s;
+  EXPECT_NEAR(flat[0].curvature(0.24), 4.5, 0.3);  // half way up the ramp
+  EXPECT_NEAR(cosine[0].curvature(0.4), 9.0, 0.3);
+  EXPECT_LT(cosine[0].curvature(0.3), 6.0);
 }
 
 // The lab's actuate file is read with the same care as the plant's: a mistyped value names its

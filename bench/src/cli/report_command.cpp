@@ -21,6 +21,7 @@
 #include "../figures/experiment_figures.hpp"
 #include "../figures/figure_html.hpp"
 #include "../figures/interactive_charts.hpp"
+#include "../figures/next_build_section.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/imaging_commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
@@ -293,6 +294,7 @@ std::string render_html(const ReportData& d, const Figures& figures, const fs::p
   summary_table(d.summary, h);
   for (const auto& [file, caption] : figures)
     h << figure_html(to / "figures", file, caption, "figures/");
+  h << next_build_section(dir);
   trial_table(d.views, h);
   h << "<p>Efficiency: displacement per cycle (tracked, body lengths, forward) over the "
        "cost of the measured curvature field with the model's reduced metric. Truth: the "

@@ -118,7 +118,10 @@ int run_and_summarise(const RunRequest& q, std::ostream& os) {
   EstopSources& estop = *sources;
   ExperimentHooks hooks;
   hooks.abort_requested = [&estop] { return estop.poll(); };
-  hooks.progress = print_progress;
+  hooks.progress = [&runner](const TrialProgress& p) {
+    print_progress(p);
+    if (runner) runner->publish_result(p);
+  };
   hooks.log = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
   if (runner)
     hooks.run_trial = [&runner](const TrialSpec& spec, const opt::FluidModel& fluid,

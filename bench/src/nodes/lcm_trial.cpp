@@ -13,6 +13,7 @@
 #include <swimbench_lcm/estop_t.hpp>
 #include <swimbench_lcm/plant_reset_t.hpp>
 #include <swimbench_lcm/plant_truth_t.hpp>
+#include <swimbench_lcm/trial_result_t.hpp>
 
 #include "body_state_message.hpp"
 #include "node_support.hpp"
@@ -228,6 +229,24 @@ class LcmRig : public TrialRig {
 };
 
 }  // namespace
+
+void LcmTrialRunner::publish_result(const TrialProgress& p) {
+  swimbench_lcm::trial_result_t m;
+  m.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+  m.source = "swimbench run " + std::to_string(::getpid());
+  m.trial = p.index + 1;
+  m.budget = p.budget;
+  m.kind = p.kind;
+  m.valid = p.valid;
+  m.reason = p.reason;
+  m.stored = p.stored;
+  m.displacement = p.valid ? p.displacement : std::nan("");
+  m.cost = p.valid ? p.cost : std::nan("");
+  m.efficiency = p.valid ? p.efficiency : std::nan("");
+  m.best = p.best;
+  m.seconds_left = p.seconds_left;
+  state_->lcm.publish(node::channel("TRIAL_RESULT"), &m);
+}
 
 TrialResult LcmTrialRunner::run(const TrialSpec& spec, const optimizer::FluidModel& model_fluid) {
   const int channels = static_cast<int>(setup_.plant.plant.actuator_shapes.size());

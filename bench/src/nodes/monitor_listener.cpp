@@ -7,6 +7,8 @@
 #include <swimbench_lcm/node_status_t.hpp>
 #include <swimbench_lcm/trial_result_t.hpp>
 
+#include <cstdio>
+
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/lcm_frame_source.hpp"
@@ -37,9 +39,18 @@ std::string describe(const lt::gait_plan_t& m) {
          (m.cycles > 0 ? std::to_string(m.cycles) + " cycles" : "until replaced");
 }
 
+// The operator's line of a trial's outcome; the numbers as sent (a forged message's NaN or
+// huge value shows as such, it is never acted on).
 std::string describe(const lt::trial_result_t& m) {
-  return "plan " + std::to_string(m.plan_id) + ", " + std::to_string(m.cycles) + " cycles: " +
-         (m.valid ? "efficiency " + std::to_string(m.efficiency) : "invalid (" + m.reason + ")");
+  char b[160];
+  if (m.valid)
+    std::snprintf(b, sizeof b, ": efficiency %.4g, best %.4g, %.0f s left", m.efficiency, m.best,
+                  m.seconds_left);
+  else
+    std::snprintf(b, sizeof b, ": invalid, best %.4g, %.0f s left", m.best, m.seconds_left);
+  return "trial " + std::to_string(m.trial) + " of " + std::to_string(m.budget) + " (" +
+         m.kind.substr(0, 40) + ")" + b + (m.valid ? "" : " (" + m.reason.substr(0, 200) + ")") +
+         (m.stored ? ", from the store" : "");
 }
 
 }  // namespace

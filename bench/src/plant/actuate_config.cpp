@@ -20,7 +20,8 @@ ActuateConfig read_actuate_config(const std::string& path) {
   if (ctl) c.client.protocol.fd = r.flag(ctl["fd"], "controller.fd", c.client.protocol.fd);
   c.client.rate_hz = r.number(root["rate_hz"], "rate_hz", 200, 10, 2000);
   const YAML::Node act = r.section(root, "actuators");
-  if (act) r.only(act, "actuators", {"count", "shapes", "amplitude", "gain", "footprints"});
+  if (act)
+    r.only(act, "actuators", {"count", "shapes", "amplitude", "gain", "footprints", "profile"});
   const int count = static_cast<int>(r.number(act["count"], "actuators.count", 2, 1, 16));
   const std::string kind = r.text(act["shapes"], "actuators.shapes",
                                   count == 2 ? "serpenoid" : "segments", {"serpenoid", "segments"});
@@ -30,7 +31,9 @@ ActuateConfig read_actuate_config(const std::string& path) {
   if (act && act["footprints"] && kind != "segments")
     throw ConfigError(path, "actuators.footprints",
                       "no such key unless actuators.shapes is segments");
-  c.shapes = act && act["footprints"] ? footprint_shapes(r, act["footprints"], count, amplitude)
+  if (act && act["profile"] && !act["footprints"])
+    throw ConfigError(path, "actuators.profile", "no such key without actuators.footprints");
+  c.shapes = act && act["footprints"] ? footprint_shapes(r, act, count, amplitude)
                                       : nominal_actuator_shapes(count, kind, amplitude);
   c.gains.assign(static_cast<std::size_t>(count),
                  r.number(act["gain"], "actuators.gain", 1.0, 0.01, 10));

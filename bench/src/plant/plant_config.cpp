@@ -184,7 +184,7 @@ void read_actuators(const YamlReader& r, const YAML::Node& act, PlantSetup& s) {
   if (act)
     r.only(act, "actuators",
            {"count", "shapes", "amplitude", "time_constant", "gain", "saturation", "dead_band",
-            "dead_time", "hysteresis", "footprints"});
+            "dead_time", "hysteresis", "footprints", "profile"});
   const int count = static_cast<int>(r.number(act["count"], "actuators.count", 2, 1, 16));
   const std::string shapes =
       r.text(act["shapes"], "actuators.shapes", count == 2 ? "serpenoid" : "segments",
@@ -195,8 +195,10 @@ void read_actuators(const YamlReader& r, const YAML::Node& act, PlantSetup& s) {
   if (act && act["footprints"] && shapes != "segments")
     throw ConfigError(r.file, "actuators.footprints",
                       "no such key unless actuators.shapes is segments");
+  if (act && act["profile"] && !act["footprints"])
+    throw ConfigError(r.file, "actuators.profile", "no such key without actuators.footprints");
   s.plant.actuator_shapes = act && act["footprints"]
-                                ? footprint_shapes(r, act["footprints"], count, amplitude)
+                                ? footprint_shapes(r, act, count, amplitude)
                                 : nominal_actuator_shapes(count, shapes, amplitude);
   ActuatorModel m;
   m.time_constant = r.number(act["time_constant"], "actuators.time_constant", 0.08, 0, 10);
@@ -217,14 +219,38 @@ void read_actuators(const YamlReader& r, const YAML::Node& act, PlantSetup& s) {
 
 }  // namespace
 
+// A flat top with raised-cosine ramps over a fifth of the footprint at each end, on control
+// points fine enough (every 0.01 L) that the natural spline does not ring at the ramps.
+optimizer::ShapeMode flat_top(double a, double b, double amplitude) {
+  const double ramp = 0.2 * (b - a);
+  std::vector<double> p;
+  for (int j = 0; j <= 100; ++j) {
+    const double s = j / 100.0, edge = std::min(s - a, b - s);
+    p.push_back(edge <= 0      ? 0.0
+                : edge >= ramp ? amplitude
+                               : amplitude * 0.5 * (1 - std::cos(M_PI * edge / ramp)));
+  }
+  return optimizer::ShapeMode::spline(p);
+}
+
+optimizer::Design footprint_bumps(const std::vector<std::array<double, 2>>& footprints,
+                                  double amplitude, FootprintProfile profile) {
+  optimizer::Design d;
+  for (const auto& [a, b] : footprints)
+    d.push_back(profile == FootprintProfile::kFlat ? flat_top(a, b, amplitude)
+                                                   : bump(0.5 * (a + b), 0.5 * (b - a), amplitude));
+  return d;
+}
+
 // Footprints [start, end] along the body (fractions of its length, tail 0, head 1): each
 // segment actuator's raised-cosine bump spans its own.
-optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& n, int count,
+optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& act, int count,
                                    double amplitude) {
+  const YAML::Node n = act["footprints"];
   if (!n.IsSequence() || static_cast<int>(n.size()) != count)
     throw ConfigError(r.file, "actuators.footprints",
                       std::to_string(count) + " pairs [start, end]");
-  optimizer::Design d;
+  std::vector<std::array<double, 2>> f;
   for (int i = 0; i < count; ++i) {
     const std::string key = "actuators.footprints[" + std::to_string(i) + "]";
     if (!n[i].IsSequence() || n[i].size() != 2)
@@ -232,9 +258,11 @@ optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& n, int
     const double a = r.number(n[i][0], key + "[0]", 0, 0, 1),
                  b = r.number(n[i][1], key + "[1]", 0, 0, 1);
     if (b - a < 0.1) throw ConfigError(r.file, key, "end at least 0.1 past start, within [0, 1]");
-    d.push_back(bump(0.5 * (a + b), 0.5 * (b - a), amplitude));
+    f.push_back({a, b});
   }
-  return d;
+  const bool flat =
+      r.text(act["profile"], "actuators.profile", "cosine", {"cosine", "flat"}) == "flat";
+  return footprint_bumps(f, amplitude, flat ? FootprintProfile::kFlat : FootprintProfile::kCosine);
 }
 
 PlantSetup read_plant_config(const std::string& path) {

@@ -10,6 +10,7 @@
 #include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/bench/trial/actuator_identification.hpp"
 #include "swimbench/bench/trial/command_planner.hpp"
+#include "swimbench/bench/trial/experiment_identification.hpp"
 #include "swimbench/bench/trial/experiment_lock.hpp"
 #include "swimbench/bench/trial/frequency_response.hpp"
 #include "swimbench/bench/trial/gait_refiner.hpp"
@@ -25,11 +26,6 @@ namespace fs = std::filesystem;
 namespace opt = swimbench::optimizer;
 using nlohmann::json;
 
-constexpr int kSetpointSamples = 1000;  // one cycle of commanded setpoints, for identification
-// Under `energy`, a trial must swim at least this far per cycle (body lengths) to count in full,
-// however little the open loop swam: smaller strokes are lost in the camera's noise.
-constexpr double kMinUsefulDisplacement = 0.01;
-
 double now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -38,11 +34,6 @@ std::vector<double> flatten(const opt::GaitFile& g) {
   std::vector<double> v;
   for (const auto& row : g.gait) v.insert(v.end(), row.begin(), row.end());
   return v;
-}
-
-// Clamped as the client's envelope clamps them, which is what the robot really got.
-Eigen::MatrixXd sent_setpoints(const PlantSetup& plant, const opt::GaitFile& command) {
-  return command_setpoints(plant, command, kSetpointSamples).cwiseMax(-1.0).cwiseMin(1.0);
 }
 
 // What a trial's row keeps beside its numbers: the command, the measured field, trajectory and
@@ -126,6 +117,8 @@ class TrialRunner {
       pr.stored = stored;
       pr.reason = t.reason;
       pr.efficiency = t.efficiency;
+      pr.displacement = t.displacement;
+      pr.cost = t.cost;
       pr.best = best_;
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
@@ -233,53 +226,9 @@ class TrialRunner {
 
   // From the configuration, or from the open-loop trial's displacement (energy only).
   void set_floor(double open_loop_displacement) {
-    if (cfg_.min_displacement)
-      floor_ = *cfg_.min_displacement;
-    else if (cfg_.objective == Objective::Energy && std::isfinite(open_loop_displacement))
-      floor_ = std::max(kMinUsefulDisplacement, 0.5 * std::abs(open_loop_displacement));
+    floor_ = experiment_floor(cfg_, open_loop_displacement);
   }
 };
-
-// Everything the valid trials so far say about the actuators and the fluid.
-struct Evidence {
-  std::vector<ActuatorEvidence> actuators;
-  std::vector<double> energies;       // J per cycle, with the actuators' (NaN: not measured)
-  std::vector<double> displacements;  // L per cycle, measured
-  std::vector<double> drag_ratios;
-
-  // One valid trial's: its field against the setpoints sent, its energy, and (low Re) the drag
-  // ratio its displacement implies.
-  void add(const Eigen::MatrixXd& field, Eigen::MatrixXd setpoints, double joules,
-           double displacement, const opt::FluidModel& model_fluid) {
-    actuators.push_back({field, std::move(setpoints)});
-    energies.push_back(joules);
-    displacements.push_back(displacement);
-    // A trial that hardly moved says little about the drag.
-    if (model_fluid.re != opt::Regime::Low || std::abs(displacement) <= 0.01) return;
-    try {
-      drag_ratios.push_back(identify_drag_ratio(field, displacement, model_fluid));
-    } catch (const IdentificationError&) {
-    }
-  }
-};
-
-Evidence gather(const std::vector<StoredTrial>& trials, const PlantSetup& plant,
-                const opt::FluidModel& model_fluid) {
-  Evidence e;
-  for (const auto& t : trials) {
-    if (!t.valid || t.kind == TrialKind::kPlantOptimum) continue;
-    const json d = json::parse(t.details, nullptr, false);
-    if (d.is_discarded() || !d.contains("command") || !d.contains("field")) continue;
-    const Eigen::MatrixXd field = matrix_from_json(d["field"]);
-    if (field.size() == 0) continue;
-    const opt::GaitFile command = opt::parse_gait_json(d["command"], "trial command");
-    const json energy = d.value("objectives", json::object()).value("energy", json::object());
-    const json joules = energy.value("energy_per_cycle_j", json(nullptr));
-    e.add(field, sent_setpoints(plant, command),
-          joules.is_number() ? joules.get<double>() : std::nan(""), t.displacement, model_fluid);
-  }
-  return e;
-}
 
 // The relative standard error of a trial's displacement over its measured cycles.
 double relative_spread(const StoredTrial& t) {
@@ -294,68 +243,7 @@ double relative_spread(const StoredTrial& t) {
   return std::abs(mean) > 0 ? sd / std::abs(mean) / std::sqrt(static_cast<double>(v.size())) : 0.0;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-constexpr int kHarmonics = 3;         // of the gait frequency, identified and planned
-constexpr double kPoorFit = 0.35;     // residual over field above which the model is not trusted
-constexpr int kModelRounds = 6;       // re-identify and re-plan at most this often
-constexpr double kFloorMargin = 0.1;  // least relative margin a plan keeps above the floor
-
-// The lab's footprints (believed curvature per unit setpoint) at the field's points.
-Eigen::MatrixXd footprints(const opt::Design& shapes, int points) {
-  Eigen::MatrixXd f(points, static_cast<Eigen::Index>(shapes.size()));
-  for (int j = 0; j < points; ++j)
-    for (std::size_t i = 0; i < shapes.size(); ++i)
-      f(j, static_cast<Eigen::Index>(i)) =
-          shapes[i].curvature(static_cast<double>(j) / (points - 1));
-  return f;
-}
-
-// The model of the robot every valid trial so far supports, or nothing (and why) when the
-// response cannot be identified or fits too poorly to plan on.
-std::optional<ResponseModel> identified_model(const ExperimentConfig& cfg, const PlantSetup& host,
-                                              const Evidence& e, const opt::FluidModel& fluid,
-                                              double floor, std::string& why) {
-  try {
-    ResponseModel model;
-    model.response = identify_frequency_response(e.actuators, kHarmonics, cfg.period_s);
-    model.fluid = fluid;
-    if (!e.drag_ratios.empty()) model.fluid.drag_ratio = median(e.drag_ratios);
-    model.objective = cfg.objective;
-    model.min_displacement = floor;
-    model.footprints = footprints(host.plant.actuator_shapes, model.response.points());
-    std::vector<std::pair<double, double>> work, displacement;
-    for (std::size_t t = 0; t < e.actuators.size(); ++t) {
-      work.emplace_back(modelled_work(model, e.actuators[t].setpoints), e.energies[t]);
-      displacement.emplace_back(modelled_displacement(model, e.actuators[t].setpoints),
-                                e.displacements[t]);
-    }
-    model.joules_per_work = fit_scale(work);
-    model.displacement_scale = fit_scale(displacement);
-    // The plan aims above the floor by what the model's displacement misses: a plan on the floor's
-    // ridge that swims a little less than predicted would count almost nothing.
-    model.min_displacement =
-        floor * (1 + std::clamp(relative_fit_residual(displacement, model.displacement_scale),
-                                kFloorMargin, 3 * kFloorMargin));
-    if (model.response.relative_residual() > kPoorFit) {
-      char b[200];
-      std::snprintf(b, sizeof b,
-                    "the identified response leaves %.0f %% of the measured fields unexplained "
-                    "(above %.0f %%): not planning on it; measured steps next",
-                    100 * model.response.relative_residual(), 100 * kPoorFit);
-      why = b;
-      return std::nullopt;
-    }
-    return model;
-  } catch (const IdentificationError& ex) {
-    why = std::string("identification skipped: ") + ex.what();
-    return std::nullopt;
-  }
-}
+constexpr int kModelRounds = 6;  // re-identify and re-plan at most this often
 
 json identification_json(const ResponseModel& model, const ResponsePlan& plan) {
   const FrequencyResponse& r = model.response;
@@ -390,8 +278,8 @@ std::optional<StoredTrial> model_round(const ExperimentConfig& cfg, const PlantS
   std::vector<StoredTrial> so_far = store.trials();
   so_far.resize(std::min(so_far.size(), static_cast<std::size_t>(runner.next())));
   std::string why;
-  const auto model = identified_model(cfg, host, gather(so_far, host, start.fluid), start.fluid,
-                                      runner.floor(), why);
+  const auto model = identified_model(cfg, host, gather_evidence(so_far, host, start.fluid),
+                                      start.fluid, runner.floor(), why);
   if (!model) {
     log(why);
     return std::nullopt;
@@ -435,8 +323,8 @@ void model_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt:
   const int m = static_cast<int>(host.plant.actuator_shapes.size());
   for (int t = 0; t < m && !runner.stopped(); ++t) {
     // Within the envelope's slew (0.05 per 5 ms tick), at most 0.9 of the range.
-    const Eigen::MatrixXd u = response_identification_setpoints(m, t, kHarmonics, kSetpointSamples,
-                                                                0.9, 8.0, cfg.period_s);
+    const Eigen::MatrixXd u = response_identification_setpoints(
+        m, t, kIdentifiedHarmonics, kSetpointSamples, 0.9, 8.0, cfg.period_s);
     runner.run(TrialKind::kIdentify, setpoint_gait(host, u, 40, start.fluid),
                {{"identification", {{"trial", t + 1}, {"of", m}}}});
   }
@@ -464,12 +352,12 @@ Eigen::MatrixXd response_plan_on_truth(const ExperimentConfig& cfg, const PlantS
                                        double sign, double floor) {
   const int m = static_cast<int>(host.plant.actuator_shapes.size());
   const Eigen::MatrixXd open = sent_setpoints(host, start);
-  Evidence e;
+  ExperimentEvidence e;
   for (int t = 0; t < m; ++t) {
     const opt::GaitFile command =
         setpoint_gait(host,
-                      response_identification_setpoints(m, t, kHarmonics, kSetpointSamples, 0.9,
-                                                        8.0, cfg.period_s),
+                      response_identification_setpoints(m, t, kIdentifiedHarmonics,
+                                                        kSetpointSamples, 0.9, 8.0, cfg.period_s),
                       40, start.fluid);
     const TrialSpec spec = trial_spec(command, cfg.period_s, cfg.measure_cycles, cfg.settle_cycles);
     const TrialResult r = run_simulated_trial(plant, spec, start.fluid, {}, SimulatedCamera::Truth,

@@ -35,7 +35,7 @@ const char* describe(Refiner r) {
   return "bobyqa";
 }
 
-ExperimentConfig read_experiment_config(const std::string& path) {
+ExperimentConfig read_experiment_config(const std::string& path, const fs::path& copies) {
   const YamlReader r{path};
   const YAML::Node root = r.load();
   r.only(root, "",
@@ -47,10 +47,15 @@ ExperimentConfig read_experiment_config(const std::string& path) {
           ? Objective::Energy
           : Objective::Geometric;
   const fs::path here = fs::path(path).parent_path();
+  // A stored experiment's file names are the original folder's; its copies are what it ran with.
+  auto file = [&](const char* key, const char* copy) {
+    return copies.empty() ? here / root[key].as<std::string>() : copies / copy;
+  };
   for (const char* key : {"plant", "gait"}) {
     if (!root[key] || !root[key].IsScalar())
       throw ConfigError(path, key, "a file name (relative to this file)");
-    const fs::path p = here / root[key].as<std::string>();
+    const fs::path p =
+        file(key, std::string(key) == "plant" ? "plant.yaml" : "open_loop_gait.json");
     if (!is_there(p)) throw ConfigError(path, key, "an existing file (" + p.string() + ")");
     (std::string(key) == "plant" ? c.plant : c.gait) = p;
   }
@@ -60,11 +65,12 @@ ExperimentConfig read_experiment_config(const std::string& path) {
     throw ConfigError(path, "actuate",
                       "a file name (relative to this file): the actuate node's configuration, "
                       "the lab's model of the robot (actuator count, shapes, amplitude)");
-  const fs::path act = here / root["actuate"].as<std::string>();
+  const fs::path act = file("actuate", "actuate.yaml");
   if (!is_there(act)) throw ConfigError(path, "actuate", "an existing file (" + act.string() + ")");
   c.actuate = act;
   if (root["calibration"]) {
-    const fs::path cal = here / root["calibration"].as<std::string>("");
+    const fs::path cal = copies.empty() ? here / root["calibration"].as<std::string>("")
+                                        : copies / "calibration.yaml";
     try {
       vision::read_calibration(cal.string());
     } catch (const std::exception& e) {

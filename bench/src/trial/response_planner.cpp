@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlopt.hpp>
 
+#include "nlopt_search.hpp"
 #include "swimbench/optimizer/measured_cost.hpp"
 
 namespace swimbench::bench {
@@ -152,17 +153,7 @@ ResponsePlan plan_on_response(const ResponseModel& model,
     opt.set_initial_step(std::vector<double>(n, 0.1));
     opt.set_maxeval(o.evaluations_per_start);
     opt.set_xtol_abs(1e-4);
-    opt.set_max_objective(
-        [](unsigned k, const double* v, double*, void* self) {
-          return static_cast<Search*>(self)->score(std::vector<double>(v, v + k));
-        },
-        &search);
-    double value = 0;
-    try {
-      opt.optimize(x, value);
-    } catch (const nlopt::roundoff_limited&) {
-      // The best point so far stands.
-    }
+    detail::nlopt_search(opt, x, search, true);
   }
   ResponsePlan plan;
   if (search.best_x.empty()) return plan;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "swimbench/bench/plant/plant_config.hpp"
+#include "swimbench/bench/trial/experiment.hpp"
 #include "swimbench/bench/trial/trial_spec.hpp"
 
 namespace swimbench::bench {
@@ -35,6 +36,8 @@ class LcmTrialRunner {
 
   // The shared trial sequence (trial_sequencer.hpp) through the LCM adapter.
   TrialResult run(const TrialSpec& spec, const optimizer::FluidModel& model_fluid);
+  // The trial's outcome on TRIAL_RESULT, for the operator page and recorders.
+  void publish_result(const TrialProgress& progress);
   struct State;  // the LCM session and what the nodes said last (lcm_trial.cpp)
 
  private:

@@ -1,5 +1,6 @@
 #pragma once
 // The simulated plant's YAML configuration (README, examples/plant.yaml).
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -37,10 +38,21 @@ vision::SceneEffects camera_scene(const PlantSetup& setup);
 // wave) or "segments" (count smooth bumps along the body), `amplitude` in 1/L per unit state.
 optimizer::Design nominal_actuator_shapes(int count, const std::string& kind, double amplitude);
 
+// How a segment actuator's preferred curvature rises over its footprint: a raised-cosine bump
+// over the whole of it, or flat with raised-cosine ramps over a fifth of it at each end (a
+// chamber that bends the body evenly where it sits).
+enum class FootprintProfile { kCosine, kFlat };
+
+// Segment actuators over footprints [start, end] (fractions of the length, tail 0), each of
+// `amplitude` at its peak: the shapes a plant's `footprints` key makes.
+optimizer::Design footprint_bumps(const std::vector<std::array<double, 2>>& footprints,
+                                  double amplitude,
+                                  FootprintProfile profile = FootprintProfile::kCosine);
+
 struct YamlReader;
-// Segment actuators over footprints [start, end] (fractions of the length, tail 0): each a
-// raised-cosine bump of `amplitude` over its own. `n`: the YAML list; errors name the key.
-optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& n, int count,
+// Segment actuators over `act`'s footprints [start, end] (fractions of the length, tail 0), with
+// its `profile` (cosine, the default, or flat). Errors name the key.
+optimizer::Design footprint_shapes(const YamlReader& r, const YAML::Node& act, int count,
                                    double amplitude);
 
 // Reads and checks every key; unknown keys are refused (a typo must not silently use a default).

@@ -29,6 +29,7 @@ struct TrialProgress {
   bool valid = false, stored = false;  // stored: replayed from the store on --resume
   std::string reason;
   double efficiency = 0.0, best = 0.0, seconds_left = 0.0;
+  double displacement = 0.0, cost = 0.0;  // measured (NaN when not valid)
 };
 
 struct ExperimentHooks {

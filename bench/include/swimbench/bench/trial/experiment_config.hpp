@@ -43,6 +43,9 @@ struct ExperimentConfig {
 };
 
 // Reads the YAML; paths in it are relative to the file. ConfigError names a bad key.
-ExperimentConfig read_experiment_config(const std::string& path);
+// `copies`: an experiment's directory, whose own copies of the inputs (plant.yaml,
+// open_loop_gait.json, actuate.yaml, calibration.yaml) stand for the files the config names.
+ExperimentConfig read_experiment_config(const std::string& path,
+                                        const std::filesystem::path& copies = {});
 
 }  // namespace swimbench::bench
