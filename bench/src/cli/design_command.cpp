@@ -24,7 +24,8 @@ void print_design(const NextBuildReport& r) {
   std::printf(
       "body model: an elastic beam in water, sperm number %.2f at the gait frequency, "
       "%.0f %% of the identified response unexplained, from %d trials\n",
-      d.body.params.sperm_number(2 * M_PI), 100 * d.body.relative_residual, r.evidence_trials);
+      d.body.params.sperm_number(2 * M_PI / r.period_s), 100 * d.body.relative_residual,
+      r.evidence_trials);
   for (std::size_t i = 0; i < d.footprints.size(); ++i)
     std::printf("actuator %zu: footprint %.3f to %.3f of the length (tail 0)\n", i,
                 d.footprints[i][0], d.footprints[i][1]);

@@ -162,8 +162,9 @@ double jackknife_spread(const NextBuildDesign& d, const NextBuildRequest& q,
     if (!m) continue;
     const BodyResponseFit f = fit_body_response(m->response, built, &d.body.params);
     if (f.relative_residual > kPoorBodyFit) continue;
-    const ResponseModel b =
+    ResponseModel b =
         model_of_build(*m, f.params, mean_gain(f.params), d.footprints, q.amplitude, q.profile);
+    b.joules_per_work = d.joules_per_work;
     const ResponsePrediction p = predict(b, d.setpoints);
     if (std::isfinite(p.efficiency)) e.push_back(p.efficiency);
   }
@@ -229,8 +230,11 @@ bool field_self_contact(const Eigen::MatrixXd& field, double half_width) {
 
 namespace {
 
-// The beam fitted to the built robot's response, and checked against its best trial.
-void fit_body(const BuiltRobot& built, const Eigen::MatrixXd& profiles, NextBuildDesign& d) {
+// The beam fitted to the built robot's response, and checked against its best trial: the built
+// robot on the beam, with the energy scale refitted to the beam's response (the identified one's
+// scale belongs to the identified response).
+ResponseModel fit_body(const BuiltRobot& built, const Eigen::MatrixXd& profiles,
+                       NextBuildDesign& d) {
   d.body = fit_body_response(built.identified.response, profiles);
   auto percent = [](double v) { return std::to_string(static_cast<int>(std::lround(100 * v))); };
   if (d.body.relative_residual > kPoorBodyFit)
@@ -241,6 +245,9 @@ void fit_body(const BuiltRobot& built, const Eigen::MatrixXd& profiles, NextBuil
   d.gain = mean_gain(d.body.params);
   ResponseModel m = built.identified;
   m.response = predicted_response(d.body.params, profiles, d.gain, built.identified.response);
+  std::vector<std::pair<double, double>> work;
+  for (const auto& [u, joules] : built.energies) work.emplace_back(modelled_work(m, u), joules);
+  m.joules_per_work = d.joules_per_work = fit_scale(work);
   const ResponsePrediction p = predict(m, built.best_setpoints);
   d.best_trial_predicted = floored_efficiency(p.efficiency, p.displacement, m.min_displacement);
   const double miss = std::abs(d.best_trial_predicted / built.best_measured - 1.0);
@@ -250,14 +257,13 @@ void fit_body(const BuiltRobot& built, const Eigen::MatrixXd& profiles, NextBuil
                          std::to_string(built.best_measured) + " (off by " + percent(miss) +
                          " %, at most " + percent(kPoorPrediction) +
                          " %): not enough to design on");
+  return m;
 }
 
 // The built robot's own actuators planned on the same body model, from travelling waves.
-void plan_built(const BuiltRobot& built, const Eigen::MatrixXd& profiles, const NextBuildRequest& q,
+void plan_built(const BuiltRobot& built, const ResponseModel& m, const NextBuildRequest& q,
                 NextBuildDesign& d) {
-  ResponseModel m = built.identified;
-  m.response = predicted_response(d.body.params, profiles, d.gain, built.identified.response);
-  const int k = static_cast<int>(profiles.cols());
+  const int k = static_cast<int>(m.footprints.cols());
   Footprints even;
   for (int i = 0; i < k; ++i) even.push_back({static_cast<double>(i) / k, (i + 1.0) / k});
   std::vector<Eigen::MatrixXd> starts = wave_starts(even, q.limit, true);
@@ -274,15 +280,15 @@ NextBuildDesign design_next_build(const BuiltRobot& built, const NextBuildReques
   check_next_build_request(q);
   NextBuildDesign d;
   const Eigen::MatrixXd profiles = footprint_matrix(built.shapes, kProfilePoints);
-  fit_body(built, profiles, d);
-  plan_built(built, profiles, q, d);
-  LayoutSearch s{built.identified, built.seed_field, d.body, q, built.sign, d.gain, {}, {}, 0};
+  const ResponseModel on_beam = fit_body(built, profiles, d);
+  plan_built(built, on_beam, q, d);
+  LayoutSearch s{on_beam, built.seed_field, d.body, q, built.sign, d.gain, {}, {}, 0};
   d.footprints = search_layout(s);
   if (d.footprints.empty())
     throw NextBuildError("no layout of " + std::to_string(q.actuators) +
                          " actuators swims without bending the body into itself");
   const ResponseModel chosen =
-      model_of_build(built.identified, d.body.params, d.gain, d.footprints, q.amplitude, q.profile);
+      model_of_build(on_beam, d.body.params, d.gain, d.footprints, q.amplitude, q.profile);
   std::vector<Eigen::MatrixXd> starts = wave_starts(d.footprints, q.limit, true);
   starts.push_back(s.best_plan.plan.setpoints);
   if (built.seed_field.size())

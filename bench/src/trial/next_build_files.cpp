@@ -137,7 +137,8 @@ json design_json(const NextBuildReport& r, const StoredExperiment& e, const fs::
             {"dead_time_s", b.dead_time},
             {"time_constant_s", b.time_constant},
             {"gains", b.gains},
-            {"new_actuator_gain", d.gain}}},
+            {"new_actuator_gain", d.gain},
+            {"joules_per_work", d.joules_per_work}}},
           {"profiles", profiles_json(e, d, q)},
           {"setpoints", matrix_json(d.setpoints)},
           {"planner_evaluations", d.evaluations}};
@@ -194,12 +195,15 @@ NextBuildReport design_from_experiment(const fs::path& dir, const NextBuildReque
   built.best_setpoints = sent_setpoints(e.host, trial_command(best));
   built.best_measured = *e.best_efficiency;
   built.seed_field = opt::curvature_field(e.start, model->response.points(), 200);
+  for (std::size_t t = 0; t < all.actuators.size(); ++t)
+    built.energies.emplace_back(all.actuators[t].setpoints, all.energies[t]);
   NextBuildReport r;
   r.design = design_next_build(built, q);
   r.out = out;
   r.evidence_trials = n;
   r.measured_best = e.best_efficiency;
   r.objective = describe(e.config.objective);
+  r.period_s = e.config.period_s;
   write_robot_files(e, dir, out, r.design.footprints,
                     q.profile == FootprintProfile::kFlat ? "flat" : "cosine");
   PlantSetup next = e.host;

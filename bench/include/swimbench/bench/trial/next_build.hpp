@@ -50,6 +50,7 @@ struct NextBuildDesign {
   ResponsePrediction original;  // the built robot's actuators planned on the same body model
   Eigen::MatrixXd original_setpoints;
   double best_trial_predicted = 0.0;  // the body model's efficiency of the built robot's best
+  double joules_per_work = 1.0;       // the energy scale on the beam's response
   BodyResponseFit body;
   double gain = 1.0;  // the new actuators' (the built ones' mean)
   bool self_contact = false;
@@ -71,6 +72,9 @@ struct BuiltRobot {
   // The model's optimum the experiment started from (the paper's two-mode result): its
   // curvature over one cycle (samples x the response's points, 1/L), the design's seed.
   Eigen::MatrixXd seed_field;
+  // Each valid trial's setpoints as sent and its measured energy per cycle (J; NaN where the
+  // robot reported no power): the energy scale refitted to the beam's response.
+  std::vector<std::pair<Eigen::MatrixXd, double>> energies;
   LeaveOneOut leave_one_out;
   int trials = 0;
 };

@@ -19,6 +19,7 @@ struct NextBuildReport {
   int evidence_trials = 0;
   std::optional<double> measured_best;  // the built robot's best trial, the same objective
   std::string objective;
+  double period_s = 1.0;  // the gait's, for the sperm number at its frequency
 };
 
 // NextBuildError (exit 2) when the experiment cannot support a design (too few trials with a
