@@ -171,8 +171,8 @@ NextBuildReport design_from_experiment(const fs::path& dir, const NextBuildReque
         " (run it with identify: true and trials >= " + std::to_string(m + 2) + ")");
   std::string why;
   const auto model = identified_model(e.config, e.host, all, e.start.fluid, e.floor, why);
-  if (model) fs::create_directories(out);  // before the design's seconds: a place to write it
   if (!model) throw NextBuildError("the experiment's identification does not hold: " + why);
+  fs::create_directories(out);  // before the design's seconds: a place to write it
   const YAML::Node lab = YAML::LoadFile(e.config.actuate->string());
   q.amplitude = lab["actuators"] && lab["actuators"]["amplitude"]
                     ? lab["actuators"]["amplitude"].as<double>()
