@@ -6,7 +6,8 @@
 # the final fraction, whether the grade held, and the wall time. Each plant's camera is first
 # calibrated the tank's way (`calibrate views`, then `calibrate intrinsics` and `calibrate tank`),
 # and the lab's model of the robot is the plant's -actuate.yaml, never the plant file.
-#   [REFINER=bobyqa|bayes|cobyla] [KEEP=1] scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
+#   [REFINER=bobyqa|bayes|cobyla] [OBJECTIVES="geometric energy"] [KEEP=1]
+#     scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -27,7 +28,7 @@ for plant in "${plants[@]}"; do
   # At high Re the body coasts: three cycles at full amplitude before measuring.
   grep -q "re: high" "examples/$plant.yaml" && gait=serpenoid_high_re_a6.5.json settle=3
   cal=$(scripts/calibrate-plant-camera.sh "$build" "examples/$plant.yaml" "$dir/$plant-views")
-  for objective in geometric energy; do
+  for objective in ${OBJECTIVES:-geometric energy}; do
     cat > "$dir/$plant-$objective.yaml" <<YAML
 plant: $PWD/examples/$plant.yaml
 actuate: $PWD/examples/$plant-actuate.yaml

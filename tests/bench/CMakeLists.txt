@@ -66,6 +66,8 @@ if(NOT SWIMBENCH_SANITIZE)
   add_dependencies(next_build_tests swimbench)
 endif()
 swimbench_test(experiment_tests integration experiment_test.cpp)
+swimbench_test(actuator_energy_tests integration actuator_energy_test.cpp)
+target_link_libraries(actuator_energy_tests PRIVATE swimbench::trial)
 target_link_libraries(experiment_tests PRIVATE swimbench::trial nlohmann_json::nlohmann_json)
 add_test(NAME estop_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estop_lcm_test.sh $<TARGET_FILE:swimbench>

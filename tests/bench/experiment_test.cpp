@@ -14,21 +14,13 @@
 #include "swimbench/bench/trial/experiment.hpp"
 #include "swimbench/bench/trial/experiment_lock.hpp"
 #include "swimbench/bench/trial/trial_store.hpp"
+#include "temp_dir.hpp"
 
 namespace swimbench::bench {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    char tmpl[] = "/tmp/swimbench-experiment-XXXXXX";
-    path = ::mkdtemp(tmpl);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 std::string write_config(const fs::path& dir, int trials, bool grade) {
   const std::string ex = SWIMBENCH_EXAMPLES_DIR;
@@ -42,7 +34,7 @@ std::string write_config(const fs::path& dir, int trials, bool grade) {
 }
 
 TEST(Experiment, ClosesTheGapToTheMismatchedPlantWithinAFewTrials) {
-  TempDir tmp;
+  TempDir tmp("experiment");
   const std::string cfg = write_config(tmp.path, 8, false);
   ExperimentHooks hooks;
   // Trial 8 loses its camera: it must be recorded invalid and never be the best.
@@ -99,7 +91,7 @@ TEST(Experiment, ClosesTheGapToTheMismatchedPlantWithinAFewTrials) {
 }
 
 TEST(Experiment, AnEstopStopsTheExperimentAndResumeFinishesIt) {
-  TempDir tmp;
+  TempDir tmp("experiment");
   const std::string cfg = write_config(tmp.path, 5, false);
   ExperimentHooks hooks;
   int polls = 0;
@@ -134,7 +126,7 @@ TEST(Experiment, AnEstopStopsTheExperimentAndResumeFinishesIt) {
 // resumed asks for the same trials as one that lost that trial another way and went straight on.
 // Without the key, the refiner is the table's choice for the objective.
 TEST(Experiment, TheConstrainedStepsResumeWhereTheyStopped) {
-  TempDir tmp;
+  TempDir tmp("experiment");
   const std::string ex = SWIMBENCH_EXAMPLES_DIR;
   const fs::path cfg = tmp.path / "energy.yaml";
   std::ofstream(cfg) << "plant: " << ex << "/elastic-plant.yaml\nactuate: " << ex
@@ -177,7 +169,7 @@ TEST(Experiment, TheConstrainedStepsResumeWhereTheyStopped) {
 // a row cannot start, and the experiment stops there, recorded, failed and resumable, instead of
 // spending its budget; once the robot is back, --resume finishes with no trial lost or repeated.
 TEST(Experiment, ARigThatStaysUnreadyStopsTheExperimentAndResumeFinishesIt) {
-  TempDir tmp;
+  TempDir tmp("experiment");
   const std::string cfg = write_config(tmp.path, 6, false);
   ExperimentHooks hooks;
   hooks.faults = [](int index) {
@@ -215,7 +207,7 @@ TEST(Experiment, ARigThatStaysUnreadyStopsTheExperimentAndResumeFinishesIt) {
 // One commander at a time: while the directory is locked (here by this process, as a second
 // `run` would find it), run and resume are refused, naming the holder, and nothing is written.
 TEST(Experiment, ALockedExperimentIsRefusedWithItsHoldersPid) {
-  TempDir tmp;
+  TempDir tmp("experiment");
   const std::string cfg = write_config(tmp.path, 3, false);
   {
     const ExperimentLock held(tmp.path / "run");
@@ -240,7 +232,7 @@ TEST(Experiment, ALockedExperimentIsRefusedWithItsHoldersPid) {
 // whose board reports no power are refused naming the key; the lab's model comes from the
 // actuate file when there is one.
 TEST(Experiment, BadObjectiveAndActuateKeysAreRefusedByName) {
-  TempDir tmp;
+  TempDir tmp("experiment");
   const std::string ex = SWIMBENCH_EXAMPLES_DIR;
   // Every case names its actuate file (or none, the first case): the lab's model is required.
   auto write = [&](const std::string& extra, const std::string& plant,

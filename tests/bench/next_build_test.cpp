@@ -16,20 +16,12 @@
 #include "swimbench/bench/trial/experiment.hpp"
 #include "swimbench/bench/trial/experiment_identification.hpp"
 #include "swimbench/bench/trial/next_build_files.hpp"
+#include "temp_dir.hpp"
 
 namespace swimbench::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    char tmpl[] = "/tmp/swimbench-next-build-XXXXXX";
-    path = ::mkdtemp(tmpl);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 const std::string kExamples = SWIMBENCH_EXAMPLES_DIR;
 
@@ -65,9 +57,7 @@ std::pair<fs::path, fs::path> other_actuators(const fs::path& dir, const std::st
 ResponseModel identified(const fs::path& experiment) {
   const StoredExperiment e = read_stored_experiment(experiment);
   std::string why;
-  const auto m =
-      identified_model(e.config, e.host, gather_evidence(e.trials, e.host, e.start.fluid),
-                       e.start.fluid, e.floor, why);
+  const auto m = identified_model(e, why);
   if (!m) throw std::runtime_error(why);
   return *m;
 }
@@ -83,7 +73,7 @@ double relative(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
 class NextBuild : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    tmp_ = new TempDir;
+    tmp_ = new TempDir("next-build");
     built_ = run_on(tmp_->path, "built", kExamples + "/elastic-tapered.yaml",
                     kExamples + "/elastic-tapered-actuate.yaml", 8);
   }

@@ -56,6 +56,7 @@ json trial_evidence(const TrialResult& r, const opt::GaitFile& command, json ext
       {"energy",
        {{"energy_per_cycle_j", finite(r.energy_per_cycle)},
         {"efficiency", finite(r.energy_efficiency)},
+        {"actuator_energy_per_cycle_j", r.actuator_energy_per_cycle},
         {"truth_energy_per_cycle_j", finite(r.truth_energy_per_cycle)}}}};
   d["frames"] = r.frames;
   d["valid_frames"] = r.valid_frames;
@@ -259,6 +260,7 @@ json identification_json(const ResponseModel& model, const ResponsePlan& plan) {
           {"field_rms", r.field_rms},
           {"gain", gains},
           {"joules_per_work", model.joules_per_work},
+          {"actuator_joules_per_work", model.actuator_joules_per_work},
           {"displacement_scale", model.displacement_scale},
           {"predicted_on_identified", plan.predicted.efficiency},
           {"planner_evaluations", plan.evaluations}};
@@ -364,7 +366,7 @@ Eigen::MatrixXd response_plan_on_truth(const ExperimentConfig& cfg, const PlantS
                                               &host.plant.actuator_shapes);
     if (!r.valid) return open;
     e.add(r.measured_field, sent_setpoints(host, command), r.energy_per_cycle, r.displacement,
-          start.fluid);
+          start.fluid, r.actuator_energy_per_cycle);
   }
   std::string why;
   const auto model = identified_model(cfg, host, e, start.fluid, floor, why);

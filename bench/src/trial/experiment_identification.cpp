@@ -28,6 +28,29 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// Each actuator's joules per modelled work (least squares through zero over the trials that
+// measured every actuator), or none when any actuator lacks the evidence for its own: then the
+// common scale serves them all rather than a guessed one.
+std::vector<double> fit_actuator_scales(const ResponseModel& model, const ExperimentEvidence& e) {
+  const std::size_t m = static_cast<std::size_t>(model.footprints.cols());
+  std::vector<double> num(m, 0.0), den(m, 0.0);
+  std::vector<int> trials(m, 0);
+  for (std::size_t t = 0; t < e.actuators.size() && t < e.actuator_energies.size(); ++t) {
+    const std::vector<double>& measured = e.actuator_energies[t];
+    if (measured.size() != m) continue;
+    const std::vector<double> w = modelled_actuator_work(model, e.actuators[t].setpoints);
+    for (std::size_t i = 0; i < m; ++i)
+      if (std::isfinite(measured[i]) && std::isfinite(w[i]) && w[i] > 0)
+        num[i] += w[i] * measured[i], den[i] += w[i] * w[i], ++trials[i];
+  }
+  std::vector<double> scale(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    if (trials[i] < 2 || !(num[i] > 0)) return {};
+    scale[i] = num[i] / den[i];
+  }
+  return scale;
+}
+
 }  // namespace
 
 // Clamped as the client's envelope clamps them, which is what the robot really got.
@@ -36,9 +59,11 @@ Eigen::MatrixXd sent_setpoints(const PlantSetup& plant, const opt::GaitFile& com
 }
 
 void ExperimentEvidence::add(const Eigen::MatrixXd& field, Eigen::MatrixXd setpoints, double joules,
-                             double displacement, const opt::FluidModel& model_fluid) {
+                             double displacement, const opt::FluidModel& model_fluid,
+                             std::vector<double> actuator_joules) {
   actuators.push_back({field, std::move(setpoints)});
   energies.push_back(joules);
+  actuator_energies.push_back(std::move(actuator_joules));
   displacements.push_back(displacement);
   // A trial that hardly moved says little about the drag.
   if (model_fluid.re != opt::Regime::Low || std::abs(displacement) <= 0.01) return;
@@ -60,8 +85,12 @@ ExperimentEvidence gather_evidence(const std::vector<StoredTrial>& trials, const
     const opt::GaitFile command = opt::parse_gait_json(d["command"], "trial command");
     const json energy = d.value("objectives", json::object()).value("energy", json::object());
     const json joules = energy.value("energy_per_cycle_j", json(nullptr));
+    std::vector<double> each;
+    for (const json& j : energy.value("actuator_energy_per_cycle_j", json::array()))
+      each.push_back(j.is_number() ? j.get<double>() : std::nan(""));
     e.add(field, sent_setpoints(plant, command),
-          joules.is_number() ? joules.get<double>() : std::nan(""), t.displacement, model_fluid);
+          joules.is_number() ? joules.get<double>() : std::nan(""), t.displacement, model_fluid,
+          std::move(each));
   }
   return e;
 }
@@ -95,6 +124,7 @@ std::optional<ResponseModel> identified_model(const ExperimentConfig& cfg, const
     }
     model.joules_per_work = fit_scale(work);
     model.displacement_scale = fit_scale(displacement);
+    model.actuator_joules_per_work = fit_actuator_scales(model, e);
     // The plan aims above the floor by what the model's displacement misses: a plan on the floor's
     // ridge that swims a little less than predicted would count almost nothing.
     model.min_displacement =
@@ -121,6 +151,11 @@ double experiment_floor(const ExperimentConfig& cfg, double open_loop_displaceme
   if (cfg.objective == Objective::Energy && std::isfinite(open_loop_displacement))
     return std::max(kMinUsefulDisplacement, 0.5 * std::abs(open_loop_displacement));
   return 0.0;
+}
+
+std::optional<ResponseModel> identified_model(const StoredExperiment& e, std::string& why) {
+  return identified_model(e.config, e.host, gather_evidence(e.trials, e.host, e.start.fluid),
+                          e.start.fluid, e.floor, why);
 }
 
 StoredExperiment read_stored_experiment(const fs::path& dir) {

@@ -198,6 +198,7 @@ ResponseModel model_of_build(const ResponseModel& identified, const BodyResponse
                              double gain, const Footprints& footprints, double amplitude,
                              FootprintProfile profile) {
   ResponseModel m = identified;
+  m.actuator_joules_per_work.clear();  // the built robot's actuators', not the proposal's
   const optimizer::Design shapes = footprint_bumps(footprints, amplitude, profile);
   m.footprints = footprint_matrix(shapes, identified.response.points());
   m.response =
@@ -244,6 +245,7 @@ ResponseModel fit_body(const BuiltRobot& built, const Eigen::MatrixXd& profiles,
                          percent(kPoorBodyFit) + " %): not enough to design on");
   d.gain = mean_gain(d.body.params);
   ResponseModel m = built.identified;
+  m.actuator_joules_per_work.clear();  // one scale, refitted to the beam's response below
   m.response = predicted_response(d.body.params, profiles, d.gain, built.identified.response);
   std::vector<std::pair<double, double>> work;
   for (const auto& [u, joules] : built.energies) work.emplace_back(modelled_work(m, u), joules);

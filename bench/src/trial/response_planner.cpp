@@ -65,8 +65,9 @@ struct Search {
   }
 };
 
-// The modelled work of setpoints u (samples x actuators) whose harmonics are uh.
-double work_of(const ResponseModel& model, const Eigen::MatrixXd& u, const Eigen::MatrixXcd& uh) {
+// The modelled work of each actuator for setpoints u (samples x actuators) whose harmonics are uh.
+Eigen::VectorXd work_of(const ResponseModel& model, const Eigen::MatrixXd& u,
+                        const Eigen::MatrixXcd& uh) {
   const FrequencyResponse& r = model.response;
   const int n = static_cast<int>(u.rows()), m = static_cast<int>(u.cols());
   // The actuators' states lag their setpoints by the fitted dead time and time constant.
@@ -80,22 +81,35 @@ double work_of(const ResponseModel& model, const Eigen::MatrixXd& u, const Eigen
   const int p = r.points();
   Eigen::VectorXd ds = Eigen::VectorXd::Constant(p, 1.0 / (p - 1));
   ds(0) *= 0.5, ds(p - 1) *= 0.5;
-  double work = 0.0;
+  Eigen::VectorXd work = Eigen::VectorXd::Zero(m);
   for (int k = 0; k < n; ++k)
     for (int i = 0; i < m; ++i) {
       double state = 0.0;
       for (int h = 1; h <= r.harmonics(); ++h)
         state += (xh(h - 1, i) * std::polar(1.0, 2 * M_PI * h * k / n)).real();
       const double bending = (model.footprints.col(i).cwiseProduct(ds)).dot(rate.row(k));
-      work += std::max(0.0, state * bending) * r.period_s / n;
+      work(i) += std::max(0.0, state * bending) * r.period_s / n;
     }
   return work;
+}
+
+// Joules per cycle: each actuator's own scale where the model has one for every actuator.
+double joules_of(const ResponseModel& model, const Eigen::VectorXd& work) {
+  if (static_cast<Eigen::Index>(model.actuator_joules_per_work.size()) != work.size())
+    return model.joules_per_work * work.sum();
+  return Eigen::Map<const Eigen::VectorXd>(model.actuator_joules_per_work.data(), work.size())
+      .dot(work);
 }
 
 }  // namespace
 
 double modelled_work(const ResponseModel& model, const Eigen::MatrixXd& u) {
-  return work_of(model, u, setpoint_harmonics(u, model.response.harmonics()));
+  return work_of(model, u, setpoint_harmonics(u, model.response.harmonics())).sum();
+}
+
+std::vector<double> modelled_actuator_work(const ResponseModel& model, const Eigen::MatrixXd& u) {
+  const Eigen::VectorXd w = work_of(model, u, setpoint_harmonics(u, model.response.harmonics()));
+  return {w.data(), w.data() + w.size()};
 }
 
 double fit_scale(const std::vector<std::pair<double, double>>& pairs) {
@@ -127,7 +141,7 @@ ResponsePrediction predict(const ResponseModel& model, const Eigen::MatrixXd& u)
   p.displacement = model.displacement_scale *
                    optimizer::measured_displacement(field, model.fluid, kSegments).x();
   p.cost = model.objective == Objective::Energy
-               ? model.joules_per_work * work_of(model, u, uh)
+               ? joules_of(model, work_of(model, u, uh))
                : optimizer::measured_cost(field, model.fluid, kSegments, kTimeSamples);
   p.efficiency = p.cost > 0 ? p.displacement / p.cost : std::nan("");
   return p;

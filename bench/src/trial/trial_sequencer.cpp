@@ -89,6 +89,8 @@ class Sequence {
     if (metered_ > 0 && unmetered_ <= 0.1 * (metered_ + unmetered_)) {
       r.energy_per_cycle = work_ / metered_ * spec_.period_s;
       if (r.valid) r.energy_efficiency = r.displacement / r.energy_per_cycle;
+      for (double w : actuator_work_)
+        r.actuator_energy_per_cycle.push_back(w / metered_ * spec_.period_s);
     }
     if (truth_metered_ > 0)
       r.truth_energy_per_cycle = truth_work_ / truth_metered_ * spec_.period_s;
@@ -103,12 +105,18 @@ class Sequence {
     if (b <= a) return;
     double positive = 0.0;
     bool known = true;
-    for (double p : rig_.actuator_power()) {
+    const std::vector<double> power = rig_.actuator_power();
+    for (double p : power) {
       known = known && std::isfinite(p);
       positive += std::max(0.0, p);
     }
     (known ? metered_ : unmetered_) += b - a;
-    if (known) work_ += positive * (b - a);
+    if (known) {
+      work_ += positive * (b - a);
+      actuator_work_.resize(std::max(actuator_work_.size(), power.size()), 0.0);
+      for (std::size_t i = 0; i < power.size(); ++i)
+        actuator_work_[i] += std::max(0.0, power[i]) * (b - a);
+    }
     for (double p : truth) truth_work_ += std::max(0.0, p) * (b - a);
     truth_metered_ += truth.empty() ? 0.0 : b - a;
   }
@@ -162,6 +170,7 @@ class Sequence {
   std::optional<double> heard_;  // when a frame last came, once frames were wanted
   bool wanted_ = false;
   double work_ = 0.0, metered_ = 0.0, unmetered_ = 0.0, truth_work_ = 0.0, truth_metered_ = 0.0;
+  std::vector<double> actuator_work_;
 };
 
 }  // namespace

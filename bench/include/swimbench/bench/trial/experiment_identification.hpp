@@ -27,14 +27,16 @@ Eigen::MatrixXd sent_setpoints(const PlantSetup& plant, const optimizer::GaitFil
 
 struct ExperimentEvidence {
   std::vector<ActuatorEvidence> actuators;
-  std::vector<double> energies;       // J per cycle, with the actuators' (NaN: not measured)
-  std::vector<double> displacements;  // L per cycle, measured
+  std::vector<double> energies;  // J per cycle, with the actuators' (NaN: not measured)
+  std::vector<std::vector<double>> actuator_energies;  // the same, each actuator's (or empty)
+  std::vector<double> displacements;                   // L per cycle, measured
   std::vector<double> drag_ratios;
 
   // One valid trial's: its field against the setpoints sent, its energy, and (low Re) the drag
   // ratio its displacement implies.
   void add(const Eigen::MatrixXd& field, Eigen::MatrixXd setpoints, double joules,
-           double displacement, const optimizer::FluidModel& model_fluid);
+           double displacement, const optimizer::FluidModel& model_fluid,
+           std::vector<double> actuator_joules = {});
 };
 
 // Every valid trial's evidence but the grading trial's.
@@ -71,5 +73,8 @@ struct StoredExperiment {
 // ExperimentError (experiment.hpp) when DIR holds no experiment; ConfigError, TrialStoreError
 // when its files do not read.
 StoredExperiment read_stored_experiment(const std::filesystem::path& dir);
+
+// identified_model from every valid trial a stored experiment holds.
+std::optional<ResponseModel> identified_model(const StoredExperiment& e, std::string& why);
 
 }  // namespace swimbench::bench

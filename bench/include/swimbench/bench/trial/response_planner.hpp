@@ -23,6 +23,10 @@ struct ResponseModel {
   // setpoint) at the field's points, weighting the bending it works against.
   Eigen::MatrixXd footprints;
   double joules_per_work = 1.0;  // the modelled work's scale (fit_scale)
+  // The same, actuator by actuator, where the board measured each one's power (empty: the common
+  // scale for all). An actuator's moment per unit setpoint is the body's stiffness under its
+  // footprint times its gain, which differ from actuator to actuator (a tapered body: by 7 x).
+  std::vector<double> actuator_joules_per_work;
   // Measured over modelled displacement (fit_scale over the trials): what the connection and
   // the response's second-order error leave out, which matters where a floor is near.
   double displacement_scale = 1.0;
@@ -44,6 +48,10 @@ double modelled_displacement(const ResponseModel& model, const Eigen::MatrixXd& 
 
 // The actuators' positive work per cycle in the model's units (before joules_per_work).
 double modelled_work(const ResponseModel& model, const Eigen::MatrixXd& setpoints);
+
+// modelled_work actuator by actuator.
+std::vector<double> modelled_actuator_work(const ResponseModel& model,
+                                           const Eigen::MatrixXd& setpoints);
 
 // The scale that best maps modelled to measured values (least squares through zero) over pairs
 // (modelled, measured): work to joules, displacement to displacement. 1 when no pair has both

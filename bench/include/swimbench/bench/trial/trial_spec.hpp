@@ -56,6 +56,9 @@ struct TrialResult {
   double energy_per_cycle = std::nan("");
   double energy_efficiency = std::nan("");
   double truth_energy_per_cycle = std::nan("");  // the plant's own, same window (simulation)
+  // energy_per_cycle actuator by actuator (empty where it is unknown): the board reports each
+  // actuator's power, and each works against the stiffness under its own footprint.
+  std::vector<double> actuator_energy_per_cycle;
 };
 
 }  // namespace swimbench::bench
