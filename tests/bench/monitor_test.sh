@@ -4,7 +4,7 @@
 # change and every node's status, and its click on the e-stop must stop the plant's controller
 # within 150 ms of the click (the first PLANT_TRUTH that says so, by the clock both share); then
 # at least 20 malformed or unserved requests are refused (4xx, counted) and the server stays up.
-# A --bind it cannot use is refused with status 2.
+# A --bind or --actuate file it cannot use is refused with status 2.
 # Usage: monitor_test.sh SWIMBENCH EXAMPLES_DIR BROWSER_DIR LCM_TYPES_DIR DECODE_PY
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
@@ -30,7 +30,8 @@ nodes:
               --out, /dev/null]
     delay: 0.8
   - name: monitor
-    command: [swimbench, monitor, --bind, "127.0.0.1:$port", --calib, $dir/calibration.yaml]
+    command: [swimbench, monitor, --bind, "127.0.0.1:$port", --calib, $dir/calibration.yaml,
+              --actuate, $examples/actuate.yaml]
     delay: 1.0
 YAML
 lcm-logger -q "$dir/session.lcm" &
@@ -73,7 +74,10 @@ PY
 set +e
 "$swimbench" monitor --bind nonsense > /dev/null 2> "$dir/bad.err"; rc1=$?
 "$swimbench" monitor --bind 127.0.0.1:99999 > /dev/null 2>> "$dir/bad.err"; rc2=$?
+printf 'actuators:\n  count: two\n' > "$dir/bad-actuate.yaml"
+"$swimbench" monitor --actuate "$dir/bad-actuate.yaml" --seconds 1 > /dev/null 2>> "$dir/bad.err"; rc3=$?
 set -e
 cat "$dir/bad.err"
-[ "$rc1$rc2" = 22 ] || { echo "FAIL: bad --bind gave $rc1 $rc2, expected 2 2"; fail=1; }
+[ "$rc1$rc2$rc3" = 222 ] || { echo "FAIL: bad --bind, --actuate gave $rc1 $rc2 $rc3, expected 2 2 2"; fail=1; }
+grep -q "bad-actuate.yaml" "$dir/bad.err" || { echo "FAIL: the bad actuate file is not named"; fail=1; }
 [ "$fail" -eq 0 ] && echo PASS

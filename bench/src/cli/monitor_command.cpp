@@ -5,6 +5,7 @@
 #include "swimbench/bench/imaging_commands.hpp"
 #include "swimbench/bench/nodes/monitor_node.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
+#include "swimbench/bench/plant/config_error.hpp"
 #include "swimbench/vision/camera_calibration.hpp"
 #include "swimbench/vision/frame_source.hpp"
 
@@ -17,6 +18,9 @@ void add_monitor_command(CLI::App& app, int& status) {
                 "HOST:PORT to serve on (default 127.0.0.1:8080: this machine only; 0.0.0.0:8080 "
                 "for every network the machine is on)");
   c->add_option("--calib", o->calib, "the camera's calibration, to draw the tracked midline");
+  c->add_option("--actuate", o->actuate,
+                "the lab's actuate configuration (the actuate node's), to draw the curvature the "
+                "setpoints sent ask for beside the measured one");
   c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
   c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
   add_node_log_options(c);
@@ -25,6 +29,9 @@ void add_monitor_command(CLI::App& app, int& status) {
     try {
       status = run_monitor(*o);
     } catch (const vision::CalibrationError& e) {
+      node::error() << "swimbench monitor: " << e.what();
+      status = 2;
+    } catch (const ConfigError& e) {
       node::error() << "swimbench monitor: " << e.what();
       status = 2;
     } catch (const vision::FrameSourceError& e) {

@@ -1,5 +1,7 @@
 #include "monitor_listener.hpp"
 
+#include <cmath>
+
 #include <swimbench_lcm/actuator_status_t.hpp>
 #include <swimbench_lcm/body_state_t.hpp>
 #include <swimbench_lcm/estop_t.hpp>
@@ -7,6 +9,7 @@
 #include <swimbench_lcm/node_status_t.hpp>
 #include <swimbench_lcm/trial_result_t.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 #include "node_support.hpp"
@@ -31,6 +34,13 @@ void take(RigState& s, const lt::actuator_status_t& m) {
 
 void take(RigState& s, const lt::body_state_t& m) {
   s.body = {m.utime, m.frame, m.valid != 0, m.reason, m.backbone_x, m.backbone_y, m.curvature};
+  if (!s.body.valid || m.backbone_x.size() != m.backbone_y.size()) return;
+  double length = 0.0;
+  for (std::size_t k = 1; k < m.backbone_x.size(); ++k)
+    length +=
+        std::hypot(m.backbone_x[k] - m.backbone_x[k - 1], m.backbone_y[k] - m.backbone_y[k - 1]);
+  // A forged midline's length is no body's: kept only when it is a plausible one.
+  if (std::isfinite(length) && length > 1e-3 && length < 100.0) s.body_length_m = length;
 }
 
 std::string describe(const lt::gait_plan_t& m) {

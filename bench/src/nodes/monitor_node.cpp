@@ -14,6 +14,7 @@
 #include "monitor_listener.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
+#include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/vision/camera_calibration.hpp"
 #include "swimbench/vision/image_codec.hpp"
 
@@ -160,6 +161,19 @@ void count_requests(httplib::Server& http, RigState& s) {
   http.set_keep_alive_max_count(1000);
 }
 
+// Each actuator's believed curvature per unit setpoint (1/L), its gain included, at 101 points.
+std::vector<std::vector<double>> lab_footprints(const ActuateConfig& a) {
+  std::vector<std::vector<double>> f;
+  for (std::size_t i = 0; i < a.shapes.size(); ++i) {
+    const double gain = i < a.gains.size() ? a.gains[i] : 1.0;
+    std::vector<double> k(101);
+    for (std::size_t j = 0; j < k.size(); ++j)
+      k[j] = gain * a.shapes[i].curvature(static_cast<double>(j) / 100.0);
+    f.push_back(std::move(k));
+  }
+  return f;
+}
+
 }  // namespace
 
 int run_monitor(const MonitorOptions& o) {
@@ -173,6 +187,7 @@ int run_monitor(const MonitorOptions& o) {
   node::prepare_process();
   std::signal(SIGPIPE, SIG_IGN);  // a browser that goes away mid-answer must not end the node
   RigState state;
+  if (!o.actuate.empty()) state.footprints = lab_footprints(read_actuate_config(o.actuate));
   monitor::RigListener ears(o.lcm_url, state);
   httplib::Server http;
   FrameCache cache;

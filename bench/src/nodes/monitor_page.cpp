@@ -30,7 +30,9 @@ td, th { text-align: left; padding: 2px 8px 2px 0; vertical-align: top; }
 <section><h2>Camera <span id="frameinfo"></span></h2><img id="camera" alt="camera">
 <div id="bodyinfo"></div></section>
 <section><h2>Curvature along the body (1/m, tail to head)</h2>
-<canvas id="curvature" width="620" height="160"></canvas></section>
+<canvas id="curvature" width="620" height="160"></canvas>
+<div><span style="color:#1565c0">&#9644; measured</span>
+<span style="color:#ef6c00">&#9644; commanded</span> <span id="commandinfo"></span></div></section>
 </div>
 <div>
 <section><h2>Nodes</h2><table id="nodes"><tr><th>node</th><th>state</th><th>detail</th><th>age</th></tr></table></section>
@@ -70,21 +72,30 @@ function table(id, rows) {
   while (t.rows.length > 1) t.deleteRow(1);
   for (const r of rows) t.appendChild(r);
 }
-function drawCurvature(k) {
+// Both curves on one scale, each over the body from tail (left) to head (right).
+function drawCurvature(measured, commanded) {
   const c = $("curvature"), g = c.getContext("2d");
   g.clearRect(0, 0, c.width, c.height);
-  g.strokeStyle = "#999"; g.beginPath(); g.moveTo(0, c.height / 2); g.lineTo(c.width, c.height / 2); g.stroke();
-  const v = k.filter((x) => x !== null);
-  if (v.length < 2) return;
+  g.strokeStyle = "#999"; g.lineWidth = 1; g.beginPath(); g.moveTo(0, c.height / 2); g.lineTo(c.width, c.height / 2); g.stroke();
+  const v = measured.concat(commanded).filter((x) => x !== null);
+  if (v.length < 2) return 0;
   const m = Math.max(1, ...v.map(Math.abs));
-  g.strokeStyle = "#1565c0"; g.lineWidth = 2; g.beginPath();
-  k.forEach((x, i) => {
-    if (x === null) return;
-    const px = (i / (k.length - 1)) * c.width, py = c.height / 2 - (x / m) * (c.height / 2 - 4);
-    if (i === 0) g.moveTo(px, py); else g.lineTo(px, py);
-  });
-  g.stroke();
+  let drawn = 0;
+  for (const [k, colour] of [[commanded, "#ef6c00"], [measured, "#1565c0"]]) {
+    if (k.length < 2) continue;
+    g.strokeStyle = colour; g.lineWidth = 2; g.beginPath();
+    let pen = false;
+    k.forEach((x, i) => {
+      if (x === null) { pen = false; return; }
+      const px = (i / (k.length - 1)) * c.width, py = c.height / 2 - (x / m) * (c.height / 2 - 4);
+      if (pen) g.lineTo(px, py); else g.moveTo(px, py);
+      pen = true;
+    });
+    g.stroke();
+    drawn += 1;
+  }
   g.fillStyle = "#555"; g.fillText("+/-" + m.toFixed(1), 4, 12);
+  return drawn;
 }
 function show(s) {
   $("link").textContent = "live";
@@ -94,7 +105,10 @@ function show(s) {
   const b = s.body;
   $("bodyinfo").textContent = b.frame < 0 ? "no body state yet" :
     (b.valid ? "tracked, frame " + b.frame : "not tracked: " + b.reason) + " (" + age(b.age_s) + ")";
-  drawCurvature(b.valid ? b.curvature : []);
+  const commanded = b.commanded_curvature || [];
+  $("curvature").dataset.curves = drawCurvature(b.valid ? b.curvature : [], commanded);
+  $("commandinfo").textContent = s.actuators_modelled === 0 ? "(commanded: start the monitor with --actuate)" :
+    commanded.length ? "" : "(commanded: waiting for actuator status and a tracked body)";
   table("nodes", Object.entries(s.nodes).map(([name, n]) =>
     row([name, n.state, n.detail, age(n.age_s)], n.age_s > 3 ? "stale" : "")));
   const a = s.actuators;

@@ -19,6 +19,20 @@ json numbers(const std::vector<double>& v) {
   return a;
 }
 
+// What the setpoints sent ask of the body (the lab's footprints times each setpoint), in 1/m by
+// the tracked length; null without --actuate, before a tracked body or when the robot reports
+// another number of actuators than the lab's model has.
+json commanded_curvature(const RigState& s) {
+  const std::vector<double>& u = s.actuators.sent;
+  if (s.footprints.empty() || u.size() != s.footprints.size() || !(s.body_length_m > 0))
+    return nullptr;
+  std::vector<double> k(s.footprints.front().size(), 0.0);
+  for (std::size_t i = 0; i < u.size(); ++i)
+    for (std::size_t j = 0; j < k.size(); ++j) k[j] += u[i] * s.footprints[i][j];
+  for (double& v : k) v /= s.body_length_m;
+  return numbers(k);
+}
+
 }  // namespace
 
 std::string state_json(RigState& s, std::int64_t now) {
@@ -44,7 +58,10 @@ std::string state_json(RigState& s, std::int64_t now) {
                {"frame", s.body.frame},
                {"valid", s.body.valid},
                {"reason", s.body.reason},
-               {"curvature", numbers(s.body.curvature)}};
+               {"curvature", numbers(s.body.curvature)},
+               {"commanded_curvature", commanded_curvature(s)},
+               {"length_m", s.body_length_m > 0 ? json(s.body_length_m) : json(nullptr)}};
+  j["actuators_modelled"] = s.footprints.size();
   j["camera"] = {{"frame", s.frame_number},
                  {"age_s", age(s.frame_utime, now)},
                  {"frames", s.frames},

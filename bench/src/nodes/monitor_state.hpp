@@ -32,6 +32,11 @@ struct BodySeen {
 
 struct RigState {
   std::mutex mutex;
+  // The lab's model of its actuators (`--actuate`), for the curvature the setpoints ask for:
+  // each actuator's curvature per unit setpoint (1/L, gain included) at evenly spaced points
+  // from tail to head. Set before the listener starts; empty without --actuate.
+  std::vector<std::vector<double>> footprints;
+  double body_length_m = 0.0;  // the last valid tracked midline's length
   std::map<std::string, NodeSeen> nodes;
   ActuatorsSeen actuators;
   BodySeen body;

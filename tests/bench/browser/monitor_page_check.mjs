@@ -1,5 +1,6 @@
 // The operator page in headless Chromium (Debian's, through puppeteer-core): the camera image
-// must load and change, every node of the simulated set must be listed with a fresh status, and
+// must load and change, every node of the simulated set must be listed with a fresh status, the
+// commanded curvature must be drawn beside the measured one and be of its size, and
 // a click on the e-stop must publish (the page then says so). Prints one JSON line with what it
 // saw and the click's wall-clock time in microseconds, for the shell test to line up with
 // PLANT_TRUTH. Usage: [SCREENSHOT=page.png] node monitor_page_check.mjs URL NODE...
@@ -37,6 +38,21 @@ try {
   result.nodes = await page.$$eval("#nodes tr", (rows) =>
     rows.slice(1).map((r) => [...r.cells].map((c) => c.textContent).join(" | ")));
   result.actuators = await page.$eval("#actstate", (e) => e.textContent);
+  // Commanded against measured curvature: both drawn, and of like size along the body (the
+  // simulated actuators follow the setpoints with gains near one and a lag, and the lab's model
+  // has the plant's shapes), the commanded one from the setpoints sent, not the body.
+  await page.waitForFunction(() => document.getElementById("curvature").dataset.curves === "2",
+    { timeout: 10000 });
+  const rms = (k) => { const v = k.filter((x) => x !== null); return Math.sqrt(v.reduce((a, x) => a + x * x, 0) / v.length); };
+  result.commanded_over_measured = [];
+  for (let i = 0; i < 10; ++i) {
+    const s = await page.evaluate(() => fetch("/state.json").then((r) => r.json()));
+    if (s.body.valid && s.body.commanded_curvature)
+      result.commanded_over_measured.push(rms(s.body.commanded_curvature) / rms(s.body.curvature));
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  const ratios = [...result.commanded_over_measured].sort((a, b) => a - b);
+  const median = ratios.length ? ratios[Math.floor(ratios.length / 2)] : NaN;
   if (process.env.SCREENSHOT) {
     await page.setViewport({ width: 1280, height: 900 });
     await new Promise((r) => setTimeout(r, 500));
@@ -49,7 +65,8 @@ try {
   await page.waitForFunction(() => /^last e-stop: from monitor/.test(document.getElementById("lastestop").textContent),
     { timeout: 5000 });
   result.errors = errors;
-  result.ok = frames.size >= 3 && errors.length === 0;
+  result.ok = frames.size >= 3 && errors.length === 0 && ratios.length >= 5 &&
+    median > 0.6 && median < 1.6;
 } catch (e) {
   result.error = String(e);
 } finally {
