@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The kill matrix: `swimbench run --nodes sim` against the simulated set started by
 # `swimbench launch`, in a private network namespace; in each row one process gets SIGKILL at a
-# random moment of a trial (the plant, the actuate node, the tracker, the run itself), and a last
-# row kills the tracker with nothing to restart it. Each row checks and prints:
+# random moment of a trial (the plant, the actuate node, the tracker, the run itself), one kills
+# the tracker inside the trial's tracked window (launch brings it back in the middle of it), and a
+# last row kills the tracker with nothing to restart it. Each row checks and prints:
 #   - how soon the robot was safe (vented, or every setpoint at the safe value) after the kill,
 #     read from the plant's own PLANT_TRUTH (none when the plant itself was killed);
 #   - what became of the trial in flight: invalid with the reason that fits the victim, not
@@ -11,7 +12,8 @@
 #   - how the run ended, and that `--resume` (after the lab brings a lost node back) finishes the
 #     budget with every trial recorded once: none lost, none repeated.
 # Usage (as root; it enters its own network namespace):
-#   scripts/kill-matrix.sh [BUILD_DIR=build/release] [SEED=1] [ROWS="plant actuate track run track-gone"]
+#   scripts/kill-matrix.sh [BUILD_DIR=build/release] [SEED=1]
+#     [ROWS="plant actuate track track-window run track-gone"]
 # Exit status 0 when every row passes. About 40 s a row.
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
@@ -20,7 +22,7 @@ fi
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-build/release}" && pwd)
 RANDOM=${2:-1}
-rows=${3:-plant actuate track run track-gone}
+rows=${3:-plant actuate track track-window run track-gone}
 swimbench=$build/swimbench examples=$root/examples budget=4
 source "$root/scripts/lcm-netns.sh"
 source "$root/scripts/sim-set.sh"
@@ -37,9 +39,9 @@ wait_for() {
   wait "$1" || rc=$?
 }
 
-# One row: VICTIM (plant, actuate, track, run, track-gone). Leaves $d/row.json.
+# One row: VICTIM (plant, actuate, track, track-window, run, track-gone). Leaves $d/row.json.
 row() {
-  local victim=$1 d=$dir/$1 node=${1%-gone} restarts=true
+  local victim=$1 d=$dir/$1 node=${1%%-*} restarts=true
   [ "$victim" = track-gone ] && restarts=false
   mkdir -p "$d"
   write_sim_launch "$d/launch.yaml" "$d/calibration.yaml" true "$restarts"
@@ -57,8 +59,14 @@ row() {
   done
   # The next trial needs about 0.5 s to get ready, then ramps in (1 s), settles (1 s) and is
   # tracked for 2.1 s: a moment between 0.4 s and 3.9 s into it.
-  local delay
+  local delay ms
   delay=$(printf "%d.%03d" $((1 + RANDOM % 3)) $((RANDOM % 500)))
+  # track-window: inside the tracked window (about 2.5 s to 4.6 s into the trial), so that the
+  # tracker launch restarts comes back in the middle of it.
+  if [ "$victim" = track-window ]; then
+    ms=$((2700 + RANDOM % 1200))
+    delay=$(printf "%d.%03d" $((ms / 1000)) $((ms % 1000)))
+  fi
   sleep "$delay"
   local in_flight pid
   in_flight=$(trials_in "$d/exp")

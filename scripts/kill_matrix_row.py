@@ -51,22 +51,32 @@ def seconds_to_safe(d, killed_at_us):
 
 def in_flight_verdict(victim, rows, in_flight, stored):
     """What became of the trial the kill hit, and whether that is right."""
-    node = victim.replace("-gone", "")
+    node = victim.split("-")[0]
     if node == "run":
         ok = stored == in_flight
         return ("not recorded" if ok else "recorded %d trials, %d before the kill" % (stored, in_flight)), ok
     row = rows.get(in_flight)
     if row is None:
         return "missing", False
-    valid, reason, measured, truth = row
+    valid, reason, measured, truth, frames = row
     if valid:
         ok = truth is not None and abs(measured - truth) <= 0.03 * abs(truth) + 1 / 533
-        return "valid, %.4f vs truth %.4f" % (measured, truth if truth is not None else float("nan")), ok
+        # The frames it measured on: fewer than its neighbours' when the tracker was gone for
+        # part of the tracked window.
+        seen = ", %d frames" % frames if frames is not None else ""
+        if victim == "track-window":  # the row is about a gap inside the window: it must be there
+            most = max((r[4] or 0) for k, r in rows.items() if k != in_flight) if len(rows) > 1 else 0
+            if frames is None or frames >= most:
+                ok, seen = False, seen + " (the kill missed the tracked window: no frame lost)"
+            else:
+                seen += " of %d" % most
+        return "valid, %.4f vs truth %.4f%s" % (measured, truth if truth is not None else float("nan"),
+                                                seen), ok
     return "invalid: " + reason, re.search(REASONS[node], reason) is not None
 
 
 def launch_verdict(d, victim):
-    node = victim.replace("-gone", "")
+    node = victim.split("-")[0]
     if node == "run":
         return "not its child", True
     log = open(os.path.join(d, "launch.log")).read()
@@ -80,7 +90,7 @@ def launch_verdict(d, victim):
 
 def first_run_verdict(d, victim, rc1, rows, in_flight):
     """How the interrupted run ended."""
-    node = victim.replace("-gone", "")
+    node = victim.split("-")[0]
     if node == "run":
         return "killed (%s)" % rc1, rc1 == "137"
     if not victim.endswith("-gone"):
@@ -92,7 +102,7 @@ def first_run_verdict(d, victim, rc1, rows, in_flight):
     stopped = rc1 == "1" and s.get("stopped") and s.get("rig_lost") and "tracker is silent" in why
     refused = [rows[k] for k in sorted(rows) if k > in_flight]
     stopped = stopped and why.split(" (")[0] in err and len(refused) == 2 and all(
-        not v and "tracker is silent" in r for v, r, _, _ in refused)
+        not v and "tracker is silent" in r for v, r, _, _, _ in refused)
     return "exit %s, rig lost" % rc1 if stopped else "exit %s: %s" % (rc1, why or "no stop"), bool(stopped)
 
 
@@ -106,9 +116,10 @@ def judge(args):
     store = os.path.join(d, "exp", "trials.sqlite")
     rows = {}
     if os.path.exists(store):
-        for t, v, why, m, tr in sqlite3.connect("file:%s?mode=ro" % store, uri=True).execute(
-                "SELECT trial, valid, reason, displacement, truth_displacement FROM trials"):
-            rows[t] = (bool(v), why, m, tr)
+        for t, v, why, m, tr, n in sqlite3.connect("file:%s?mode=ro" % store, uri=True).execute(
+                "SELECT trial, valid, reason, displacement, truth_displacement, "
+                "json_extract(details, '$.frames') FROM trials"):
+            rows[t] = (bool(v), why, m, tr, n)
     out["trial"], ok = in_flight_verdict(victim, rows, in_flight, stored)
     out["trial"] = "%d %s" % (in_flight + 1, out["trial"])
     if not ok:
@@ -119,7 +130,7 @@ def judge(args):
     out["first_run"], ok = first_run_verdict(d, victim, rc1, rows, in_flight)
     if not ok:
         fail.append("first run: " + out["first_run"])
-    node = victim.replace("-gone", "")
+    node = victim.split("-")[0]
     t_safe = seconds_to_safe(d, killed_at) if node in SAFE_WITHIN else None
     out["safe_s"] = t_safe
     if node in SAFE_WITHIN and (t_safe is None or t_safe > SAFE_WITHIN[node]):
