@@ -6,7 +6,8 @@
 # response, one measured step; a smoke test, so less than the deterministic in-process demo's
 # 15 %), and each trial's measured displacement per cycle (camera, tracker, BODY_STATE) must
 # agree with the plant's own (PLANT_TRUTH) within 2 %. Every trial's outcome goes out on
-# TRIAL_RESULT as it ends, with the numbers the store keeps.
+# TRIAL_RESULT as it ends, with the numbers the store keeps, and where it stands on
+# TRIAL_PROGRESS while it runs.
 # Usage: demo_multiprocess_test.sh SWIMBENCH LCM_PYTHON_TYPES DECODE_LCM_LOG
 set -euo pipefail
 swimbench=$1 types=$2 decode=$3
@@ -54,5 +55,29 @@ for m, (trial, kind, valid, eff) in zip(sent, stored):
     if valid and not math.isclose(m["efficiency"], eff, rel_tol=1e-9):
         sys.exit("FAIL: trial %d sent efficiency %r, stored %r" % (trial + 1, m["efficiency"], eff))
 print("TRIAL_RESULT: %d messages, one per trial, as stored" % len(sent))
+PY
+# TRIAL_PROGRESS while each trial runs: its number, kind and phases in order, the measured cycles
+# counted up, and with every cycle measured the displacement the trial then stored.
+python3 "$decode" --types "$types" "$dir/demo/session.lcm" --channel TRIAL_PROGRESS > "$dir/progress.jsonl"
+python3 - "$dir/demo" "$dir/progress.jsonl" <<'PY'
+import json, math, sqlite3, sys
+d, path = sys.argv[1:]
+sent = [json.loads(l)["fields"] for l in open(path) if l.strip()]
+stored = sqlite3.connect(d + "/trials.sqlite").execute(
+    "SELECT trial, kind, valid, displacement FROM trials ORDER BY trial").fetchall()
+order = ["ramp-in", "settle", "measure", "ramp-out"]
+for trial, kind, valid, displacement in stored:
+    mine = [m for m in sent if m["trial"] == trial + 1]
+    if len(mine) < 10: sys.exit("FAIL: trial %d: %d TRIAL_PROGRESS messages" % (trial + 1, len(mine)))
+    if any(m["kind"] != kind or m["budget"] != 7 for m in mine): sys.exit("FAIL: trial %d: kind or budget wrong" % (trial + 1))
+    phases = [order.index(m["phase"]) for m in mine]
+    counts = [m["measured_cycles"] for m in mine]
+    if phases != sorted(phases) or counts != sorted(counts): sys.exit("FAIL: trial %d: phases %s, cycles %s out of order" % (trial + 1, phases, counts))
+    if not valid: continue
+    if set(phases) != {0, 1, 2, 3} or counts[-1] != 3: sys.exit("FAIL: trial %d: phases %s, cycles %s" % (trial + 1, sorted(set(phases)), counts[-1]))
+    final = [m for m in mine if m["measured_cycles"] == 3][0]
+    if not math.isclose(final["displacement"], displacement, rel_tol=0.01):
+        sys.exit("FAIL: trial %d: %r so far after 3 cycles, %r stored" % (trial + 1, final["displacement"], displacement))
+print("TRIAL_PROGRESS: %d messages; every valid trial's measured-so-far displacement as stored within 1 %%" % len(sent))
 PY
 echo PASS

@@ -41,8 +41,9 @@ javac -nowarn -cp /usr/share/java/lcm.jar -d "$dir/classes" "$(dirname "$0")/Dec
 java -cp "/usr/share/java/lcm.jar:$jar:$dir/classes" DecodeLcmLog "$dir/session.lcm" \
   > "$dir/java.jsonl" 2> "$dir/java.err" || { echo "FAIL: the Java decoder failed"; cat "$dir/java.err"; fail=1; }
 # The type database says on stdout what it found, before the events.
-grep -q "^Found 10 LCM types" "$dir/java.jsonl" ||
-  { echo "FAIL: LCM's type database did not find the 10 types"; head -3 "$dir/java.jsonl"; fail=1; }
+types_defined=$(find "$examples/../bench/lcm" -name '*.lcm' | wc -l)
+grep -q "^Found $types_defined LCM types" "$dir/java.jsonl" ||
+  { echo "FAIL: LCM's type database did not find the $types_defined types"; head -3 "$dir/java.jsonl"; fail=1; }
 python3 "$decode" --types "$types" "$dir/session.lcm" > "$dir/python.jsonl"
 python3 - "$dir/java.jsonl" "$dir/python.jsonl" <<'PY' || fail=1
 import json, math, sys
@@ -87,5 +88,5 @@ rc=$?
 set -e
 cat "$dir/spy.out"
 [ "$rc" -eq 124 ] || { echo "FAIL: lcm-spy did not stay up (status $rc)"; fail=1; }
-grep -q "Found 10 LCM types" "$dir/spy.out" || { echo "FAIL: lcm-spy did not find the types"; fail=1; }
+grep -q "Found $types_defined LCM types" "$dir/spy.out" || { echo "FAIL: lcm-spy did not find the types"; fail=1; }
 [ "$fail" -eq 0 ] && echo PASS

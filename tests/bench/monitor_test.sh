@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The operator page, in a private network namespace, against the simulated set swimming a gait:
+# The operator page, in a private network namespace, against the simulated set running an experiment:
 # headless Chromium (tests/bench/browser/monitor_page_check.mjs) must see camera frames that
-# change and every node's status, and its click on the e-stop must stop the plant's controller
+# change, every node's status, the commanded curvature beside the measured one, and the trials of
+# a `swimbench run --nodes sim` as they run and end; its click on the e-stop must stop the plant's controller
 # within 150 ms of the click (the first PLANT_TRUTH that says so, by the clock both share); then
 # at least 20 malformed or unserved requests are refused (4xx, counted) and the server stays up.
 # A --bind or --actuate file it cannot use is refused with status 2.
@@ -39,9 +40,22 @@ logger=$!
 "$swimbench" launch "$dir/set.yaml" --seconds 60 --log-dir "$dir/logs" > /dev/null 2>&1 &
 launch=$!
 sleep 1.5
-"$swimbench" plan "$examples/serpenoid_low_re_a6.5.json" --period 1.0 --id 3 > /dev/null
-SCREENSHOT=${SCREENSHOT:-} node "$browser/monitor_page_check.mjs" "http://127.0.0.1:$port/" plant actuate track \
+# A running experiment drives the robot (the page must show its trials as they run and end).
+cat > "$dir/experiment.yaml" <<YAML
+plant: $examples/plant.yaml
+actuate: $examples/actuate.yaml
+gait: $examples/two_mode_low_re.json
+period_s: 1.0
+trials: 3
+measure_cycles: 2
+identify: false
+grade: false
+YAML
+"$swimbench" run "$dir/experiment.yaml" --out "$dir/exp" --nodes sim > "$dir/run.out" 2> "$dir/run.err" &
+run=$!
+EXPECT_RUN=1 SCREENSHOT=${SCREENSHOT:-} node "$browser/monitor_page_check.mjs" "http://127.0.0.1:$port/" plant actuate track \
   > "$dir/browser.json" 2> "$dir/browser.err" || { echo "FAIL: the page check failed"; fail=1; }
+wait "$run" || true  # the page's e-stop ends it (status 3)
 cat "$dir/browser.json" "$dir/browser.err"
 sleep 0.5
 python3 "$(dirname "$0")/monitor_bad_requests.py" 127.0.0.1 $port || { echo "FAIL: bad requests"; fail=1; }

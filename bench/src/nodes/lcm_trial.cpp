@@ -13,6 +13,7 @@
 #include <swimbench_lcm/estop_t.hpp>
 #include <swimbench_lcm/plant_reset_t.hpp>
 #include <swimbench_lcm/plant_truth_t.hpp>
+#include <swimbench_lcm/trial_progress_t.hpp>
 #include <swimbench_lcm/trial_result_t.hpp>
 
 #include "body_state_message.hpp"
@@ -191,6 +192,28 @@ class LcmRig : public TrialRig {
     e.reason = why;
     s_.lcm.publish(node::channel("ESTOP"), &e);
   }
+  // TRIAL_PROGRESS four times a second, and at once when a measured cycle completes.
+  void report(const TrialSpec& spec, const TrialStanding& now) override {
+    const std::uint64_t t = drv::monotonic_now_us();
+    if (t < next_progress_ && now.measured_cycles == progress_cycles_) return;
+    next_progress_ = t + 250000;
+    progress_cycles_ = now.measured_cycles;
+    swimbench_lcm::trial_progress_t m;
+    m.utime = static_cast<std::int64_t>(drv::realtime_now_us());
+    m.source = source_;
+    m.trial = spec.trial;
+    m.budget = spec.budget;
+    m.kind = spec.kind;
+    m.phase = now.phase;
+    m.cycle = now.cycle;
+    m.cycles = now.cycles;
+    m.elapsed_s = now.elapsed_s;
+    m.measured_cycles = now.measured_cycles;
+    m.displacement = now.displacement;
+    m.cost = now.cost;
+    m.energy_per_cycle = now.energy_per_cycle;
+    s_.lcm.publish(node::channel("TRIAL_PROGRESS"), &m);
+  }
 
  private:
   // Safe setpoints from this trial's source, then the node's word on whom it follows. A
@@ -226,6 +249,8 @@ class LcmRig : public TrialRig {
   std::uint64_t start_rt_ = 0, start_mono_ = 0;
   std::int64_t refused_at_start_ = 0;
   const std::string source_ = "swimbench run " + std::to_string(::getpid());
+  std::uint64_t next_progress_ = 0;
+  int progress_cycles_ = 0;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <swimbench_lcm/estop_t.hpp>
 #include <swimbench_lcm/gait_plan_t.hpp>
 #include <swimbench_lcm/node_status_t.hpp>
+#include <swimbench_lcm/trial_progress_t.hpp>
 #include <swimbench_lcm/trial_result_t.hpp>
 
 #include <cmath>
@@ -63,6 +64,26 @@ std::string describe(const lt::trial_result_t& m) {
          (m.stored ? ", from the store" : "");
 }
 
+// The running trial's line: where it stands and what its complete measured cycles measure.
+std::string describe(const lt::trial_progress_t& m) {
+  char b[240];
+  std::snprintf(b, sizeof b, "): %s, cycle %.1f of %.0f, %.1f s", m.phase.substr(0, 16).c_str(),
+                m.cycle, m.cycles, m.elapsed_s);
+  std::string line = "trial " + std::to_string(m.trial) + " of " + std::to_string(m.budget) + " (" +
+                     m.kind.substr(0, 40) + b;
+  if (m.measured_cycles > 0 && std::isfinite(m.displacement)) {
+    std::snprintf(b, sizeof b, "; %d measured cycle%s so far: %.4g L/cycle, efficiency %.4g",
+                  m.measured_cycles, m.measured_cycles == 1 ? "" : "s", m.displacement,
+                  m.displacement / m.cost);
+    line += b;
+    if (std::isfinite(m.energy_per_cycle)) {
+      std::snprintf(b, sizeof b, " (geometric), %.4g L/J", m.displacement / m.energy_per_cycle);
+      line += b;
+    }
+  }
+  return line;
+}
+
 }  // namespace
 
 RigListener::RigListener(const std::string& url, RigState& state) : state_(state) {
@@ -106,7 +127,8 @@ void RigListener::status_loop() {
   };
   const std::string nodes = node::channel("NODE_STATUS"), act = node::channel("ACTUATOR_STATUS"),
                     body = node::channel("BODY_STATE"), plan = node::channel("GAIT_PLAN"),
-                    trial = node::channel("TRIAL_RESULT"), estop = node::channel("ESTOP");
+                    trial = node::channel("TRIAL_RESULT"), estop = node::channel("ESTOP"),
+                    running = node::channel("TRIAL_PROGRESS");
   subs.add<lt::node_status_t>(nodes.c_str(), keep, undecodable);
   subs.add<lt::actuator_status_t>(act.c_str(), keep, undecodable);
   subs.add<lt::body_state_t>(body.c_str(), keep, undecodable);
@@ -122,6 +144,14 @@ void RigListener::status_loop() {
       [this](const lt::trial_result_t& m) {
         std::lock_guard<std::mutex> lock(state_.mutex);
         state_.last_trial = describe(m);
+      },
+      undecodable);
+  subs.add<lt::trial_progress_t>(
+      running.c_str(),
+      [this](const lt::trial_progress_t& m) {
+        std::lock_guard<std::mutex> lock(state_.mutex);
+        state_.running_trial = describe(m);
+        state_.running_utime = m.utime;
       },
       undecodable);
   subs.add<lt::estop_t>(

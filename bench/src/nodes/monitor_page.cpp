@@ -39,7 +39,7 @@ td, th { text-align: left; padding: 2px 8px 2px 0; vertical-align: top; }
 <section><h2>Actuators</h2><div id="actstate"></div>
 <table id="actuators"><tr><th>#</th><th>setpoint sent</th><th>measured</th></tr></table>
 <div id="clamps"></div></section>
-<section><h2>Gait and trials</h2><div id="plan"></div><div id="trial"></div>
+<section><h2>Gait and trials</h2><div id="plan"></div><div id="running"></div><div id="trial"></div>
 <div id="lastestop"></div><div id="requests"></div></section>
 </div>
 </main>
@@ -120,6 +120,9 @@ function show(s) {
   table("actuators", a.sent.map((x, i) => row([String(i), fixed(x), fixed(a.measured[i])])));
   $("clamps").textContent = "clamps: magnitude " + a.magnitude_clamps + ", slew " + a.slew_clamps;
   $("plan").textContent = "gait plan: " + (s.plan || "none seen");
+  const r = s.running_trial;
+  // TRIAL_PROGRESS comes four times a second while a trial runs: older than 2 s, none runs.
+  $("running").textContent = "running: " + (r.line && r.age_s >= 0 && r.age_s < 2 ? r.line : "no trial");
   $("trial").textContent = "last trial: " + (s.last_trial || "none seen");
   $("lastestop").textContent = "last e-stop: " + (s.last_estop || "none");
   $("lastestop").className = s.last_estop ? "bad" : "";

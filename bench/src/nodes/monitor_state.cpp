@@ -68,6 +68,7 @@ std::string state_json(RigState& s, std::int64_t now) {
                  {"lost", s.frames_lost}};
   j["plan"] = s.plan;
   j["last_trial"] = s.last_trial;
+  j["running_trial"] = {{"line", s.running_trial}, {"age_s", age(s.running_utime, now)}};
   j["last_estop"] = s.last_estop;
   j["undecodable"] = s.undecodable;
   json refused = json::object();

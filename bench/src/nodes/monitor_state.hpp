@@ -44,6 +44,8 @@ struct RigState {
   std::int64_t frame_number = -1, frame_utime = 0, frames = 0, frames_lost = 0;
   std::condition_variable frame_arrived;  // for pages that wait for the next frame
   std::string plan, last_trial, last_estop;
+  std::string running_trial;  // the last TRIAL_PROGRESS, as a line
+  std::int64_t running_utime = 0;
   std::int64_t undecodable = 0;
   // Requests refused, by status; those served.
   std::map<int, std::int64_t> refused;

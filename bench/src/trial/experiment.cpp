@@ -191,6 +191,9 @@ class TrialRunner {
   // Runs trial i on the rig and records it with its evidence (field, cycles, both objectives).
   StoredTrial measure(int i, TrialKind kind, const opt::GaitFile& command, json extra) {
     TrialSpec spec = trial_spec(command, cfg_.period_s, cfg_.measure_cycles, cfg_.settle_cycles);
+    spec.trial = i + 1;
+    spec.budget = cfg_.trials;
+    spec.kind = describe(kind);
     spec.abort_requested = [this]() -> std::string {
       if (!hooks_.abort_requested) return {};
       std::string why = hooks_.abort_requested();

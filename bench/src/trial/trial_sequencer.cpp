@@ -31,8 +31,14 @@ struct Schedule {
 // The sequence's running state and its supervisor's rules.
 class Sequence {
  public:
-  Sequence(TrialRig& rig, const TrialSpec& spec, const TrialHost& host)
-      : rig_(rig), spec_(spec), host_(host), plan_(spec), t0_(plan_.before * spec.period_s) {}
+  Sequence(TrialRig& rig, const TrialSpec& spec, const TrialHost& host,
+           const optimizer::FluidModel& model_fluid)
+      : rig_(rig),
+        spec_(spec),
+        host_(host),
+        model_fluid_(model_fluid),
+        plan_(spec),
+        t0_(plan_.before * spec.period_s) {}
 
   // One pass of the loop; false once the plan has ended or the trial was aborted.
   bool step(TrialResult& r) {
@@ -68,7 +74,9 @@ class Sequence {
                      false);
     }
     meter_power(t, rig_.clock(), truth_power);
-    return take_frames(r);
+    if (!take_frames(r)) return false;
+    report_standing(rig_.clock() / spec_.period_s);
+    return true;
   }
 
   void finish(TrialResult& r, const optimizer::FluidModel& model_fluid) {
@@ -121,6 +129,45 @@ class Sequence {
     truth_metered_ += truth.empty() ? 0.0 : b - a;
   }
 
+  // Where the trial stands, for the rig to show; the complete measured cycles so far measured as
+  // the trial will be at its end (a cycle counts once its end is tracked).
+  void report_standing(double cycles) {
+    TrialStanding now;
+    now.cycle = cycles;
+    now.cycles = plan_.total;
+    now.elapsed_s = rig_.clock();
+    now.phase = cycles < spec_.ramp_cycles    ? "ramp-in"
+                : cycles < plan_.before       ? "settle"
+                : cycles < plan_.measured_end ? "measure"
+                                              : "ramp-out";
+    const int done = std::clamp(static_cast<int>(std::floor(cycles - plan_.before - 0.1)), 0,
+                                spec_.measure_cycles);
+    if (done > so_far_.measured_cycles) so_far_ = measured_so_far(done);
+    now.measured_cycles = so_far_.measured_cycles;
+    now.displacement = so_far_.displacement;
+    now.cost = so_far_.cost;
+    now.energy_per_cycle = so_far_.energy_per_cycle;
+    rig_.report(spec_, now);
+  }
+
+  TrialStanding measured_so_far(int cycles) const {
+    TrialStanding m;
+    m.measured_cycles = cycles;
+    TrialSpec part = spec_;
+    part.measure_cycles = cycles;
+    std::vector<vision::TrackedFrame> frames = tracked_;
+    std::stable_sort(
+        frames.begin(), frames.end(),
+        [](const vision::TrackedFrame& a, const vision::TrackedFrame& b) { return a.t < b.t; });
+    TrialResult r;
+    measure_trial(frames, t0_, part, 3.0 * host_.frame_interval, host_.body_length, model_fluid_,
+                  r);
+    if (r.valid) m.displacement = r.displacement, m.cost = r.cost;
+    if (metered_ > 0 && unmetered_ <= 0.1 * (metered_ + unmetered_))
+      m.energy_per_cycle = work_ / metered_ * spec_.period_s;
+    return m;
+  }
+
   bool abort(TrialResult& r, const std::string& why, bool estop) {
     rig_.vent(estop, why);
     r.aborted = true;
@@ -161,6 +208,7 @@ class Sequence {
   TrialRig& rig_;
   const TrialSpec& spec_;
   const TrialHost& host_;
+  const optimizer::FluidModel& model_fluid_;
   const Schedule plan_;
   const double t0_;  // the first measured cycle's start on the rig's clock
   double next_command_ = 0.0;
@@ -171,6 +219,7 @@ class Sequence {
   bool wanted_ = false;
   double work_ = 0.0, metered_ = 0.0, unmetered_ = 0.0, truth_work_ = 0.0, truth_metered_ = 0.0;
   std::vector<double> actuator_work_;
+  TrialStanding so_far_;
 };
 
 }  // namespace
@@ -181,7 +230,7 @@ TrialResult run_trial(TrialRig& rig, const TrialSpec& spec, const TrialHost& hos
   r.reason = rig.prepare();
   r.not_started = !r.reason.empty();
   if (r.not_started) return r;
-  Sequence seq(rig, spec, host);
+  Sequence seq(rig, spec, host, model_fluid);
   while (seq.step(r)) {
   }
   if (r.aborted) return r;

@@ -1,6 +1,7 @@
 // The operator page in headless Chromium (Debian's, through puppeteer-core): the camera image
 // must load and change, every node of the simulated set must be listed with a fresh status, the
-// commanded curvature must be drawn beside the measured one and be of its size, and
+// commanded curvature must be drawn beside the measured one and be of its size, with EXPECT_RUN
+// the running trial (TRIAL_PROGRESS) and the last finished one (TRIAL_RESULT) must show, and
 // a click on the e-stop must publish (the page then says so). Prints one JSON line with what it
 // saw and the click's wall-clock time in microseconds, for the shell test to line up with
 // PLANT_TRUTH. Usage: [SCREENSHOT=page.png] node monitor_page_check.mjs URL NODE...
@@ -45,11 +46,25 @@ try {
     { timeout: 10000 });
   const rms = (k) => { const v = k.filter((x) => x !== null); return Math.sqrt(v.reduce((a, x) => a + x * x, 0) / v.length); };
   result.commanded_over_measured = [];
-  for (let i = 0; i < 10; ++i) {
+  // Only while the body bends (between trials both are near zero).
+  for (let i = 0; i < 100 && result.commanded_over_measured.length < 10; ++i) {
     const s = await page.evaluate(() => fetch("/state.json").then((r) => r.json()));
-    if (s.body.valid && s.body.commanded_curvature)
+    if (s.body.valid && s.body.commanded_curvature && rms(s.body.curvature) > 2)
       result.commanded_over_measured.push(rms(s.body.commanded_curvature) / rms(s.body.curvature));
     await new Promise((r) => setTimeout(r, 100));
+  }
+  // The running experiment: the trial in progress (TRIAL_PROGRESS), then a finished one
+  // (TRIAL_RESULT), as `swimbench run` sends them.
+  if (process.env.EXPECT_RUN) {
+    await page.waitForFunction(() => /^running: trial [1-9] of 3 \((open-loop|refine)\): (ramp-in|settle|measure|ramp-out), cycle/
+      .test(document.getElementById("running").textContent), { timeout: 20000 });
+    result.running = await page.$eval("#running", (e) => e.textContent);
+    await page.waitForFunction(() => /^running: trial [1-9] of 3 .*measured cycles? so far: [-0-9.e]+ L\/cycle/
+      .test(document.getElementById("running").textContent), { timeout: 20000 });
+    result.running_measured = await page.$eval("#running", (e) => e.textContent);
+    await page.waitForFunction(() => /^last trial: trial [1-9] of 3 \(/
+      .test(document.getElementById("trial").textContent), { timeout: 20000 });
+    result.last_trial = await page.$eval("#trial", (e) => e.textContent);
   }
   const ratios = [...result.commanded_over_measured].sort((a, b) => a - b);
   const median = ratios.length ? ratios[Math.floor(ratios.length / 2)] : NaN;

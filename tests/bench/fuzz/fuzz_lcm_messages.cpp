@@ -16,6 +16,7 @@
 #include <swimbench_lcm/node_status_t.hpp>
 #include <swimbench_lcm/plant_reset_t.hpp>
 #include <swimbench_lcm/plant_truth_t.hpp>
+#include <swimbench_lcm/trial_progress_t.hpp>
 #include <swimbench_lcm/trial_result_t.hpp>
 
 #include "nodes/actuator_command_message.hpp"
@@ -75,7 +76,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   b::CameraImageDecoder camera;
   std::size_t at = 0;
   while (at + 3 <= size) {
-    const int kind = data[at] % 10;
+    const int kind = data[at] % 11;
     const std::size_t length =
         std::min<std::size_t>(data[at + 1] | (data[at + 2] << 8), size - at - 3);
     const std::uint8_t* m = data + at + 3;
@@ -108,8 +109,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 8:
         decode_only<swimbench_lcm::estop_t>(m, length);
         break;
-      default:
+      case 9:
         decode_only<swimbench_lcm::trial_result_t>(m, length);
+        break;
+      default:
+        decode_only<swimbench_lcm::trial_progress_t>(m, length);
         break;
     }
   }

@@ -11,7 +11,7 @@ build = sys.argv[1]
 sys.path.insert(0, os.path.join(build, "lcmtypes", "python"))
 from swimbench_lcm import (actuator_command_t, actuator_status_t, body_state_t, camera_image_t,  # noqa: E402
                            estop_t, gait_plan_t, node_status_t, plant_reset_t, plant_truth_t,
-                           trial_result_t)
+                           trial_progress_t, trial_result_t)
 
 out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "seeds")
 os.makedirs(out, exist_ok=True)
@@ -65,7 +65,8 @@ messages = {
     "lcm-jpeg": [chunk(3, jpeg), chunk(3, image)],
     "lcm-reset": [chunk(4, reset)],
     "lcm-others": [chunk(5, actuator_status_t()), chunk(6, plant_truth_t()),
-                   chunk(7, node_status_t()), chunk(8, estop_t()), chunk(9, trial_result_t())],
+                   chunk(7, node_status_t()), chunk(8, estop_t()), chunk(9, trial_result_t()),
+                   chunk(10, trial_progress_t())],
 }
 for name, chunks in messages.items():
     with open(os.path.join(out, name + ".bin"), "wb") as f:

@@ -4,10 +4,12 @@
 // time). The trial sequence (trial_sequencer.hpp) is written once against this; each way of
 // running a trial is a thin adapter below it, as a simulated driver mimics a real one's command
 // and status fields.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "swimbench/bench/trial/trial_spec.hpp"
 #include "swimbench/optimizer/se2.hpp"
 #include "swimbench/vision/body_tracker.hpp"
 
@@ -19,6 +21,18 @@ struct RigTruth {
   optimizer::SE2 pose;  // reported frame in the tank, metres
   double wall_clearance = 0;
   std::vector<double> actuator_power;  // W, as the body delivered it (elastic body)
+};
+
+// Where a running trial stands, for an operator's view: nothing is decided on it.
+struct TrialStanding {
+  std::string phase;             // ramp-in, settle, measure, ramp-out
+  double cycle = 0, cycles = 0;  // since the start; the plan's total
+  double elapsed_s = 0;
+  int measured_cycles = 0;  // complete so far
+  // Over the complete measured cycles so far (NaN before the first, or where they do not
+  // measure): body lengths per cycle, geometric cost per cycle, the actuators' positive work per
+  // cycle (J).
+  double displacement = std::nan(""), cost = std::nan(""), energy_per_cycle = std::nan("");
 };
 
 class TrialRig {
@@ -46,6 +60,8 @@ class TrialRig {
   // Vents: with an e-stop (the supervisor's outside inputs, actuator faults) or by safe
   // setpoints (the wall, lost tracking: nothing is wrong with the robot).
   virtual void vent(bool estop, const std::string& why) = 0;
+  // Where the trial stands, every pass of the sequence (a rig that shows it throttles it).
+  virtual void report(const TrialSpec& /*spec*/, const TrialStanding& /*now*/) {}
 };
 
 }  // namespace swimbench::bench

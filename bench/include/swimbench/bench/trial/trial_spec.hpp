@@ -29,6 +29,9 @@ struct TrialSpec {
   // e-stop from the keyboard or LCM, say) vents the actuators and aborts the trial with it.
   std::function<std::string()> abort_requested;
   int max_lost_frames = 30;  // consecutive untracked frames that abort the trial (0.5 s at 60)
+  // Which trial of which experiment this is, for the operator's view (trial 0: of none).
+  int trial = 0, budget = 0;
+  std::string kind;
 };
 
 // A trial of a command file with the experiment's timing.
