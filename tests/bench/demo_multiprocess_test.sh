@@ -65,12 +65,11 @@ d, path = sys.argv[1:]
 sent = [json.loads(l)["fields"] for l in open(path) if l.strip()]
 stored = sqlite3.connect(d + "/trials.sqlite").execute(
     "SELECT trial, kind, valid, displacement FROM trials ORDER BY trial").fetchall()
-order = ["ramp-in", "settle", "measure", "ramp-out"]
 for trial, kind, valid, displacement in stored:
     mine = [m for m in sent if m["trial"] == trial + 1]
     if len(mine) < 10: sys.exit("FAIL: trial %d: %d TRIAL_PROGRESS messages" % (trial + 1, len(mine)))
     if any(m["kind"] != kind or m["budget"] != 7 for m in mine): sys.exit("FAIL: trial %d: kind or budget wrong" % (trial + 1))
-    phases = [order.index(m["phase"]) for m in mine]
+    phases = [m["phase"] for m in mine]  # the type's constants RAMP_IN 0 .. RAMP_OUT 3
     counts = [m["measured_cycles"] for m in mine]
     if phases != sorted(phases) or counts != sorted(counts): sys.exit("FAIL: trial %d: phases %s, cycles %s out of order" % (trial + 1, phases, counts))
     if not valid: continue

@@ -83,6 +83,13 @@ const std::string kStreaming = drv::describe(drv::ClientState::kStreaming);
 // ACTUATOR_COMMANDs, the body comes back as BODY_STATE, the supervisor reads ACTUATOR_STATUS and
 // (simulation only) PLANT_TRUTH. Its clock is the monotonic one from the moment it was ready;
 // messages carry real time, converted with the real time at that moment.
+static_assert(
+    static_cast<int>(TrialPhase::kRampIn) == swimbench_lcm::trial_progress_t::RAMP_IN &&
+        static_cast<int>(TrialPhase::kSettle) == swimbench_lcm::trial_progress_t::SETTLE &&
+        static_cast<int>(TrialPhase::kMeasure) == swimbench_lcm::trial_progress_t::MEASURE &&
+        static_cast<int>(TrialPhase::kRampOut) == swimbench_lcm::trial_progress_t::RAMP_OUT,
+    "TRIAL_PROGRESS's phase constants follow the sequence's phases");
+
 class LcmRig : public TrialRig {
  public:
   LcmRig(LcmTrialSetup& setup, LcmTrialRunner::State& s) : setup_(setup), s_(s) {}
@@ -204,7 +211,7 @@ class LcmRig : public TrialRig {
     m.trial = spec.trial;
     m.budget = spec.budget;
     m.kind = spec.kind;
-    m.phase = now.phase;
+    m.phase = static_cast<std::int8_t>(now.phase);  // the type's constants, in the same order
     m.cycle = now.cycle;
     m.cycles = now.cycles;
     m.elapsed_s = now.elapsed_s;

@@ -67,8 +67,11 @@ std::string describe(const lt::trial_result_t& m) {
 // The running trial's line: where it stands and what its complete measured cycles measure.
 std::string describe(const lt::trial_progress_t& m) {
   char b[240];
-  std::snprintf(b, sizeof b, "): %s, cycle %.1f of %.0f, %.1f s", m.phase.substr(0, 16).c_str(),
-                m.cycle, m.cycles, m.elapsed_s);
+  static const char* const phases[] = {"ramp-in", "settle", "measure", "ramp-out"};
+  const bool known =
+      m.phase >= lt::trial_progress_t::RAMP_IN && m.phase <= lt::trial_progress_t::RAMP_OUT;
+  std::snprintf(b, sizeof b, "): %s, cycle %.1f of %.0f, %.1f s",
+                known ? phases[m.phase] : "phase unknown", m.cycle, m.cycles, m.elapsed_s);
   std::string line = "trial " + std::to_string(m.trial) + " of " + std::to_string(m.budget) + " (" +
                      m.kind.substr(0, 40) + b;
   if (m.measured_cycles > 0 && std::isfinite(m.displacement)) {

@@ -136,10 +136,10 @@ class Sequence {
     now.cycle = cycles;
     now.cycles = plan_.total;
     now.elapsed_s = rig_.clock();
-    now.phase = cycles < spec_.ramp_cycles    ? "ramp-in"
-                : cycles < plan_.before       ? "settle"
-                : cycles < plan_.measured_end ? "measure"
-                                              : "ramp-out";
+    now.phase = cycles < spec_.ramp_cycles    ? TrialPhase::kRampIn
+                : cycles < plan_.before       ? TrialPhase::kSettle
+                : cycles < plan_.measured_end ? TrialPhase::kMeasure
+                                              : TrialPhase::kRampOut;
     const int done = std::clamp(static_cast<int>(std::floor(cycles - plan_.before - 0.1)), 0,
                                 spec_.measure_cycles);
     if (done > so_far_.measured_cycles) so_far_ = measured_so_far(done);

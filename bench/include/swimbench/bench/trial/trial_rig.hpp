@@ -24,8 +24,11 @@ struct RigTruth {
 };
 
 // Where a running trial stands, for an operator's view: nothing is decided on it.
+// A trial's phases, in their order.
+enum class TrialPhase { kRampIn, kSettle, kMeasure, kRampOut };
+
 struct TrialStanding {
-  std::string phase;             // ramp-in, settle, measure, ramp-out
+  TrialPhase phase = TrialPhase::kRampIn;
   double cycle = 0, cycles = 0;  // since the start; the plan's total
   double elapsed_s = 0;
   int measured_cycles = 0;  // complete so far
