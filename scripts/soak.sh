@@ -2,13 +2,14 @@
 # The soak: the simulated set (`swimbench launch`: plant, actuate, track) and closed-loop
 # experiments over LCM (`swimbench run --nodes sim`, one after another) for MINUTES, in a private
 # network namespace, with a CPU hog sharing the core that the plant and the tracker are pinned to.
-# It prints, per node, resident memory (the lowest of the samples taken every 2 s in the first
+# It prints, per node, resident and anonymous memory (the lowest of the samples taken every 2 s in the first
 # and in the last quarter of the time after the first trial: the floor, which a leak raises and
 # the frames a node holds for a moment do not) and open descriptors,
 # the camera frames the tracker never got, the actuate node's command tick lateness and the
 # plant's physics tick lateness (p50, p99, max), and the trials run. It fails when a node dies, a
-# node's resident memory grows by 1 % or more, a node's descriptors grow, or a command tick is
-# ever later than the controller's 150 ms watchdog.
+# node's resident and anonymous memory (their floors as above) both grow by 1 % or more (a leak
+# raises both), a node's descriptors grow, or a command tick is ever later than the controller's
+# 150 ms watchdog.
 # Usage (as root): scripts/soak.sh MINUTES [BUILD_DIR=build/release]
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
@@ -98,8 +99,8 @@ for line in open(d + "/samples.txt"):
     t, name, rss, fds, anon = line.split()
     samples.setdefault(name, []).append((int(t), int(rss), int(fds), int(anon)))
 print("soak of %s minutes, CPU hog on the plant's and the tracker's core\n" % minutes)
-print("| process | resident, first quarter (floor) | last quarter (floor) | growth | anonymous, first and last quarter (floor) | open fds (first, last) |")
-print("|---|---|---|---|---|---|")
+print("| process | resident, first quarter (floor) | last quarter (floor) | growth | anonymous, first quarter (floor) | last quarter (floor) | growth | open fds (first, last) |")
+print("|---|---|---|---|---|---|---|---|")
 for n in ("plant", "actuate", "track", "run"):
     got = samples.get(n, [])
     if len(got) < 2:
@@ -112,11 +113,18 @@ for n in ("plant", "actuate", "track", "run"):
     r0, r1 = min(g[1] for g in first), min(g[1] for g in last)
     a0, a1 = min(g[3] for g in first), min(g[3] for g in last)
     f0, f1 = got[0][2], got[-1][2]
-    growth = (r1 - r0) / r0
-    print("| %s | %d kB | %d kB | %+.2f %% | %d kB, %d kB | %d, %d |" % (n, r0, r1, 100 * growth, a0, a1, f0, f1))
+    growth, anon_growth = (r1 - r0) / r0, (a1 - a0) / max(a0, 1)
+    print("| %s | %d kB | %d kB | %+.2f %% | %d kB | %d kB | %+.2f %% | %d, %d |" %
+          (n, r0, r1, 100 * growth, a0, a1, 100 * anon_growth, f0, f1))
+    # A leak is anonymous memory (heap, stacks), and it raises the resident size with it. Either
+    # alone moves for other reasons: the resident size's file pages (the libraries' code) grow
+    # as code first runs, when a later trial takes a path the first did not; the anonymous
+    # floor moves with the heap's arenas for a while after start. Growth in both is a leak.
     # The run keeps its experiment's trials in memory, and each experiment is a new run:
     # reported, not judged.
-    if n != "run" and growth >= 0.01: fail.append("%s grew by %.2f %%" % (n, 100 * growth))
+    if n != "run" and growth >= 0.01 and anon_growth >= 0.01:
+        fail.append("%s grew by %.2f %% (anonymous memory by %.2f %%)" %
+                    (n, 100 * growth, 100 * anon_growth))
     if n != "run" and f1 > f0: fail.append("%s holds %d descriptors, %d after the first trial" % (n, f1, f0))
 def line_of(node, pattern):
     m = re.findall(r"^\[%s\] .*%s.*$" % (node, pattern), log, re.M)
