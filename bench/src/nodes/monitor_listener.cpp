@@ -1,7 +1,5 @@
 #include "monitor_listener.hpp"
 
-#include <cmath>
-
 #include <swimbench_lcm/actuator_status_t.hpp>
 #include <swimbench_lcm/body_state_t.hpp>
 #include <swimbench_lcm/estop_t.hpp>
