@@ -77,8 +77,10 @@ try {
   result.click_utime = (await page.evaluate(() => window.lastEstopClick)) * 1000;
   await page.waitForFunction(() => document.getElementById("estop").textContent === "E-STOP SENT",
     { timeout: 5000 });
-  await page.waitForFunction(() => /^last e-stop: from monitor/.test(document.getElementById("lastestop").textContent),
-    { timeout: 5000 });
+  // The monitor's ESTOP, or the running experiment's echo of it (the run vents with an e-stop
+  // of its own that names the monitor's), whichever the page polled last.
+  await page.waitForFunction(() => /^last e-stop: from (monitor|swimbench run: e-stop \(LCM ESTOP from monitor)/
+    .test(document.getElementById("lastestop").textContent), { timeout: 5000 });
   result.errors = errors;
   result.ok = frames.size >= 3 && errors.length === 0 && ratios.length >= 5 &&
     median > 0.6 && median < 1.6;
