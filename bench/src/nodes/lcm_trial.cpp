@@ -79,10 +79,6 @@ namespace {
 // ACTUATOR_STATUS.client_state of a client that streams setpoints, in the driver's own words.
 const std::string kStreaming = drv::describe(drv::ClientState::kStreaming);
 
-// The adapter of the trial sequence over LCM, in real time: setpoints go out as
-// ACTUATOR_COMMANDs, the body comes back as BODY_STATE, the supervisor reads ACTUATOR_STATUS and
-// (simulation only) PLANT_TRUTH. Its clock is the monotonic one from the moment it was ready;
-// messages carry real time, converted with the real time at that moment.
 static_assert(
     static_cast<int>(TrialPhase::kRampIn) == swimbench_lcm::trial_progress_t::RAMP_IN &&
         static_cast<int>(TrialPhase::kSettle) == swimbench_lcm::trial_progress_t::SETTLE &&
@@ -90,6 +86,10 @@ static_assert(
         static_cast<int>(TrialPhase::kRampOut) == swimbench_lcm::trial_progress_t::RAMP_OUT,
     "TRIAL_PROGRESS's phase constants follow the sequence's phases");
 
+// The adapter of the trial sequence over LCM, in real time: setpoints go out as
+// ACTUATOR_COMMANDs, the body comes back as BODY_STATE, the supervisor reads ACTUATOR_STATUS and
+// (simulation only) PLANT_TRUTH. Its clock is the monotonic one from the moment it was ready;
+// messages carry real time, converted with the real time at that moment.
 class LcmRig : public TrialRig {
  public:
   LcmRig(LcmTrialSetup& setup, LcmTrialRunner::State& s) : setup_(setup), s_(s) {}

@@ -93,8 +93,7 @@ class Sequence {
         [](const vision::TrackedFrame& a, const vision::TrackedFrame& b) { return a.t < b.t; });
     measure_trial(tracked_, t0_, spec_, 3.0 * host_.frame_interval, host_.body_length, model_fluid,
                   r);
-    // Energy only where at least 90 % of the measured time had a power report.
-    if (metered_ > 0 && unmetered_ <= 0.1 * (metered_ + unmetered_)) {
+    if (energy_known()) {
       r.energy_per_cycle = work_ / metered_ * spec_.period_s;
       if (r.valid) r.energy_efficiency = r.displacement / r.energy_per_cycle;
       for (double w : actuator_work_)
@@ -163,10 +162,12 @@ class Sequence {
     measure_trial(frames, t0_, part, 3.0 * host_.frame_interval, host_.body_length, model_fluid_,
                   r);
     if (r.valid) m.displacement = r.displacement, m.cost = r.cost;
-    if (metered_ > 0 && unmetered_ <= 0.1 * (metered_ + unmetered_))
-      m.energy_per_cycle = work_ / metered_ * spec_.period_s;
+    if (energy_known()) m.energy_per_cycle = work_ / metered_ * spec_.period_s;
     return m;
   }
+
+  // Energy only where at least 90 % of the measured time had a power report.
+  bool energy_known() const { return metered_ > 0 && unmetered_ <= 0.1 * (metered_ + unmetered_); }
 
   bool abort(TrialResult& r, const std::string& why, bool estop) {
     rig_.vent(estop, why);
