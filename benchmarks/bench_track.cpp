@@ -1,7 +1,8 @@
 // Tracking accuracy and speed on rendered frames with known truth (a bench-style command that
 // prints a table; not a test):
 //   build/release/benchmarks/bench_track [--frames 10000] [--size 640x480] [--seed 1]
-//   build/release/benchmarks/bench_track --artefacts [--frames 3000]   one row per tank artefact
+//   build/release/benchmarks/bench_track --artefacts [--frames 3000] [--only TEXT]   one row per
+//     tank artefact (--only: the rows whose name contains TEXT)
 // A travelling-wave swimmer (the paper's serpenoid amplitude) circles in the tank; frames carry a
 // lighting gradient, vignetting, noise, blur, perspective and lens distortion. Reports the centre
 // error (fraction of body length), curvature RMS error (fraction of peak curvature) on the
@@ -180,7 +181,7 @@ std::vector<Artefact> artefacts() {
   };
 }
 
-void print_artefacts(const CameraCalibration& cal, int frames, unsigned seed) {
+void print_artefacts(const CameraCalibration& cal, int frames, unsigned seed, const char* only) {
   std::printf(
       "| artefact (%d frames) | valid | flips among valid | off body among valid | centre error "
       "median / p99 (of L) | curvature RMS over valid (of peak), median / RMS | displacement "
@@ -188,6 +189,7 @@ void print_artefacts(const CameraCalibration& cal, int frames, unsigned seed) {
       frames);
   const BodyAppearance body;
   auto row = [&](const char* name, const SceneEffects& scene) {
+    if (only && !std::strstr(name, only)) return;
     const Stats s = swim(cal, scene, body, frames, seed, 0.1);
     char disp[48] = "-- (no whole cycle)";
     if (s.cycles > 0)
@@ -221,17 +223,19 @@ int main(int argc, char** argv) {
   int frames = -1, w = 640, h = 480;
   unsigned seed = 1;
   bool table = false;
+  const char* only = nullptr;  // --only TEXT: the artefact rows whose name contains it
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--artefacts")) table = true;
     if (i + 1 >= argc) continue;
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &w, &h);
     if (!std::strcmp(argv[i], "--seed")) seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
   }
   cv::setNumThreads(1);  // "one core": OpenCV would otherwise spread some calls over threads
   const CameraCalibration cal = tank_camera(w, h, w / 0.64);  // the view spans 0.64 m across
   if (table) {
-    print_artefacts(cal, frames > 0 ? frames : 3000, seed);
+    print_artefacts(cal, frames > 0 ? frames : 3000, seed, only);
     return 0;
   }
   const Stats s =

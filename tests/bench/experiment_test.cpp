@@ -9,10 +9,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "swimbench/bench/trial/experiment.hpp"
 #include "swimbench/bench/trial/experiment_lock.hpp"
+#include "swimbench/bench/trial/trial_spec.hpp"
 #include "swimbench/bench/trial/trial_store.hpp"
 #include "temp_dir.hpp"
 
@@ -119,6 +122,49 @@ TEST(Experiment, AnEstopStopsTheExperimentAndResumeFinishesIt) {
   EXPECT_NE(b.best_trial, 3);
   // A second start in the same directory is refused: nothing recorded is overwritten.
   EXPECT_THROW(run_experiment(cfg, tmp.path / "run", false), ExperimentError);
+}
+
+// A tank whose wall is 6 cm behind the body's tail: the fourth identification trial, which swims
+// tail first, reaches it at full amplitude. It must be run once more at half the amplitude (at
+// low Re a quarter of the distance), and the model identified from the four that were valid.
+TEST(Experiment, AnIdentificationTrialThatReachedTheWallIsRunAgainSmaller) {
+  TempDir tmp("experiment");
+  const std::string ex = SWIMBENCH_EXAMPLES_DIR;
+  std::ifstream in(ex + "/mismatch-plant.yaml");
+  std::string plant((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string wall = "x_min: -0.6";
+  ASSERT_NE(plant.find(wall), std::string::npos);
+  plant.replace(plant.find(wall), wall.size(), "x_min: -0.21");
+  std::ofstream(tmp.path / "plant.yaml") << plant;
+  const fs::path cfg = tmp.path / "experiment.yaml";
+  std::ofstream(cfg)
+      << "plant: " << (tmp.path / "plant.yaml").string() << "\n"
+      << "actuate: " << ex << "/mismatch-actuate.yaml\n"
+      << "gait: " << ex << "/two_mode_low_re.json\n"
+      << "period_s: 1.0\ntrials: 7\nmeasure_cycles: 3\nidentify: true\ngrade: false\n";
+  run_experiment(cfg.string(), tmp.path / "run", false);
+  const auto trials = TrialStore((tmp.path / "run/trials.sqlite").string()).trials();
+  ASSERT_EQ(trials.size(), 7u);
+  int walls = 0, valid_identifications = 0;
+  for (std::size_t i = 1; i + 1 < trials.size(); ++i) {
+    if (trials[i].kind != TrialKind::kIdentify) continue;
+    const json id = json::parse(trials[i].details)["identification"];
+    if (trials[i].valid) {
+      ++valid_identifications;
+      continue;
+    }
+    ASSERT_TRUE(reached_wall(trials[i].reason)) << trials[i].reason;
+    ++walls;
+    EXPECT_DOUBLE_EQ(id["amplitude"].get<double>(), 0.9);
+    const json again = json::parse(trials[i + 1].details)["identification"];
+    EXPECT_EQ(again["trial"], id["trial"]) << "the same identification trial next";
+    EXPECT_DOUBLE_EQ(again["amplitude"].get<double>(), 0.45);
+    EXPECT_TRUE(trials[i + 1].valid) << trials[i + 1].reason;
+  }
+  EXPECT_EQ(walls, 1);
+  EXPECT_EQ(valid_identifications, 4);
+  EXPECT_EQ(trials[6].kind, TrialKind::kModelRefit);
+  EXPECT_TRUE(json::parse(trials[6].details).contains("identified"));
 }
 
 // `refiner: cobyla` keeps the displacement floor as a constraint; like every search of the loop

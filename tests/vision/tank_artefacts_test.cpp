@@ -241,6 +241,47 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
+// A pole (1 cm, the background's colour) across the tail near its tip hides a gap and leaves the
+// tip beyond it as a separate piece: the silhouette ends short, and the midline's zigzag along
+// the cut made up the lost length, so that two frames of the tracking benchmark (`bench_track
+// --artefacts`, the pole's row: its swimmer, camera and pole, frames 2229 to 2236, where the tail
+// passes the pole) were valid with the tail 29 and 31 mm from the truth. Now such a frame says
+// its end is hidden; any valid one lies on the body.
+TEST(TrackerUnder, APoleHidingTheTailTipLeavesNoShortValidBackbone) {
+  LensModel lens;
+  lens.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
+  lens.keystone = 0.04;
+  const CameraCalibration cal = lens_camera(640, 480, 1000, lens);
+  SyntheticSwimmer s;
+  s.speed = 0.03;
+  s.turn_rate = 0.2;
+  s.start = {{0.0, -0.15}, 0.0};
+  SceneEffects e;
+  e.occluders = {cv::Rect2d(0.12, -0.25, 0.01, 0.2)};
+  TrackerOptions o;
+  o.body_length = s.length;
+  BodyTracker tracker(cal, o);
+  tracker.set_background(render_background(cal, BodyAppearance{}, e));
+  FrameRenderer r(cal, BodyAppearance{}, e, 1);
+  int hidden = 0;
+  for (int f = 2229; f <= 2236; ++f) {
+    const double t = f / 60.0;
+    const auto truth = s.backbone(t);
+    const TrackedFrame out = tracker.track(r.render(truth, t), f, t);
+    if (!out.valid) {
+      hidden += out.detail.find("end hidden") != std::string::npos;
+      continue;
+    }
+    const auto tb = resample_by_arclength(truth, static_cast<int>(out.backbone.size()));
+    double off = 0;
+    for (std::size_t i = 0; i < tb.size(); ++i)
+      off = std::max(off, cv::norm(out.backbone[i] - tb[i]));
+    EXPECT_LE(off, 0.024) << "frame " << f
+                          << ": valid, further from the truth than the body is wide";
+  }
+  EXPECT_GE(hidden, 2) << "the frames with the tip beyond the pole";
+}
+
 // A marker-sized bright spot beside the tail (a bubble, a reflection) never decides the head.
 TEST(TrackerUnder, ASpotBesideTheTailIsNotTheMarker) {
   const CameraCalibration cal = test::distorted_camera();

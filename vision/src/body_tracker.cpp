@@ -207,8 +207,8 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   std::vector<cv::Point> contour;
   std::vector<cv::Point2f> mid;
   if (!to_gray(input, gray, out) || !segment(gray, body, out) || !cut_thin_parts(body, out) ||
-      !outline(body, contour, out) || !midline(contour, mid, out) || !orient(body, mid, out) ||
-      !measure(mid, out)) {
+      !outline(body, contour, out) || !midline(contour, mid, out) ||
+      !ends_in_view(body, mid, out) || !orient(body, mid, out) || !measure(mid, out)) {
     out.valid = false;
     return out;
   }
@@ -259,16 +259,7 @@ bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& o
   }
   std::vector<int> candidates;
   int largest = body_candidates(window, level, candidates);
-  // A body that touches the window's edge inside the frame is cut by it (the robot was moved).
-  auto cut_by_window = [&](int id) {
-    const int x = stats_.at<int>(id, cv::CC_STAT_LEFT), y = stats_.at<int>(id, cv::CC_STAT_TOP);
-    const int x1 = x + stats_.at<int>(id, cv::CC_STAT_WIDTH);
-    const int y1 = y + stats_.at<int>(id, cv::CC_STAT_HEIGHT);
-    return (x == 0 && window.x > 0) || (y == 0 && window.y > 0) ||
-           (x1 == window.width && window.br().x < full.width) ||
-           (y1 == window.height && window.br().y < full.height);
-  };
-  if (window != full && (candidates.size() != 1 || cut_by_window(candidates[0]))) {
+  if (window != full && (candidates.size() != 1 || cut_by_window(candidates[0], window, full))) {
     window = full;
     largest = body_candidates(window, level, candidates);
   }
@@ -289,7 +280,25 @@ bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& o
   body.region = (labels_(body.roi) == id);
   body.offset = body.roi.tl() + window.tl();
   body.box = box + window.tl();
+  body.label = id;
   return true;
+}
+
+// A body that crosses an edge of the window lying inside the frame is cut by it (the robot was
+// moved): searched again over the whole frame. Not so a line much thinner than the body (a
+// tether), which leaves any window: where it crosses the edge it covers fewer pixels of it than
+// twice the thinnest part cut off later, and searching the whole frame for it would double the
+// tracking time of every frame. (A body cut there anyway is short of its length: invalid.)
+bool BodyTracker::cut_by_window(int id, const cv::Rect& window, const cv::Rect& full) const {
+  const int x = stats_.at<int>(id, cv::CC_STAT_LEFT), y = stats_.at<int>(id, cv::CC_STAT_TOP);
+  const int x1 = x + stats_.at<int>(id, cv::CC_STAT_WIDTH);
+  const int y1 = y + stats_.at<int>(id, cv::CC_STAT_HEIGHT);
+  const double thin = 2 * std::max(3.0, options_.thin_fraction * width_px_);
+  auto wide = [&](const cv::Mat& edge) { return cv::countNonZero(edge == id) >= thin; };
+  return (x == 0 && window.x > 0 && wide(labels_.col(0))) ||
+         (y == 0 && window.y > 0 && wide(labels_.row(0))) ||
+         (x1 == window.width && window.br().x < full.width && wide(labels_.col(x1 - 1))) ||
+         (y1 == window.height && window.br().y < full.height && wide(labels_.row(y1 - 1)));
 }
 
 // Thresholds the window at `level`, labels it, and lists the body-sized, mostly dark regions;

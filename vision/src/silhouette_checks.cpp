@@ -287,6 +287,54 @@ bool BodyTracker::cut_thin_parts(Silhouette& body, TrackedFrame& out) const {
   return true;
 }
 
+// A body partly hidden (a pole across it, say) leaves what lies beyond the cover as a separate
+// dark piece just past the gap: the silhouette ends short of the body's end, and the midline's
+// zigzag along the cut can make up the lost length. So a dark piece within one body width of
+// an end of the midline, a hundredth of the body or larger, no thin line (a tether's broken
+// stretch survives no erosion by a few pixels) and at least 3/4 as dark as the body, makes the
+// frame invalid. Only at the ends, and only that dark: elsewhere such pieces are the floor's,
+// between a caustic's bright lines at a low contrast, and barely past the threshold.
+bool BodyTracker::ends_in_view(const Silhouette& body, const std::vector<cv::Point2f>& mid,
+                               TrackedFrame& out) const {
+  const cv::Point window = body.offset - body.roi.tl();
+  const int reach = static_cast<int>(std::ceil(width_px_));
+  const int thin = static_cast<int>(std::max(2.0, 0.5 * options_.thin_fraction * width_px_));
+  const cv::Mat core_disk =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * thin + 1, 2 * thin + 1});
+  std::vector<int> checked;
+  double body_dark = -1;  // the body's mean contrast, when first needed
+  for (const cv::Point2f& end : {mid.front(), mid.back()}) {
+    const cv::Point c(static_cast<int>(std::lround(end.x)) - window.x,
+                      static_cast<int>(std::lround(end.y)) - window.y);
+    const cv::Rect near = cv::Rect(c.x - reach, c.y - reach, 2 * reach + 1, 2 * reach + 1) &
+                          cv::Rect(0, 0, labels_.cols, labels_.rows);
+    for (int y = near.y; y < near.br().y; ++y)
+      for (int x = near.x; x < near.br().x; ++x) {
+        const int i = labels_.at<int>(y, x);
+        if (i == 0 || i == body.label ||
+            (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y) > reach * reach ||
+            std::find(checked.begin(), checked.end(), i) != checked.end())
+          continue;
+        checked.push_back(i);
+        const int area = stats_.at<int>(i, cv::CC_STAT_AREA);
+        if (area < 0.01 * expected_area_px_) continue;
+        const cv::Rect b = component_box(stats_, i);
+        if (body_dark < 0) {
+          const cv::Rect bb = component_box(stats_, body.label);
+          body_dark = cv::mean(body_diff_(bb + window), labels_(bb) == body.label)[0];
+        }
+        cv::Mat core;
+        cv::erode(labels_(b) == i, core, core_disk);
+        if (cv::countNonZero(core) > 0 &&
+            cv::mean(body_diff_(b + window), labels_(b) == i)[0] >= 0.75 * body_dark)
+          return reject(out, TrackFailure::kShape,
+                        "a dark piece of " + std::to_string(area) +
+                            " px past an end of the body: its end hidden (an object across it)");
+      }
+  }
+  return true;
+}
+
 // Which end of the midline (0 its front, 1 its back) the head marker marks: a marker-like
 // bright region on the silhouette within marker_end_fraction of one end. Regions near both ends
 // (a bubble on the tail) or none: unknown (false), and continuity decides. `from_end` is the

@@ -17,6 +17,7 @@ struct BodyTracker::Silhouette {
   cv::Rect roi;      // in search-window coordinates
   cv::Point offset;  // roi's top-left corner in the frame
   cv::Rect box;      // the body's bounding box in the frame
+  int label = 0;     // its label among the search window's dark regions
 };
 
 namespace detail {

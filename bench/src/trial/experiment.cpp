@@ -247,7 +247,8 @@ double relative_spread(const StoredTrial& t) {
   return std::abs(mean) > 0 ? sd / std::abs(mean) / std::sqrt(static_cast<double>(v.size())) : 0.0;
 }
 
-constexpr int kModelRounds = 6;  // re-identify and re-plan at most this often
+constexpr int kModelRounds = 6;             // re-identify and re-plan at most this often
+constexpr double kIdentifyAmplitude = 0.9;  // of the envelope's range, at first
 
 json identification_json(const ResponseModel& model, const ResponsePlan& plan) {
   const FrequencyResponse& r = model.response;
@@ -316,6 +317,25 @@ std::optional<StoredTrial> model_round(const ExperimentConfig& cfg, const PlantS
                     {{"identified", identification_json(*model, plan)}});
 }
 
+// Identification trial t (of one per actuator) at `amplitude` of the envelope's range, within
+// its slew (0.05 per 5 ms tick).
+opt::GaitFile identification_command(const ExperimentConfig& cfg, const PlantSetup& host,
+                                     const opt::GaitFile& start, int t, double amplitude) {
+  const int m = static_cast<int>(host.plant.actuator_shapes.size());
+  return setpoint_gait(
+      host,
+      response_identification_setpoints(m, t, kIdentifiedHarmonics, kSetpointSamples, amplitude,
+                                        8.0, cfg.period_s),
+      40, start.fluid);
+}
+
+// A fast swimmer crosses a small tank within one identification trial at full amplitude (at high
+// Re, 0.4 m a cycle): a trial that reached a wall is run once more at half of it, as the fit
+// takes trials of any scale. Only once: a body that still reaches the wall leaves that trial out.
+bool retry_smaller(bool valid, const std::string& reason, double amplitude) {
+  return !valid && reached_wall(reason) && amplitude >= kIdentifyAmplitude;
+}
+
 // Identification trials (every actuator on harmonics 1..3 with orthogonal phases), then model
 // rounds; ended when the model fits poorly, expects no gain over the best trial, or its last
 // plan measured a lower efficiency than the best trial before it (the model misranks what it
@@ -326,13 +346,14 @@ void model_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt:
                  TrialStore& store, TrialRunner& runner,
                  const std::function<void(const std::string&)>& log) {
   const int m = static_cast<int>(host.plant.actuator_shapes.size());
-  for (int t = 0; t < m && !runner.stopped(); ++t) {
-    // Within the envelope's slew (0.05 per 5 ms tick), at most 0.9 of the range.
-    const Eigen::MatrixXd u = response_identification_setpoints(
-        m, t, kIdentifiedHarmonics, kSetpointSamples, 0.9, 8.0, cfg.period_s);
-    runner.run(TrialKind::kIdentify, setpoint_gait(host, u, 40, start.fluid),
-               {{"identification", {{"trial", t + 1}, {"of", m}}}});
-  }
+  for (int t = 0; t < m && !runner.stopped(); ++t)
+    for (double a = kIdentifyAmplitude;; a *= 0.5) {
+      const StoredTrial r =
+          runner.run(TrialKind::kIdentify, identification_command(cfg, host, start, t, a),
+                     {{"identification", {{"trial", t + 1}, {"of", m}, {"amplitude", a}}}});
+      if (!retry_smaller(r.valid, r.reason, a) || runner.stopped() || runner.next() >= cfg.trials)
+        break;
+    }
   for (int round = 0; round < kModelRounds && !runner.stopped() && runner.next() < cfg.trials;
        ++round) {
     const bool had_best = runner.best_index() >= 0;
@@ -359,14 +380,16 @@ Eigen::MatrixXd response_plan_on_truth(const ExperimentConfig& cfg, const PlantS
   const Eigen::MatrixXd open = sent_setpoints(host, start);
   ExperimentEvidence e;
   for (int t = 0; t < m; ++t) {
-    const opt::GaitFile command =
-        setpoint_gait(host,
-                      response_identification_setpoints(m, t, kIdentifiedHarmonics,
-                                                        kSetpointSamples, 0.9, 8.0, cfg.period_s),
-                      40, start.fluid);
-    const TrialSpec spec = trial_spec(command, cfg.period_s, cfg.measure_cycles, cfg.settle_cycles);
-    const TrialResult r = run_simulated_trial(plant, spec, start.fluid, {}, SimulatedCamera::Truth,
-                                              &host.plant.actuator_shapes);
+    opt::GaitFile command;
+    TrialResult r;
+    for (double a = kIdentifyAmplitude;; a *= 0.5) {
+      command = identification_command(cfg, host, start, t, a);
+      const TrialSpec spec =
+          trial_spec(command, cfg.period_s, cfg.measure_cycles, cfg.settle_cycles);
+      r = run_simulated_trial(plant, spec, start.fluid, {}, SimulatedCamera::Truth,
+                              &host.plant.actuator_shapes);
+      if (!retry_smaller(r.valid, r.reason, a)) break;
+    }
     if (!r.valid) return open;
     e.add(r.measured_field, sent_setpoints(host, command), r.energy_per_cycle, r.displacement,
           start.fluid, r.actuator_energy_per_cycle);

@@ -69,9 +69,9 @@ class Sequence {
           static_cast<int>(boundaries_.size()) <= spec_.measure_cycles)
         boundaries_.push_back(truth->pose);
       if (truth->wall_clearance < 0.5 * host_.wall_margin)
-        return abort(r,
-                     "the body reached the wall (" + std::to_string(truth->wall_clearance) + " m)",
-                     false);
+        return abort(
+            r, std::string(kReachedWall) + " (" + std::to_string(truth->wall_clearance) + " m)",
+            false);
     }
     meter_power(t, rig_.clock(), truth_power);
     if (!take_frames(r)) return false;
@@ -237,6 +237,10 @@ TrialResult run_trial(TrialRig& rig, const TrialSpec& spec, const TrialHost& hos
   if (r.aborted) return r;
   seq.finish(r, model_fluid);
   return r;
+}
+
+bool reached_wall(const std::string& reason) {
+  return reason.rfind(kReachedWall, 0) == 0;
 }
 
 }  // namespace swimbench::bench

@@ -98,8 +98,11 @@ class BodyTracker {
   bool to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out) const;
   bool segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out);
   int body_candidates(const cv::Rect& window, double level, std::vector<int>& candidates);
+  bool cut_by_window(int id, const cv::Rect& window, const cv::Rect& full) const;
   void keep_marker_like(cv::Mat& bright) const;
   bool cut_thin_parts(Silhouette& body, TrackedFrame& out) const;
+  bool ends_in_view(const Silhouette& body, const std::vector<cv::Point2f>& mid,
+                    TrackedFrame& out) const;
   bool is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept, const cv::Mat& dist,
               double r) const;
   bool marker_end(const Silhouette& body, const std::vector<cv::Point2f>& mid, int& end,

@@ -34,6 +34,11 @@ struct TrialSpec {
   std::string kind;
 };
 
+// The reason a trial aborted because the body came within half the wall margin of a wall (a
+// prefix: the clearance follows), and whether a reason is it.
+inline constexpr const char* kReachedWall = "the body reached the wall";
+bool reached_wall(const std::string& reason);
+
 // A trial of a command file with the experiment's timing.
 TrialSpec trial_spec(const optimizer::GaitFile& command, double period_s, int measure_cycles,
                      int settle_cycles);
