@@ -323,10 +323,11 @@ bool BodyTracker::ends_in_view(const Silhouette& body, const std::vector<cv::Poi
           const cv::Rect bb = component_box(stats_, body.label);
           body_dark = cv::mean(body_diff_(bb + window), labels_(bb) == body.label)[0];
         }
+        const cv::Mat piece = labels_(b) == i;
         cv::Mat core;
-        cv::erode(labels_(b) == i, core, core_disk);
+        cv::erode(piece, core, core_disk);
         if (cv::countNonZero(core) > 0 &&
-            cv::mean(body_diff_(b + window), labels_(b) == i)[0] >= 0.75 * body_dark)
+            cv::mean(body_diff_(b + window), piece)[0] >= 0.75 * body_dark)
           return reject(out, TrackFailure::kShape,
                         "a dark piece of " + std::to_string(area) +
                             " px past an end of the body: its end hidden (an object across it)");

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "swimbench/bench/plant/actuate_config.hpp"
 #include "swimbench/bench/trial/actuator_identification.hpp"
@@ -332,8 +333,10 @@ opt::GaitFile identification_command(const ExperimentConfig& cfg, const PlantSet
 // A fast swimmer crosses a small tank within one identification trial at full amplitude (at high
 // Re, 0.4 m a cycle): a trial that reached a wall is run once more at half of it, as the fit
 // takes trials of any scale. Only once: a body that still reaches the wall leaves that trial out.
-bool retry_smaller(bool valid, const std::string& reason, double amplitude) {
-  return !valid && reached_wall(reason) && amplitude >= kIdentifyAmplitude;
+// The amplitude to run it again at after one at `amplitude`, or none.
+std::optional<double> retry_amplitude(double amplitude, bool valid, const std::string& reason) {
+  if (valid || !reached_wall(reason) || amplitude < kIdentifyAmplitude) return std::nullopt;
+  return 0.5 * amplitude;
 }
 
 // Identification trials (every actuator on harmonics 1..3 with orthogonal phases), then model
@@ -347,12 +350,12 @@ void model_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt:
                  const std::function<void(const std::string&)>& log) {
   const int m = static_cast<int>(host.plant.actuator_shapes.size());
   for (int t = 0; t < m && !runner.stopped(); ++t)
-    for (double a = kIdentifyAmplitude;; a *= 0.5) {
+    for (std::optional<double> a = kIdentifyAmplitude; a;) {
       const StoredTrial r =
-          runner.run(TrialKind::kIdentify, identification_command(cfg, host, start, t, a),
-                     {{"identification", {{"trial", t + 1}, {"of", m}, {"amplitude", a}}}});
-      if (!retry_smaller(r.valid, r.reason, a) || runner.stopped() || runner.next() >= cfg.trials)
-        break;
+          runner.run(TrialKind::kIdentify, identification_command(cfg, host, start, t, *a),
+                     {{"identification", {{"trial", t + 1}, {"of", m}, {"amplitude", *a}}}});
+      a = runner.stopped() || runner.next() >= cfg.trials ? std::nullopt
+                                                          : retry_amplitude(*a, r.valid, r.reason);
     }
   for (int round = 0; round < kModelRounds && !runner.stopped() && runner.next() < cfg.trials;
        ++round) {
@@ -382,13 +385,13 @@ Eigen::MatrixXd response_plan_on_truth(const ExperimentConfig& cfg, const PlantS
   for (int t = 0; t < m; ++t) {
     opt::GaitFile command;
     TrialResult r;
-    for (double a = kIdentifyAmplitude;; a *= 0.5) {
-      command = identification_command(cfg, host, start, t, a);
+    for (std::optional<double> a = kIdentifyAmplitude; a;
+         a = retry_amplitude(*a, r.valid, r.reason)) {
+      command = identification_command(cfg, host, start, t, *a);
       const TrialSpec spec =
           trial_spec(command, cfg.period_s, cfg.measure_cycles, cfg.settle_cycles);
       r = run_simulated_trial(plant, spec, start.fluid, {}, SimulatedCamera::Truth,
                               &host.plant.actuator_shapes);
-      if (!retry_smaller(r.valid, r.reason, a)) break;
     }
     if (!r.valid) return open;
     e.add(r.measured_field, sent_setpoints(host, command), r.energy_per_cycle, r.displacement,
