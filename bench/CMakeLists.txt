@@ -26,6 +26,7 @@ add_library(swimbench_cli STATIC
   src/nodes/log_timeline.cpp
   src/cli/timeline_command.cpp
   src/cli/design_command.cpp
+  src/cli/measure_command.cpp
   src/nodes/lcm_trial.cpp
   src/nodes/log_replay.cpp
   src/cli/replay_command.cpp

@@ -12,7 +12,9 @@ add_library(swimbench_vision STATIC
   src/silhouette_checks.cpp
   src/synthetic_swimmer.cpp
   src/tank_artefacts.cpp
+  src/track_input.cpp
   src/track_output.cpp
+  src/track_summary.cpp
 )
 add_library(swimbench::vision ALIAS swimbench_vision)
 target_include_directories(swimbench_vision PUBLIC include)

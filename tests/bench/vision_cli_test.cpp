@@ -69,6 +69,60 @@ TEST(VisionCli, RenderedFramesTrackToTheirTruth) {
   fs::remove_all(dir);
 }
 
+// A rendered swimmer tracked, its track file measured again: `render` moves the body at 0.03 m/s
+// while it turns at 0.2 rad/s, gait period 1 s, so a cycle is the chord of a circle of radius
+// 0.15 m over 0.2 rad, seen from the heading at its start: R sin(0.2) ahead, R (1 - cos 0.2) left.
+TEST(VisionCli, ATrackFileMeasuresItsSwimmersChordPerCycle) {
+  const fs::path dir = scratch("measure");
+  auto r = run("render --out " + dir.string() + " --frames 300");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string track = (dir / "track.jsonl").string();
+  r = run("track " + (dir / "frames").string() + " --calib " + (dir / "calibration.yaml").string() +
+          " --background " + (dir / "background.png").string() + " --out " + track);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run("measure " + track + " --period 1 --body-length 0.3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto m = nlohmann::json::parse(r.out);
+  EXPECT_EQ(m["frames"], 300);
+  EXPECT_EQ(m["refused_lines"], 0);
+  const auto& d = m["displacement_per_cycle"];
+  ASSERT_TRUE(d["valid"].get<bool>()) << r.out;
+  const double radius = 0.03 / 0.2, x = radius * std::sin(0.2), y = radius * (1 - std::cos(0.2));
+  EXPECT_NEAR(d["x_m"].get<double>(), x, 0.005 * x);
+  EXPECT_NEAR(d["y_m"].get<double>(), y, 0.05 * y);
+  EXPECT_NEAR(d["theta_rad"].get<double>(), 0.2, 0.002);
+  EXPECT_NEAR(d["body_lengths"].get<double>(), d["x_m"].get<double>() / 0.3, 1e-12);
+  EXPECT_EQ(d["cycle_x_m"].size(), 4U);  // 300 frames at 60 /s: four whole cycles
+  // The rendered wave's curvature amplitude (synthetic_swimmer.hpp: 21.7 /m) mid-body.
+  EXPECT_NEAR(m["curvature_amplitude"][25].get<double>(), 21.7, 0.05 * 21.7);
+
+  // A corrupt line among them: refused with its number, the rest still measured, exit 2.
+  std::ifstream in(track);
+  std::ofstream damaged(dir / "damaged.jsonl");
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    damaged << (n == 3 ? line.substr(0, 40) : line) << "\n";
+  damaged.close();
+  r = run("measure " + (dir / "damaged.jsonl").string() + " --period 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("line 3: not JSON"), std::string::npos) << r.err;
+  const auto md = nlohmann::json::parse(r.out);
+  EXPECT_EQ(md["refused_lines"], 1);
+  EXPECT_EQ(md["frames"], 299);
+  EXPECT_NEAR(md["displacement_per_cycle"]["x_m"].get<double>(), x, 0.005 * x);
+
+  // A period the frames cannot resolve, and a file that is not there: exit 2, nothing on stdout.
+  r = run("measure " + track + " --period 0.05");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("shorter than four frame intervals"), std::string::npos) << r.err;
+  r = run("measure " + (dir / "nowhere.jsonl").string() + " --period 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("cannot be read"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(VisionCli, CalibrateTankFromPointPairsThenTrackWithIt) {
   const fs::path dir = scratch("tank");
   fs::create_directories(dir);

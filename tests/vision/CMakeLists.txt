@@ -1,5 +1,6 @@
 set(SWIMBENCH_TEST_LIBS swimbench::vision_io)
-swimbench_test(vision_unit_tests unit body_curve_test.cpp calibration_test.cpp)
+swimbench_test(vision_unit_tests unit body_curve_test.cpp calibration_test.cpp track_input_test.cpp
+               track_summary_test.cpp)
 swimbench_test(vision_calibration_tests integration board_calibration_test.cpp calibration_views_test.cpp)
 swimbench_test(vision_tracking_tests integration body_tracker_test.cpp)
 swimbench_test(vision_tank_tests integration tank_artefacts_test.cpp)

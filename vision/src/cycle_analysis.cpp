@@ -1,6 +1,8 @@
 #include "swimbench/vision/cycle_analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <optional>
 
@@ -38,38 +40,70 @@ MeasuredCurvatureField phase_averaged_curvature(const std::vector<TrackedFrame>&
 
 namespace {
 
-std::optional<BodyFrame> frame_at(const std::vector<TrackedFrame>& frames, double t,
-                                  double max_gap) {
-  const TrackedFrame* before = nullptr;
-  const TrackedFrame* after = nullptr;
-  for (const auto& f : frames) {
-    if (!f.valid) continue;
-    if (f.t <= t && (before == nullptr || f.t > before->t)) before = &f;
-    if (f.t >= t && (after == nullptr || f.t < after->t)) after = &f;
+// The valid frames in time order (stable: of frames at one time the first counts, as in the
+// file), so that the pose at any time is a binary search away: a long recording has many cycles
+// and every frame of the first starts one.
+class ValidTimeline {
+ public:
+  explicit ValidTimeline(const std::vector<TrackedFrame>& frames) {
+    for (const auto& f : frames)
+      if (f.valid) valid_.push_back(&f);
+    std::stable_sort(valid_.begin(), valid_.end(),
+                     [](const TrackedFrame* a, const TrackedFrame* b) { return a->t < b->t; });
   }
-  if (before == nullptr || after == nullptr) return std::nullopt;
-  if (t - before->t > max_gap || after->t - t > max_gap) return std::nullopt;
-  if (after->t == before->t) return before->body;
-  const double u = (t - before->t) / (after->t - before->t);
-  BodyFrame g;
-  g.centre = before->body.centre + (after->body.centre - before->body.centre) * u;
-  double dh = after->body.heading - before->body.heading;
-  dh = std::remainder(dh, 2 * M_PI);
-  g.heading = before->body.heading + u * dh;
-  return g;
+
+  bool empty() const { return valid_.empty(); }
+  double last_t() const { return valid_.back()->t; }
+
+  // The body frame at `t`, interpolated between the nearest valid frames (none further than
+  // `max_gap`).
+  std::optional<BodyFrame> at(double t, double max_gap) const {
+    const auto by_t = [](const TrackedFrame* f, double v) { return f->t < v; };
+    const auto after_it = std::lower_bound(valid_.begin(), valid_.end(), t, by_t);
+    auto before_it = std::upper_bound(valid_.begin(), valid_.end(), t,
+                                      [](double v, const TrackedFrame* f) { return v < f->t; });
+    if (after_it == valid_.end() || before_it == valid_.begin()) return std::nullopt;
+    const double tb = (*std::prev(before_it))->t;
+    before_it = std::lower_bound(valid_.begin(), before_it, tb, by_t);
+    const TrackedFrame* before = *before_it;
+    const TrackedFrame* after = *after_it;
+    if (t - before->t > max_gap || after->t - t > max_gap) return std::nullopt;
+    if (after->t == before->t) return before->body;
+    const double u = (t - before->t) / (after->t - before->t);
+    BodyFrame g;
+    g.centre = before->body.centre + (after->body.centre - before->body.centre) * u;
+    double dh = after->body.heading - before->body.heading;
+    dh = std::remainder(dh, 2 * M_PI);
+    g.heading = before->body.heading + u * dh;
+    return g;
+  }
+
+ private:
+  std::vector<const TrackedFrame*> valid_;
+};
+
+// More cycles than a few per frame cannot be resolved: such a period is refused before it is
+// counted out (an absurd one would take forever).
+bool too_many_cycles(double span, double period, std::size_t frames) {
+  return !(span / period <= 4.0 * static_cast<double>(frames) + 16.0);
 }
 
-}  // namespace
-
-CycleDisplacement displacement_per_cycle(const std::vector<TrackedFrame>& frames, double period,
-                                         double t0, double max_gap) {
+CycleDisplacement displacement_on(const ValidTimeline& line, std::size_t frames, double period,
+                                  double t0, double max_gap) {
   CycleDisplacement d;
-  double t_end = -1e300;
-  for (const auto& f : frames) t_end = std::max(t_end, f.t);
+  if (line.empty()) {
+    d.reason = "no whole cycle with valid frames at both ends";
+    return d;
+  }
+  const double t_end = line.last_t();
+  if (too_many_cycles(t_end - t0, period, frames)) {
+    d.reason = "a period this short is not resolved by the frames";
+    return d;
+  }
   int whole = 0;
   for (int k = 0; t0 + (k + 1) * period <= t_end + 1e-9; ++k) {
-    const auto a = frame_at(frames, t0 + k * period, max_gap);
-    const auto b = frame_at(frames, t0 + (k + 1) * period, max_gap);
+    const auto a = line.at(t0 + k * period, max_gap);
+    const auto b = line.at(t0 + (k + 1) * period, max_gap);
     if (!a || !b) continue;
     const cv::Point2d w = b->centre - a->centre;
     const double c = std::cos(a->heading), s = std::sin(a->heading);
@@ -90,14 +124,22 @@ CycleDisplacement displacement_per_cycle(const std::vector<TrackedFrame>& frames
   return d;
 }
 
+}  // namespace
+
+CycleDisplacement displacement_per_cycle(const std::vector<TrackedFrame>& frames, double period,
+                                         double t0, double max_gap) {
+  return displacement_on(ValidTimeline(frames), frames.size(), period, t0, max_gap);
+}
+
 CycleDisplacement displacement_per_cycle_over_phases(const std::vector<TrackedFrame>& frames,
                                                      double period, double t0, double max_gap) {
+  const ValidTimeline line(frames);
   CycleDisplacement sum;
   int starts = 0, cycles = 0;
   std::string last_reason = "no valid frame in the first cycle";
   for (const auto& f : frames) {
     if (!f.valid || f.t < t0 || f.t >= t0 + period) continue;
-    const CycleDisplacement d = displacement_per_cycle(frames, period, f.t, max_gap);
+    const CycleDisplacement d = displacement_on(line, frames.size(), period, f.t, max_gap);
     if (!d.valid) {
       last_reason = d.reason;
       continue;

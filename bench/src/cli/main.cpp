@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   b::add_launch_command(app, status);
   b::add_timeline_command(app, status);
   b::add_design_command(app, status);
+  b::add_measure_command(app, status);
   b::add_imaging_placeholders(app);
   return b::run_command_line(app, argc, argv, status);
 }

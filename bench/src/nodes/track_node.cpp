@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 
 #include <lcm/lcm-cpp.hpp>
 #include <opencv2/highgui.hpp>
@@ -20,9 +21,9 @@
 #include "swimbench/bench/nodes/node_log.hpp"
 #include "swimbench/bench/nodes/track_node.hpp"
 #include "swimbench/vision/body_tracker.hpp"
-#include "swimbench/vision/cycle_analysis.hpp"
 #include "swimbench/vision/frame_source.hpp"
 #include "swimbench/vision/track_output.hpp"
+#include "swimbench/vision/track_summary.hpp"
 
 namespace swimbench::bench {
 namespace {
@@ -126,17 +127,25 @@ class TrackSession {
       counts << " (" << static_cast<int>(static_cast<double>(count_) / std::max(seconds, 1e-9))
              << " frames/s)";
     }
-    if (o_.period > 0) {
-      const double t0 = window_.empty() ? 0.0 : window_.front().t;
-      const vis::CycleDisplacement d =
-          vis::displacement_per_cycle(window_, o_.period, t0, 3.0 / o_.folder_fps);
+    if (o_.period > 0) report_cycles();
+    return count_ > 0 ? 0 : 1;
+  }
+
+  // The measure `swimbench measure --period` gives for the --out file (track_summary.hpp).
+  void report_cycles() const {
+    vis::TrackSummaryOptions so;
+    so.period = o_.period;
+    try {
+      const vis::TrackSummary s = vis::summarise_track(window_, so);
+      const vis::CycleDisplacement& d = s.per_cycle;
       if (d.valid)
         node::info() << "displacement per cycle over " << d.cycles << " cycles (reported frame): x "
                      << d.x << " m, y " << d.y << " m, theta " << d.theta << " rad\n";
       else
         node::info() << "displacement per cycle: " << d.reason << "\n";
+    } catch (const std::invalid_argument& e) {
+      node::warn() << "displacement per cycle: " << e.what() << "\n";
     }
-    return count_ > 0 ? 0 : 1;
   }
 
  private:

@@ -71,3 +71,23 @@ messages = {
 for name, chunks in messages.items():
     with open(os.path.join(out, name + ".bin"), "wb") as f:
         f.write(b"".join(chunks))
+
+# fuzz_track_lines' seed: a byte for the period ("@": 64 / 64 s), then 30 frames of a track file
+# at 12 frames/s (a body of 6 points gliding forward while a wave runs along it), one invalid.
+import json  # noqa: E402
+import math  # noqa: E402
+lines = []
+for f in range(30):
+    t = f / 12.0
+    if f == 13:
+        lines.append(json.dumps({"frame": f, "t": t, "valid": False, "reason": "body not found"}))
+        continue
+    xs = [0.03 * t + 0.06 * i for i in range(6)]
+    kappa = [round(20.0 * math.cos(2 * math.pi * (i / 5.0 - t)), 4) for i in range(6)]
+    lines.append(json.dumps({"frame": f, "t": round(t, 6), "valid": True,
+                             "centroid": [round(sum(xs) / 6, 6), 0.0], "heading": 0.0,
+                             "backbone": [[round(x, 6), 0.0] for x in xs], "curvature": kappa,
+                             "quality": {"residual_px": 0.5, "length": 0.3,
+                                         "head_from_marker": True}}))
+with open(os.path.join(out, "track.jsonl"), "wb") as f:
+    f.write(b"@" + "\n".join(lines).encode() + b"\n")

@@ -25,6 +25,7 @@ void add_demo_command(CLI::App& app, int& status);
 void add_estop_command(CLI::App& app, int& status);
 void add_timeline_command(CLI::App& app, int& status);
 void add_design_command(CLI::App& app, int& status);
+void add_measure_command(CLI::App& app, int& status);
 // --log-file FILE and --log-level L on a command that runs as a node (nodes/node_log.hpp).
 void add_node_log_options(CLI::App* command);
 // --channel-prefix P on a command that publishes or listens on LCM (nodes/channel_prefix.hpp).
