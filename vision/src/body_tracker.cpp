@@ -318,8 +318,7 @@ int BodyTracker::body_candidates(const cv::Rect& window, double level,
   // dark nor bright, so it is grown by two pixels first.
   cv::dilate(marker_mask_, marker_grown_, cv::Mat(), cv::Point(-1, -1), 2);
   body_mask_ |= marker_grown_;
-  const int n =
-      cv::connectedComponentsWithStats(body_mask_, labels_, stats_, centroids_, 8, CV_32S);
+  const int n = detail::label_regions(body_mask_, labels_, stats_, centroids_);
   candidates.clear();
   int largest = 0;
   for (int i = 1; i < n; ++i) {

@@ -147,40 +147,38 @@ double body_axis_at(const cv::Mat& body, cv::Point2d joint, cv::Point2d at, doub
 // compact (a caustic's line or a glare's rim is not), and lying on something dark (a bubble
 // beside the body, or a speck on the floor, is not). Only these join the silhouette; which of
 // them decides the head is marker_end's question.
-void BodyTracker::keep_marker_like(cv::Mat& bright) const {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(bright, labels, stats, centroids, 8, CV_32S);
+void BodyTracker::keep_marker_like(cv::Mat& bright) {
+  const int n = detail::label_regions(bright, marker_labels_, marker_stats_, marker_centroids_);
   const auto count = static_cast<std::size_t>(std::max(n, 1));
   std::vector<std::uint8_t> candidate(count, 0);
   for (int i = 1; i < n; ++i) {
     // Compact: about the marker's size either way (a ring counts: with a background estimated
     // from the frame, only the marker's rim may stand out).
-    const cv::Rect r = component_box(stats, i);
+    const cv::Rect r = component_box(marker_stats_, i);
     const double aspect =
         std::max(r.width, r.height) / static_cast<double>(std::min(r.width, r.height));
     candidate[static_cast<std::size_t>(i)] =
-        stats.at<int>(i, cv::CC_STAT_AREA) <= marker_area_px_ && aspect <= 2.5 &&
+        marker_stats_.at<int>(i, cv::CC_STAT_AREA) <= marker_area_px_ && aspect <= 2.5 &&
         std::max(r.width, r.height) <= 2.5 * marker_diameter_px_ + 2;
   }
   // Most of a caustic's regions lie on the floor with nothing dark within reach: one pass
   // finds the candidates that have some, and only those are looked at closely.
-  cv::Mat near_dark;
-  cv::dilate(dark_mask_, near_dark, cv::Mat(), cv::Point(-1, -1), 3);
+  cv::dilate(dark_mask_, near_dark_, cv::Mat(), cv::Point(-1, -1), 3);
   std::vector<std::uint8_t> reaches_dark(count, 0);
-  for (int y = 0; y < labels.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    const std::uint8_t* d = near_dark.ptr<std::uint8_t>(y);
-    for (int x = 0; x < labels.cols; ++x)
+  for (int y = 0; y < marker_labels_.rows; ++y) {
+    const int* l = marker_labels_.ptr<int>(y);
+    const std::uint8_t* d = near_dark_.ptr<std::uint8_t>(y);
+    for (int x = 0; x < marker_labels_.cols; ++x)
       if (l[x] > 0 && d[x]) reaches_dark[static_cast<std::size_t>(l[x])] = 1;
   }
   std::vector<int> around(count, 0), dark(count, 0);
   std::vector<std::uint8_t> near;
   for (int i = 1; i < n; ++i)
     if (candidate[static_cast<std::size_t>(i)] && reaches_dark[static_cast<std::size_t>(i)])
-      count_surroundings(labels, dark_mask_, i, component_box(stats, i), near,
+      count_surroundings(marker_labels_, dark_mask_, i, component_box(marker_stats_, i), near,
                          around[static_cast<std::size_t>(i)], dark[static_cast<std::size_t>(i)]);
   for (int y = 0; y < bright.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
+    const int* l = marker_labels_.ptr<int>(y);
     std::uint8_t* b = bright.ptr<std::uint8_t>(y);
     for (int x = 0; x < bright.cols; ++x) {
       const auto id = static_cast<std::size_t>(l[x]);
@@ -261,8 +259,7 @@ bool BodyTracker::cut_thin_parts(Silhouette& body, TrackedFrame& out) const {
   const int k = 2 * static_cast<int>(std::ceil(r)) + 1;
   cv::dilate(keep, keep, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
   keep &= body.region;
-  int n =
-      cv::connectedComponentsWithStats(body.region & ~keep, labels, stats, centroids, 8, CV_32S);
+  int n = detail::label_regions(body.region & ~keep, labels, stats, centroids);
   int dropped = 0;
   std::vector<int> tips;
   for (int i = 1; i < n; ++i) {
@@ -276,7 +273,7 @@ bool BodyTracker::cut_thin_parts(Silhouette& body, TrackedFrame& out) const {
     const cv::Rect b = component_box(stats, i);
     keep(b).setTo(255, labels(b) == i);
   }
-  n = cv::connectedComponentsWithStats(keep, labels, stats, centroids, 8, CV_32S);
+  n = detail::label_regions(keep, labels, stats, centroids);
   int best = 0;
   for (int i = 1; i < n; ++i)
     if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA))
@@ -347,7 +344,7 @@ bool BodyTracker::marker_end(const Silhouette& body, const std::vector<cv::Point
   cv::dilate(body.region, grown, cv::Mat(), cv::Point(-1, -1), 2);
   // Pieces of one marker (its rim alone may stand out) are joined.
   cv::dilate(marker_mask_(body.roi) & grown, here, cv::Mat(), cv::Point(-1, -1), 1);
-  const int n = cv::connectedComponentsWithStats(here, labels, stats, centroids, 8, CV_32S);
+  const int n = detail::label_regions(here, labels, stats, centroids);
   const std::vector<cv::Point2d> line(mid.begin(), mid.end());
   const std::vector<double> s = cumulative_arclength(line);
   const double near = options_.marker_end_fraction * s.back();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "swimbench/vision/body_tracker.hpp"
 
@@ -21,6 +22,14 @@ struct BodyTracker::Silhouette {
 };
 
 namespace detail {
+
+// The 8-connected regions of a mask with their boxes and areas. Grana's block-based labelling
+// (BBDT), because labelling is most of the tracking time and on caustic-filled masks it beat
+// OpenCV 4.6's default (Spaghetti) and Wu's: with it in the bright regions' labelling alone, the
+// whole tracker ran 15 % faster (bench_track --artefacts, everything on but the pole).
+inline int label_regions(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, cv::Mat& centroids) {
+  return cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S, cv::CCL_GRANA);
+}
 
 // Marks the frame invalid with the reason; returns false, so that a stage can end with it.
 inline bool reject(TrackedFrame& out, TrackFailure failure, std::string detail) {

@@ -99,7 +99,7 @@ class BodyTracker {
   bool segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out);
   int body_candidates(const cv::Rect& window, double level, std::vector<int>& candidates);
   bool cut_by_window(int id, const cv::Rect& window, const cv::Rect& full) const;
-  void keep_marker_like(cv::Mat& bright) const;
+  void keep_marker_like(cv::Mat& bright);
   bool cut_thin_parts(Silhouette& body, TrackedFrame& out) const;
   bool ends_in_view(const Silhouette& body, const std::vector<cv::Point2f>& mid,
                     TrackedFrame& out) const;
@@ -126,6 +126,7 @@ class BodyTracker {
   // Per-frame buffers kept between frames: reallocating them costs more than using them.
   cv::Mat body_diff_, marker_diff_, body_mask_, marker_mask_, dark_mask_, marker_grown_;
   cv::Mat labels_, stats_, centroids_;
+  cv::Mat near_dark_, marker_labels_, marker_stats_, marker_centroids_;  // keep_marker_like's
 };
 
 }  // namespace swimbench::vision
