@@ -282,6 +282,41 @@ TEST(TrackerUnder, APoleHidingTheTailTipLeavesNoShortValidBackbone) {
   EXPECT_GE(hidden, 2) << "the frames with the tip beyond the pole";
 }
 
+// A pale tail tip lost where a tether crosses the body, and the tether's stub beyond the crossing
+// left short by the caustics (the benchmark's frame 1484 with everything on but the pole): the
+// stub is too short to have an axis of its own, and it once passed as the tip, making up the
+// lost length with the backbone's end in it (6 mm off the body's axis here; the backbone 28 mm
+// off the truth in frame 1484). It leaves the body's end at 60 degrees: not the tip.
+TEST(TrackerUnder, AShortTetherStubWhereTheTipIsLostIsNotTheTip) {
+  const CameraCalibration cal = lens_camera(640, 480, 1000, LensModel{});
+  SyntheticSwimmer s;
+  s.amplitude = 0;  // straight along x, the tail at x = -0.15
+  s.speed = 0;
+  SceneEffects e;
+  TrackerOptions o;
+  o.body_length = s.length;
+  BodyTracker tracker(cal, o);
+  const auto truth = s.backbone(0);
+  ASSERT_LT(truth.front().x, -0.149);
+  FrameRenderer whole(cal, BodyAppearance{}, e, 1);
+  tracker.set_background(render_background(cal, BodyAppearance{}, e));
+  ASSERT_TRUE(tracker.track(whole.render(truth, 0), 0, 0).valid);
+  // The last 16 mm of the tail hidden; the stub, 13 mm and 3 px wide, from the new end.
+  e.occluders = {cv::Rect2d(-0.16, -0.02, 0.026, 0.04)};
+  tracker.set_background(render_background(cal, BodyAppearance{}, e));
+  FrameRenderer cut(cal, BodyAppearance{}, e, 2);
+  const cv::Point2d end(-0.134, 0.0), tip = end + cv::Point2d(-0.5, 0.866) * 0.013;
+  const auto px = cal.tank_to_pixels({end, tip});
+  for (int f = 1; f <= 5; ++f) {
+    cv::Mat img = cut.render(truth, f / 60.0);
+    cv::line(img, px[0], px[1], cv::Scalar(60), 3);
+    const TrackedFrame out = tracker.track(img, f, f / 60.0);
+    if (!out.valid) continue;
+    EXPECT_LT(std::abs(out.backbone.front().y), 0.004)
+        << "frame " << f << ": valid with the tail's end in the tether's stub";
+  }
+}
+
 // A marker-sized bright spot beside the tail (a bubble, a reflection) never decides the head.
 TEST(TrackerUnder, ASpotBesideTheTailIsNotTheMarker) {
   const CameraCalibration cal = test::distorted_camera();

@@ -213,18 +213,23 @@ bool BodyTracker::is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::
   double widest_near = 0;
   cv::minMaxLoc(dist(near_box), nullptr, &widest_near, nullptr, nullptr, near & body);
   if (widest_near > 1.8 * r * coarse) return false;
+  const int longest = std::max(box.width, box.height);
+  if (longest < reach) return true;  // a few pixels: harmless either way
   double piece_elongation = 1;
-  const double piece_axis = principal_axis(piece, piece_elongation);
-  // Too short or round to have a direction: harmless either way.
-  if (piece_elongation < 3 || std::max(box.width, box.height) < 2 * reach) return true;
+  double piece_axis = principal_axis(piece, piece_elongation);
   cv::Mat joint;
   cv::dilate(piece, joint, cv::Mat());
   joint &= body;
   const cv::Moments j = cv::moments(joint, true);
   if (j.m00 == 0) return true;  // not joined to the body: the largest part is kept anyway
+  const cv::Point2d at(j.m10 / j.m00, j.m01 / j.m00), ahead = centroid(piece);
+  // Too short or round to have an axis of its own: the way it leaves the body is its direction
+  // (a tether's stub beside a tip washed out leaves at an angle, and it is long enough to make up
+  // the body's lost length).
+  if (piece_elongation < 3 || longest < 2 * reach)
+    piece_axis = std::atan2(ahead.y - at.y, ahead.x - at.x);
   bool elongated = true;
-  const double body_axis = body_axis_at(body, cv::Point2d(j.m10 / j.m00, j.m01 / j.m00),
-                                        centroid(piece), width_px_, elongated);
+  const double body_axis = body_axis_at(body, at, ahead, width_px_, elongated);
   return !elongated || axis_angle(piece_axis, body_axis) <= options_.max_tip_turn;
 }
 
