@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The operator page under load, in a private network namespace (run as root):
-#   scripts/bench-monitor.sh [BUILD_DIR=build/release] [SECONDS=20] [BROWSERS=2]
+#   scripts/bench-monitor.sh [BUILD_DIR=build/release] [SECONDS=20] [BROWSERS=2] [VIEWER=browser]
 # The simulated set (plant at 60 fps, actuate at 200 Hz, track) swims a serpenoid gait twice for
-# SECONDS: once with nobody watching, once with the monitor serving BROWSERS headless Chromium
-# pages. Prints a table: actuate's tick lateness (p50, p99), the tracker's frames (valid of all,
-# and per second), the monitor's CPU (fraction of one core) and the frames each page showed per
-# second. Needs tests/bench/browser/node_modules (scripts/install-deps.sh).
+# SECONDS: once with nobody watching, once with the monitor serving BROWSERS pages. Prints a
+# table: actuate's tick lateness (p50, p99), the tracker's frames (valid of all, and per second),
+# the monitor's CPU (fraction of one core) and the frames each page showed per second.
+# VIEWER browser: headless Chromium pages (needs tests/bench/browser/node_modules, from
+# scripts/install-deps.sh); http: scripts/monitor_viewer.py, the page's own requests without a
+# browser, as a page on another machine costs the rig.
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
   exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
@@ -13,6 +15,9 @@ fi
 build=$(realpath "${1:-build/release}")
 seconds=${2:-20}
 browsers=${3:-2}
+viewer=${4:-browser}
+case "$viewer" in browser) label=browsers ;; http) label="HTTP viewers" ;;
+  *) echo "VIEWER: browser or http" >&2; exit 2 ;; esac
 cd "$(dirname "$0")/.."
 source scripts/lcm-netns.sh
 hz=$(getconf CLK_TCK)
@@ -38,7 +43,11 @@ for watchers in 0 "$browsers"; do
   [ -n "$monitor" ] && { t0=$(awk '{ print $14 + $15 }' "/proc/$monitor/stat"); s0=$(date +%s.%N); }
   rates=() pages=()
   for i in $(seq "$watchers"); do
-    node tests/bench/browser/monitor_watch.mjs http://127.0.0.1:18090/ "$seconds" > "$dir/watch.$i" &
+    if [ "$viewer" = http ]; then
+      python3 scripts/monitor_viewer.py 127.0.0.1:18090 "$seconds" > "$dir/watch.$i" &
+    else
+      node tests/bench/browser/monitor_watch.mjs http://127.0.0.1:18090/ "$seconds" > "$dir/watch.$i" &
+    fi
     pages+=($!)
   done
   sleep "$seconds"
@@ -54,5 +63,5 @@ for watchers in 0 "$browsers"; do
   wait || true
   lateness=$(sed -n 's/.*tick lateness: \(.*\)$/\1/p' "$dir/actuate.err" | tail -1)
   frames=$(sed -n 's/.* \([0-9]* frames from LCM[^,]*\).*, \([0-9]* valid\).*(\([0-9.]*\) frames\/s).*/\2 of \1, \3\/s/p' "$dir/track.err" | tail -1)
-  echo "| $watchers browsers | $lateness | $frames | $cpu | ${rates[*]:--} |"
+  echo "| $watchers $label | $lateness | $frames | $cpu | ${rates[*]:--} |"
 done

@@ -19,6 +19,15 @@ try {
   const errors = [];
   page.on("pageerror", (e) => errors.push(String(e)));
   await page.goto(url, { waitUntil: "load", timeout: 20000 });
+  // Every line the running trial's field shows, from the page's load on: a trial's phases pass
+  // while the checks below run, and on a loaded machine the next trial may come late, so what
+  // the page showed counts, not only what it shows when asked.
+  await page.evaluate(() => {
+    const el = document.getElementById("running");
+    window.runningSeen = [el.textContent];
+    new MutationObserver(() => window.runningSeen.push(el.textContent))
+      .observe(el, { childList: true, characterData: true, subtree: true });
+  });
   // Frames that change: three different frame numbers shown in a loaded image.
   const frames = new Set();
   const until = Date.now() + 15000;
@@ -56,12 +65,15 @@ try {
   // The running experiment: the trial in progress (TRIAL_PROGRESS), then a finished one
   // (TRIAL_RESULT), as `swimbench run` sends them.
   if (process.env.EXPECT_RUN) {
-    await page.waitForFunction(() => /^running: trial [1-9] of 3 \((open-loop|refine)\): (ramp-in|settle|measure|ramp-out), cycle/
-      .test(document.getElementById("running").textContent), { timeout: 20000 });
-    result.running = await page.$eval("#running", (e) => e.textContent);
-    await page.waitForFunction(() => /^running: trial [1-9] of 3 .*measured cycles? so far: [-0-9.e]+ L\/cycle/
-      .test(document.getElementById("running").textContent), { timeout: 20000 });
-    result.running_measured = await page.$eval("#running", (e) => e.textContent);
+    const shown = async (pattern) => {
+      await page.waitForFunction((p) => window.runningSeen.some((t) => new RegExp(p).test(t)),
+        { timeout: 20000 }, pattern);
+      return page.evaluate((p) => window.runningSeen.find((t) => new RegExp(p).test(t)), pattern);
+    };
+    result.running = await shown(
+      "^running: trial [1-9] of 3 \\((open-loop|refine)\\): (ramp-in|settle|measure|ramp-out), cycle");
+    result.running_measured = await shown(
+      "^running: trial [1-9] of 3 .*measured cycles? so far: [-0-9.e]+ L/cycle");
     await page.waitForFunction(() => /^last trial: trial [1-9] of 3 \(/
       .test(document.getElementById("trial").textContent), { timeout: 20000 });
     result.last_trial = await page.$eval("#trial", (e) => e.textContent);
