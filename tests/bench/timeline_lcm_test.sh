@@ -61,6 +61,9 @@ order=("plant.log .*INFO swimbench plant: controller operational" "session.lcm .
        "plant.log .*controller stopped (e-stop)" "can.log .*$frame")
 for ((i = 1; i < ${#order[@]}; i++)); do
   a=${at[${order[i-1]}]} b=${at[${order[i]}]}
+  # The plant's stop and actuate's e-stop line both follow the ESTOP, in either order (the plant's
+  # came 0.3 ms first once, in a sanitizer build): the plant's is checked against the ESTOP.
+  [ "${order[i]}" = "plant.log .*controller stopped (e-stop)" ] && a=${at[${order[3]}]}
   [ "$a" -lt "$b" ] || { echo "FAIL: '${order[i]}' (line $b) is not after '${order[i-1]}' (line $a)"; fail=1; }
 done
 # Causes and reactions within a second: the plan and its acceptance, the e-stop and the venting.

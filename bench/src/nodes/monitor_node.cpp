@@ -157,10 +157,6 @@ void count_requests(httplib::Server& http, RigState& s) {
     return httplib::Server::HandlerResponse::Unhandled;
   });
   http.set_payload_max_length(4096);  // the page posts nothing larger than an empty e-stop
-  // A page asks for each next frame as soon as it has the last one: with Nagle's algorithm the
-  // answer's second write waits for the client's delayed acknowledgement (40 ms), which held
-  // every page to 22 frames a second whatever the camera's rate.
-  http.set_tcp_nodelay(true);
   http.set_read_timeout(2, 0);
   http.set_keep_alive_max_count(1000);
 }
