@@ -65,9 +65,11 @@ try {
   // The running experiment: the trial in progress (TRIAL_PROGRESS), then a finished one
   // (TRIAL_RESULT), as `swimbench run` sends them.
   if (process.env.EXPECT_RUN) {
+    // Up to 35 s: a trial whose commands came too late on a loaded machine is aborted, and the
+    // measure phase is then the next trial's (the set runs for 60 s).
     const shown = async (pattern) => {
       await page.waitForFunction((p) => window.runningSeen.some((t) => new RegExp(p).test(t)),
-        { timeout: 20000 }, pattern);
+        { timeout: 35000 }, pattern);
       return page.evaluate((p) => window.runningSeen.find((t) => new RegExp(p).test(t)), pattern);
     };
     result.running = await shown(
