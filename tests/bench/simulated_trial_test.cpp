@@ -61,6 +61,12 @@ TEST(SimulatedTrial, WithoutMismatchTheMeasuredEfficiencyIsTheModels) {
   EXPECT_NEAR(std::abs(r.displacement), 0.1747, 0.02 * 0.1747);
   EXPECT_NEAR(r.cost, 0.690, 0.03 * 0.690);
   EXPECT_NEAR(std::abs(r.efficiency), 0.253, 0.04 * 0.253);
+  // A steady gait: each measured cycle on its own is the anchor too (the trial's spread).
+  ASSERT_EQ(r.cycle_displacement.size(), static_cast<std::size_t>(t.measure_cycles));
+  for (std::size_t k = 0; k < r.cycle_displacement.size(); ++k) {
+    EXPECT_NEAR(std::abs(r.cycle_displacement[k]), 0.1747, 0.03 * 0.1747) << k;
+    EXPECT_NEAR(std::abs(r.cycle_efficiency[k]), 0.253, 0.05 * 0.253) << k;
+  }
 }
 
 TEST(SimulatedTrial, ALostBodyMakesTheTrialInvalidWithItsReason) {

@@ -76,6 +76,39 @@ TEST(CycleAnalysis, DisplacementPerCycleOfAPrescribedSwimmer) {
   EXPECT_FALSE(none.reason.empty());
 }
 
+TEST(CycleAnalysis, EachCycleOnItsOwnIsTheChordAndAGapSpoilsOnlyItsCycle) {
+  SyntheticSwimmer s;
+  s.speed = 0.04;
+  s.turn_rate = 0.3;
+  std::vector<TrackedFrame> frames;
+  for (int f = 0; f <= 5 * 60 + 6; ++f) {
+    TrackedFrame tf;
+    tf.valid = true;
+    tf.t = f / 60.0;
+    tf.body = s.frame(tf.t);
+    // 0.2 s missing about the third cycle's end, the fourth's start: neither has a start (within
+    // its first tenth) with both poses. A gap within a cycle would not matter, only its ends do.
+    if (tf.t < 2.95 || tf.t > 3.15) frames.push_back(tf);
+  }
+  std::swap(frames[10], frames[200]);  // the order of the frames does not matter
+  const double r = 0.04 / 0.3, a = 0.3;
+  const auto each = displacement_of_each_cycle(frames, 1.0, 0.0, 2.5 / 60);
+  ASSERT_EQ(each.size(), 5U);  // the frames end 0.1 s into a sixth cycle
+  for (std::size_t k = 0; k < each.size(); ++k) {
+    if (k == 2 || k == 3) {
+      EXPECT_FALSE(each[k].valid);
+      EXPECT_FALSE(each[k].reason.empty());
+      continue;
+    }
+    ASSERT_TRUE(each[k].valid) << k << ": " << each[k].reason;
+    EXPECT_NEAR(each[k].x, r * std::sin(a), 1e-6) << k;  // every cycle is the same chord
+    EXPECT_NEAR(each[k].y, r * (1 - std::cos(a)), 1e-6) << k;
+    EXPECT_NEAR(each[k].theta, a, 1e-9) << k;
+  }
+  EXPECT_EQ(displacement_of_each_cycle(frames, 1.0, 0.0, 2.5 / 60, 2).size(), 2U);
+  EXPECT_TRUE(displacement_of_each_cycle({}, 1.0, 0.0, 0.1).empty());
+}
+
 TEST(CycleAnalysis, AveragingOverStartPhasesDilutesOneMisTrackedFrame) {
   SyntheticSwimmer s;
   s.speed = 0.04;

@@ -162,4 +162,23 @@ CycleDisplacement displacement_per_cycle_over_phases(const std::vector<TrackedFr
   return sum;
 }
 
+std::vector<CycleDisplacement> displacement_of_each_cycle(const std::vector<TrackedFrame>& frames,
+                                                          double period, double t0, double max_gap,
+                                                          long cycles) {
+  if (cycles <= 0) {
+    double last = -std::numeric_limits<double>::infinity();
+    for (const auto& f : frames) last = std::max(last, f.t);
+    cycles = frames.empty() ? 0 : static_cast<long>(std::floor((last - t0) / period + 1e-9));
+  }
+  std::vector<CycleDisplacement> out;
+  for (long k = 0; k < cycles; ++k) {
+    const double a = t0 + static_cast<double>(k) * period, end = a + 1.1 * period;
+    std::vector<TrackedFrame> window;
+    for (const auto& f : frames)
+      if (f.t >= a && f.t < end) window.push_back(f);
+    out.push_back(displacement_per_cycle_over_phases(window, period, a, max_gap));
+  }
+  return out;
+}
+
 }  // namespace swimbench::vision

@@ -34,21 +34,6 @@ void check(const TrackSummaryOptions& o, const TrackSummary& s,
     throw std::invalid_argument("period: the frames span more cycles of it than they have frames");
 }
 
-// Each whole cycle on its own (frames up to a tenth of a period past its end, for the end pose).
-std::vector<double> cycle_by_cycle(const std::vector<TrackedFrame>& valid, double period,
-                                   double start, double max_gap) {
-  std::vector<double> x;
-  const auto by_t = [](const TrackedFrame& f, double t) { return f.t < t; };
-  for (long k = 0; start + static_cast<double>(k + 1) * period <= valid.back().t + 1e-9; ++k) {
-    const double a = start + static_cast<double>(k) * period;
-    const auto from = std::lower_bound(valid.begin(), valid.end(), a, by_t);
-    const auto to = std::lower_bound(from, valid.end(), a + 1.1 * period, by_t);
-    const CycleDisplacement d = displacement_per_cycle_over_phases({from, to}, period, a, max_gap);
-    if (d.valid) x.push_back(d.x);
-  }
-  return x;
-}
-
 void curvature_amplitude(const std::vector<TrackedFrame>& valid, const TrackSummaryOptions& o,
                          TrackSummary& s) {
   const double end = s.start + std::floor((valid.back().t - s.start) / o.period + 1e-9) * o.period;
@@ -107,7 +92,8 @@ TrackSummary summarise_track(const std::vector<TrackedFrame>& frames,
     return s;
   }
   s.per_cycle = displacement_per_cycle_over_phases(valid, o.period, s.start, s.max_gap);
-  s.cycle_x = cycle_by_cycle(valid, o.period, s.start, s.max_gap);
+  for (const auto& d : displacement_of_each_cycle(valid, o.period, s.start, s.max_gap))
+    if (d.valid) s.cycle_x.push_back(d.x);
   curvature_amplitude(valid, o, s);
   return s;
 }

@@ -63,15 +63,14 @@ void measure_trial(const std::vector<vis::TrackedFrame>& tracked, double measure
   r.valid = true;
   // The same measurement cycle by cycle, for its spread (a cycle without a whole measurement is
   // left out of the spread, not of the trial).
+  const auto each = vis::displacement_of_each_cycle(valid, spec.period_s, measure_t0, max_gap,
+                                                    spec.measure_cycles);
   for (int k = 0; k < spec.measure_cycles; ++k) {
     const double a = measure_t0 + k * spec.period_s, b = a + spec.period_s;
-    std::vector<vis::TrackedFrame> cycle, cycle_and_end;
-    for (const auto& t : valid) {
+    std::vector<vis::TrackedFrame> cycle;
+    for (const auto& t : valid)
       if (t.t >= a && t.t < b) cycle.push_back(t);
-      if (t.t >= a && t.t < b + 0.1 * spec.period_s) cycle_and_end.push_back(t);
-    }
-    const vis::CycleDisplacement dk =
-        vis::displacement_per_cycle_over_phases(cycle_and_end, spec.period_s, a, max_gap);
+    const vis::CycleDisplacement& dk = each[static_cast<std::size_t>(k)];
     const Eigen::MatrixXd fk = resample_field(
         vis::phase_averaged_curvature(cycle, spec.period_s, measure_t0, spec.phase_bins),
         spec.field_points, body_length);

@@ -38,4 +38,11 @@ CycleDisplacement displacement_per_cycle(const std::vector<TrackedFrame>& frames
 CycleDisplacement displacement_per_cycle_over_phases(const std::vector<TrackedFrame>& frames,
                                                      double period, double t0, double max_gap);
 
+// Each whole cycle from t0 on its own, averaged over its start phases, from its frames and those
+// up to a tenth of a period past its end (for its end pose): `cycles` of them, or with cycles <= 0
+// as many as end by the last frame. A cycle without a whole measurement is there, invalid.
+std::vector<CycleDisplacement> displacement_of_each_cycle(const std::vector<TrackedFrame>& frames,
+                                                          double period, double t0, double max_gap,
+                                                          long cycles = 0);
+
 }  // namespace swimbench::vision
