@@ -8,6 +8,7 @@
 # VIEWER browser: headless Chromium pages (needs tests/bench/browser/node_modules, from
 # scripts/install-deps.sh); http: scripts/monitor_viewer.py, the page's own requests without a
 # browser, as a page on another machine costs the rig.
+# MAX_FPS=F: the monitor with --max-fps F.
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
   exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
@@ -34,7 +35,8 @@ for watchers in 0 "$browsers"; do
   track=$!
   monitor=""
   if [ "$watchers" -gt 0 ]; then
-    "$build/swimbench" monitor --bind 127.0.0.1:18090 --calib "$dir/cal.yaml" 2> "$dir/monitor.err" &
+    "$build/swimbench" monitor --bind 127.0.0.1:18090 --calib "$dir/cal.yaml" ${MAX_FPS:+--max-fps "$MAX_FPS"} \
+      2> "$dir/monitor.err" &
     monitor=$!
   fi
   sleep 0.5

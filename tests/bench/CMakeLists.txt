@@ -88,6 +88,11 @@ add_test(NAME monitor_browser
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/browser
                  ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(monitor_browser PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE)
+# A sanitizer build's rig is three times as slow: a page at the camera's rate beside it starved
+# its trials (commands expired before actuate read them), so the page there asks for fewer.
+if(SWIMBENCH_SANITIZE)
+  set_tests_properties(monitor_browser PROPERTIES ENVIRONMENT MONITOR_MAX_FPS=15)
+endif()
 # The Java types: the same log decoded by Java (as lcm-spy does) and by Python; lcm-spy started.
 if(SWIMBENCH_LCM_JAVA)
   add_test(NAME lcm_java

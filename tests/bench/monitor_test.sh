@@ -32,7 +32,7 @@ nodes:
     delay: 0.8
   - name: monitor
     command: [swimbench, monitor, --bind, "127.0.0.1:$port", --calib, $dir/calibration.yaml,
-              --actuate, $examples/actuate.yaml]
+              --actuate, $examples/actuate.yaml${MONITOR_MAX_FPS:+, --max-fps, $MONITOR_MAX_FPS}]
     delay: 1.0
 YAML
 lcm-logger -q "$dir/session.lcm" &
@@ -59,6 +59,14 @@ wait "$run" || true  # the page's e-stop ends it (status 3)
 cat "$dir/browser.json" "$dir/browser.err"
 sleep 0.5
 python3 "$(dirname "$0")/monitor_bad_requests.py" 127.0.0.1 $port || { echo "FAIL: bad requests"; fail=1; }
+# --max-fps holds every page to that rate (a viewer making the page's requests, for 3 s).
+"$swimbench" monitor --bind 127.0.0.1:$((port + 1)) --max-fps 10 --seconds 6 2> "$dir/capped.err" &
+capped=$!
+sleep 0.7
+rate=$(python3 "$(dirname "$0")/../../scripts/monitor_viewer.py" 127.0.0.1:$((port + 1)) 3)
+echo "a page of a monitor with --max-fps 10: $rate frames a second"
+awk -v r="$rate" 'BEGIN { exit !(r > 0 && r <= 10.5) }' || { echo "FAIL: --max-fps 10 gave $rate"; fail=1; }
+kill -TERM "$capped"; wait "$capped" || true
 kill -TERM "$launch"
 wait "$launch" || true
 sleep 0.3

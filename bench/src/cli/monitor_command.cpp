@@ -23,6 +23,10 @@ void add_monitor_command(CLI::App& app, int& status) {
                 "setpoints sent ask for beside the measured one");
   c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
   c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
+  c->add_option("--max-fps", o->max_fps,
+                "send each page at most F camera frames a second (default: every frame, at the "
+                "camera's rate); for a page over a slow link, or a rig short of CPU")
+      ->check(CLI::Range(0.1, 1000.0));
   add_node_log_options(c);
   add_channel_prefix_option(c);
   c->callback([o, &status] {

@@ -72,10 +72,12 @@ std::pair<std::int64_t, std::vector<unsigned char>> draw_frame(RigState& s,
 }
 
 // A frame newer than `after`: waited for up to a second (so that a page asks again as soon as
-// it has shown one, at the camera's rate), then drawn once for every page that asks.
-std::pair<std::int64_t, std::vector<unsigned char>> next_frame(RigState& s, FrameCache& cache,
-                                                               std::int64_t after,
-                                                               const vis::CameraCalibration* cal) {
+// it has shown one, at the camera's rate), then drawn once for every page that asks. With a
+// `min_interval`, a new drawing waits until that long after the last one: every page then gets at
+// most 1/min_interval frames a second, and the server encodes no more than that.
+std::pair<std::int64_t, std::vector<unsigned char>> next_frame(
+    RigState& s, FrameCache& cache, std::int64_t after, const vis::CameraCalibration* cal,
+    std::chrono::nanoseconds min_interval) {
   {
     std::unique_lock<std::mutex> lock(s.mutex);
     s.frame_arrived.wait_for(lock, std::chrono::seconds(1),
@@ -83,18 +85,24 @@ std::pair<std::int64_t, std::vector<unsigned char>> next_frame(RigState& s, Fram
     if (s.frame.empty() || s.frame_number <= after) return {-1, {}};
   }
   std::lock_guard<std::mutex> lock(cache.mutex);
+  const auto due = cache.drawn_at + min_interval;
+  if (cache.frame > after && std::chrono::steady_clock::now() < due)
+    return {cache.frame, cache.jpeg};  // this page has not seen the last drawing yet
   {
     std::lock_guard<std::mutex> state_lock(s.mutex);
     if (cache.frame == s.frame_number) return {cache.frame, cache.jpeg};
   }
+  std::this_thread::sleep_until(due);
   auto [number, jpeg] = draw_frame(s, cal);
   cache.frame = number;
   cache.jpeg = jpeg;
+  cache.drawn_at = std::chrono::steady_clock::now();
   return {number, std::move(jpeg)};
 }
 
 void add_routes(httplib::Server& http, RigState& s, monitor::FrameCache& cache,
-                monitor::RigListener& ears, const vis::CameraCalibration* cal) {
+                monitor::RigListener& ears, const vis::CameraCalibration* cal,
+                std::chrono::nanoseconds min_interval) {
   http.Get("/", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(monitor::page_html(), "text/html; charset=utf-8");
   });
@@ -103,7 +111,8 @@ void add_routes(httplib::Server& http, RigState& s, monitor::FrameCache& cache,
     res.set_content(monitor::state_json(s, static_cast<std::int64_t>(drivers::realtime_now_us())),
                     "application/json");
   });
-  http.Get("/frame.jpg", [&s, &cache, cal](const httplib::Request& req, httplib::Response& res) {
+  http.Get("/frame.jpg", [&s, &cache, cal, min_interval](const httplib::Request& req,
+                                                         httplib::Response& res) {
     std::int64_t after = -1;
     if (req.has_param("after")) {
       const std::string v = req.get_param_value("after");
@@ -113,7 +122,7 @@ void add_routes(httplib::Server& http, RigState& s, monitor::FrameCache& cache,
       }
       after = std::stoll(v);
     }
-    const auto [number, jpeg] = next_frame(s, cache, after, cal);
+    const auto [number, jpeg] = next_frame(s, cache, after, cal, min_interval);
     res.set_header("Cache-Control", "no-store");
     if (jpeg.empty()) {
       res.status = 204;  // no newer frame within a second: ask again
@@ -157,6 +166,10 @@ void count_requests(httplib::Server& http, RigState& s) {
     return httplib::Server::HandlerResponse::Unhandled;
   });
   http.set_payload_max_length(4096);  // the page posts nothing larger than an empty e-stop
+  // A page asks for each next frame as soon as it has the last one: with Nagle's algorithm the
+  // answer's second write (the body after the headers) waits for the client's delayed
+  // acknowledgement, 40 ms, which held every page to 22 frames a second whatever the camera's rate.
+  http.set_tcp_nodelay(true);
   http.set_read_timeout(2, 0);
   http.set_keep_alive_max_count(1000);
 }
@@ -191,7 +204,10 @@ int run_monitor(const MonitorOptions& o) {
   monitor::RigListener ears(o.lcm_url, state);
   httplib::Server http;
   FrameCache cache;
-  add_routes(http, state, cache, ears, cal ? &*cal : nullptr);
+  const auto min_interval = o.max_fps > 0 ? std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                std::chrono::duration<double>(1.0 / o.max_fps))
+                                          : std::chrono::nanoseconds(0);
+  add_routes(http, state, cache, ears, cal ? &*cal : nullptr, min_interval);
   count_requests(http, state);
   if (!http.bind_to_port(bind->first, bind->second)) {
     node::error() << "swimbench monitor: cannot listen on " << o.bind;

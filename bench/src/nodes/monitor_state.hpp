@@ -1,6 +1,7 @@
 #pragma once
 // What the monitor knows of the rig, from LCM, as the newest message of each kind: written by
 // the LCM threads, read by the HTTP handlers, under one mutex.
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <map>
@@ -58,6 +59,7 @@ struct FrameCache {
   std::mutex mutex;
   std::int64_t frame = -1;
   std::vector<unsigned char> jpeg;
+  std::chrono::steady_clock::time_point drawn_at{};
 };
 
 // The state as the page's JSON (times as ages in seconds against `now_utime`).

@@ -15,6 +15,7 @@ struct MonitorOptions {
   std::string calib;    // the camera's calibration, to draw the midline (optional)
   std::string actuate;  // the lab's actuate configuration, for the commanded curvature (optional)
   double seconds = 0;   // stop after this long (0: until SIGINT/SIGTERM)
+  double max_fps = 0;   // the live image's rate to each page at most (0: the camera's)
 };
 
 // Serves until stopped; the exit status (2 for a bind address, calibration or actuate file it
