@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include <opencv2/imgproc.hpp>
@@ -240,6 +241,57 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return n;
     });
+
+// The RMS over valid frames of the curvature's error along the inner 90 % of the body, as a
+// fraction of the wave's peak, for the circling swimmer through one scene.
+double curvature_error(const SceneEffects& e, int frames, const TrackerOptions& o) {
+  const CameraCalibration cal = test::distorted_camera();
+  const SyntheticSwimmer s = circling();
+  FrameRenderer r(cal, BodyAppearance{}, e, 9);
+  BodyTracker tracker(cal, o);
+  tracker.set_background(render_background(cal, BodyAppearance{}, e));
+  double se = 0;
+  int n = 0;
+  for (int f = 0; f < frames; ++f) {
+    const double t = f / 60.0;
+    const TrackedFrame out = tracker.track(r.render(s.backbone(t), t), f, t);
+    if (!out.valid) continue;
+    const std::vector<double> truth = s.curvature(t, o.points);
+    double peak = 0;
+    for (double k : truth) peak = std::max(peak, std::abs(k));
+    for (int i = o.points / 20; i < o.points - o.points / 20; ++i) {
+      se += std::pow((out.curvature[static_cast<std::size_t>(i)] - truth[i]) / peak, 2);
+      ++n;
+    }
+  }
+  return n > 0 ? std::sqrt(se / n) : 1e9;
+}
+
+// A midline made ragged by edge noise (caustics, a lower contrast, camera noise, blur) has its
+// curvature smoothed more, in proportion to its residual: nearer the true wave than at the
+// clean frames' smoothing, by a tenth at least; a clean midline loses at most 5 % of its accuracy
+// (on this camera it is a little over 0.3 px, so it too is smoothed a little more).
+TEST(TrackerUnder, ANoisyMidlineHasItsCurvatureSmoothedMore) {
+  SceneEffects noisy;
+  noisy.tank.caustics = 25;
+  noisy.tank.uneven_lighting = 20;
+  noisy.tank.bubbles = 12;
+  noisy.tank.tether = true;
+  noisy.tank.contrast = 0.6;
+  noisy.tank.motion_blur = 0.5;
+  noisy.noise_sigma = 7;
+  TrackerOptions fixed;
+  fixed.clean_residual_px = 0;
+  const int frames = kFrames / 3;
+  const double adaptive = curvature_error(noisy, frames, TrackerOptions{}),
+               set = curvature_error(noisy, frames, fixed);
+  EXPECT_LT(adaptive, 0.9 * set) << adaptive << " against " << set;
+  const double clean_adaptive = curvature_error(SceneEffects{}, frames, TrackerOptions{}),
+               clean_set = curvature_error(SceneEffects{}, frames, fixed);
+  EXPECT_LT(clean_adaptive, 1.05 * clean_set) << clean_adaptive << " against " << clean_set;
+  std::printf("curvature RMS (of peak): noisy %.4f (set smoothing %.4f), clean %.4f (%.4f)\n",
+              adaptive, set, clean_adaptive, clean_set);
+}
 
 // A pole (1 cm, the background's colour) across the tail near its tip hides a gap and leaves the
 // tip beyond it as a separate piece: the silhouette ends short, and the midline's zigzag along

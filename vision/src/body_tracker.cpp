@@ -461,8 +461,29 @@ bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, 
   return true;
 }
 
+namespace {
+
+// The RMS of the raw midline about a smoothed copy of itself (pixels): rounding to whole pixels
+// alone gives about 0.3; edge noise (caustics, a low contrast, camera noise) gives more.
+double midline_residual(const std::vector<cv::Point2f>& mid) {
+  const int k = static_cast<int>(mid.size());
+  std::vector<double> xs(k), ys(k);
+  for (int i = 0; i < k; ++i) {
+    xs[i] = mid[i].x;
+    ys[i] = mid[i].y;
+  }
+  const auto sx = smooth_sequence(xs, 2.0), sy = smooth_sequence(ys, 2.0);
+  double r2 = 0;
+  for (int i = 0; i < k; ++i)
+    r2 += (xs[i] - sx[i]) * (xs[i] - sx[i]) + (ys[i] - sy[i]) * (ys[i] - sy[i]);
+  return std::sqrt(r2 / std::max(k, 1));
+}
+
+}  // namespace
+
 // Into the tank plane: the length check, the backbone evenly resampled, its curvature and frame,
-// and the residual of the raw midline about a smoothed copy of itself (pixels).
+// and the midline's residual. The bend check uses the curvature at the set smoothing; the
+// curvature kept is smoothed more on a noisy midline (see TrackerOptions::clean_residual_px).
 bool BodyTracker::measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out) const {
   const std::vector<cv::Point2d> tank = calibration_.pixels_to_tank(mid);
   out.length = curve_length(tank);
@@ -474,9 +495,8 @@ bool BodyTracker::measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out
     return reject(out, TrackFailure::kLength, buf);
   }
   out.backbone = resample_by_arclength(tank, options_.points);
-  out.curvature =
-      signed_curvature(out.backbone, options_.curvature_smoothing,
-                       static_cast<int>(std::lround(options_.untrusted_tips * options_.points)));
+  const int untrusted = static_cast<int>(std::lround(options_.untrusted_tips * options_.points));
+  out.curvature = signed_curvature(out.backbone, options_.curvature_smoothing, untrusted);
   double sharpest = 0;
   for (double k : out.curvature) sharpest = std::max(sharpest, std::abs(k));
   const double tightest = options_.min_bend_radius * options_.max_half_width;
@@ -487,17 +507,12 @@ bool BodyTracker::measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out
     return reject(out, TrackFailure::kShape, buf);
   }
   out.body = body_frame(out.backbone);
-  const int k = static_cast<int>(mid.size());
-  std::vector<double> xs(k), ys(k);
-  for (int i = 0; i < k; ++i) {
-    xs[i] = mid[i].x;
-    ys[i] = mid[i].y;
-  }
-  const auto sx = smooth_sequence(xs, 2.0), sy = smooth_sequence(ys, 2.0);
-  double r2 = 0;
-  for (int i = 0; i < k; ++i)
-    r2 += (xs[i] - sx[i]) * (xs[i] - sx[i]) + (ys[i] - sy[i]) * (ys[i] - sy[i]);
-  out.residual_px = std::sqrt(r2 / k);
+  out.residual_px = midline_residual(mid);
+  const double noise = options_.clean_residual_px > 0
+                           ? std::clamp(out.residual_px / options_.clean_residual_px, 1.0, 2.0)
+                           : 1.0;
+  if (noise > 1)
+    out.curvature = signed_curvature(out.backbone, options_.curvature_smoothing * noise, untrusted);
   out.midline_px = mid;
   return true;
 }

@@ -24,6 +24,9 @@ struct TrackerOptions {
   bool dark_body = true;             // false: a bright body on a dark background
   double length_tolerance = 0.05;    // relative: a longer or shorter curve is not the body
   double curvature_smoothing = 1.5;  // Gaussian sigma on the tangent angle, in backbone points
+  // A clean midline's residual (pixels; rounding to whole pixels, about 1/sqrt(12)). A noisier
+  // midline has its curvature smoothed in proportion, up to twice as much (0: never).
+  double clean_residual_px = 0.3;
   double untrusted_tips = 0.04;  // fraction of the points at each tip whose angle is extrapolated
   double min_contrast = 25;      // grey levels: differences below are never the body
   // Tuning with a physical reading; the defaults suit a slender body seen from above.
