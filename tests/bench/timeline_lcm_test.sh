@@ -66,8 +66,9 @@ for ((i = 1; i < ${#order[@]}; i++)); do
   [ "${order[i]}" = "plant.log .*controller stopped (e-stop)" ] && a=${at[${order[3]}]}
   [ "$a" -lt "$b" ] || { echo "FAIL: '${order[i]}' (line $b) is not after '${order[i-1]}' (line $a)"; fail=1; }
 done
-# Causes and reactions within a second: the plan and its acceptance, the e-stop and the venting.
-for pair in "1 2" "3 4" "4 5"; do
+# Causes and reactions within a second: the plan and its acceptance, the e-stop and each node's
+# reaction to it (actuate's venting, the plant's stop).
+for pair in "1 2" "3 4" "3 5"; do
   set -- $pair
   ta=$(utime_of "${at[${order[$1]}]}") tb=$(utime_of "${at[${order[$2]}]}")
   d=$((tb - ta))
