@@ -1,6 +1,7 @@
 // Planar-curve geometry against closed forms: arcs of known radius, straight lines, round trips.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "swimbench/vision/body_curve.hpp"
@@ -51,6 +52,22 @@ TEST(BodyCurve, BackboneFromCurvatureHasTheAskedFrameLengthAndCurvature) {
   EXPECT_NEAR(cv::norm(p.back() - p.front()), 2 * 0.1 * std::sin(1.5), 1e-5);
 }
 
+// Frames 0..last at 60 fps of a swimmer on a circle (0.04 m/s, turning 0.3 rad/s), all valid.
+std::vector<TrackedFrame> circling_frames(int last) {
+  SyntheticSwimmer s;
+  s.speed = 0.04;
+  s.turn_rate = 0.3;
+  std::vector<TrackedFrame> frames;
+  for (int f = 0; f <= last; ++f) {
+    TrackedFrame tf;
+    tf.valid = true;
+    tf.t = f / 60.0;
+    tf.body = s.frame(tf.t);
+    frames.push_back(tf);
+  }
+  return frames;
+}
+
 TEST(CycleAnalysis, DisplacementPerCycleOfAPrescribedSwimmer) {
   SyntheticSwimmer s;
   s.speed = 0.04;
@@ -77,19 +94,12 @@ TEST(CycleAnalysis, DisplacementPerCycleOfAPrescribedSwimmer) {
 }
 
 TEST(CycleAnalysis, EachCycleOnItsOwnIsTheChordAndAGapSpoilsOnlyItsCycle) {
-  SyntheticSwimmer s;
-  s.speed = 0.04;
-  s.turn_rate = 0.3;
-  std::vector<TrackedFrame> frames;
-  for (int f = 0; f <= 5 * 60 + 6; ++f) {
-    TrackedFrame tf;
-    tf.valid = true;
-    tf.t = f / 60.0;
-    tf.body = s.frame(tf.t);
-    // 0.2 s missing about the third cycle's end, the fourth's start: neither has a start (within
-    // its first tenth) with both poses. A gap within a cycle would not matter, only its ends do.
-    if (tf.t < 2.95 || tf.t > 3.15) frames.push_back(tf);
-  }
+  std::vector<TrackedFrame> frames = circling_frames(5 * 60 + 6);
+  // 0.2 s missing about the third cycle's end, the fourth's start: neither has a start (within
+  // its first tenth) with both poses. A gap within a cycle would not matter, only its ends do.
+  frames.erase(std::remove_if(frames.begin(), frames.end(),
+                              [](const TrackedFrame& f) { return f.t >= 2.95 && f.t <= 3.15; }),
+               frames.end());
   std::swap(frames[10], frames[200]);  // the order of the frames does not matter
   const double r = 0.04 / 0.3, a = 0.3;
   const auto each = displacement_of_each_cycle(frames, 1.0, 0.0, 2.5 / 60);
@@ -110,17 +120,7 @@ TEST(CycleAnalysis, EachCycleOnItsOwnIsTheChordAndAGapSpoilsOnlyItsCycle) {
 }
 
 TEST(CycleAnalysis, AveragingOverStartPhasesDilutesOneMisTrackedFrame) {
-  SyntheticSwimmer s;
-  s.speed = 0.04;
-  s.turn_rate = 0.3;
-  std::vector<TrackedFrame> frames;
-  for (int f = 0; f <= 3 * 60 + 6; ++f) {
-    TrackedFrame tf;
-    tf.valid = true;
-    tf.t = f / 60.0;
-    tf.body = s.frame(tf.t);
-    frames.push_back(tf);
-  }
+  std::vector<TrackedFrame> frames = circling_frames(3 * 60 + 6);
   const double r = 0.04 / 0.3, a = 0.3, x = r * std::sin(a);
   const CycleDisplacement clean = displacement_per_cycle_over_phases(frames, 1.0, 0.0, 2.5 / 60);
   ASSERT_TRUE(clean.valid) << clean.reason;
