@@ -37,7 +37,7 @@ nodes:
 YAML
 lcm-logger -q "$dir/session.lcm" &
 logger=$!
-"$swimbench" launch "$dir/set.yaml" --seconds 60 --log-dir "$dir/logs" > /dev/null 2>&1 &
+"$swimbench" launch "$dir/set.yaml" --seconds 90 --log-dir "$dir/logs" > /dev/null 2>&1 &
 launch=$!
 sleep 1.5
 # A running experiment drives the robot (the page must show its trials as they run and end).
@@ -60,10 +60,14 @@ cat "$dir/browser.json" "$dir/browser.err"
 sleep 0.5
 python3 "$(dirname "$0")/monitor_bad_requests.py" 127.0.0.1 $port || { echo "FAIL: bad requests"; fail=1; }
 # --max-fps holds every page to that rate (a viewer making the page's requests, for 3 s).
-"$swimbench" monitor --bind 127.0.0.1:$((port + 1)) --max-fps 10 --seconds 6 2> "$dir/capped.err" &
+"$swimbench" monitor --bind 127.0.0.1:$((port + 1)) --max-fps 10 --seconds 60 2> "$dir/capped.err" &
 capped=$!
-sleep 0.7
-rate=$(python3 "$(dirname "$0")/../../scripts/monitor_viewer.py" 127.0.0.1:$((port + 1)) 3)
+for _ in $(seq 100); do  # until it listens (a sanitizer build on a loaded machine starts slowly)
+  python3 -c "import socket, sys; socket.create_connection(('127.0.0.1', int(sys.argv[1])), 1)" \
+    $((port + 1)) 2> /dev/null && break
+  sleep 0.1
+done
+rate=$(python3 "$(dirname "$0")/../../scripts/monitor_viewer.py" 127.0.0.1:$((port + 1)) 3) || rate=0
 echo "a page of a monitor with --max-fps 10: $rate frames a second"
 awk -v r="$rate" 'BEGIN { exit !(r > 0 && r <= 10.5) }' || { echo "FAIL: --max-fps 10 gave $rate"; fail=1; }
 kill -TERM "$capped"; wait "$capped" || true

@@ -66,7 +66,7 @@ try {
   // (TRIAL_RESULT), as `swimbench run` sends them.
   if (process.env.EXPECT_RUN) {
     // Up to 35 s: a trial whose commands came too late on a loaded machine is aborted, and the
-    // measure phase is then the next trial's (the set runs for 60 s).
+    // measure phase is then the next trial's (the set runs for 90 s).
     const shown = async (pattern) => {
       await page.waitForFunction((p) => window.runningSeen.some((t) => new RegExp(p).test(t)),
         { timeout: 35000 }, pattern);
