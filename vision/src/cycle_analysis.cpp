@@ -165,17 +165,24 @@ CycleDisplacement displacement_per_cycle_over_phases(const std::vector<TrackedFr
 std::vector<CycleDisplacement> displacement_of_each_cycle(const std::vector<TrackedFrame>& frames,
                                                           double period, double t0, double max_gap,
                                                           long cycles) {
-  if (cycles <= 0) {
-    double last = -std::numeric_limits<double>::infinity();
-    for (const auto& f : frames) last = std::max(last, f.t);
-    cycles = frames.empty() ? 0 : static_cast<long>(std::floor((last - t0) / period + 1e-9));
-  }
+  // The frames in time order by index (a long track's frames are not copied), for a binary
+  // search of each cycle's window: a track of N frames and C cycles costs C log N, not C N.
+  std::vector<std::size_t> order(frames.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return frames[a].t < frames[b].t; });
+  if (cycles <= 0)
+    cycles = order.empty()
+                 ? 0
+                 : static_cast<long>(std::floor((frames[order.back()].t - t0) / period + 1e-9));
+  const auto before = [&](std::size_t i, double t) { return frames[i].t < t; };
   std::vector<CycleDisplacement> out;
   for (long k = 0; k < cycles; ++k) {
-    const double a = t0 + static_cast<double>(k) * period, end = a + 1.1 * period;
+    const double a = t0 + static_cast<double>(k) * period;
+    const auto from = std::lower_bound(order.begin(), order.end(), a, before);
+    const auto to = std::lower_bound(from, order.end(), a + 1.1 * period, before);
     std::vector<TrackedFrame> window;
-    for (const auto& f : frames)
-      if (f.t >= a && f.t < end) window.push_back(f);
+    for (auto i = from; i != to; ++i) window.push_back(frames[*i]);
     out.push_back(displacement_per_cycle_over_phases(window, period, a, max_gap));
   }
   return out;
