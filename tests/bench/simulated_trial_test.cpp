@@ -55,10 +55,15 @@ TEST(SimulatedTrial, WithoutMismatchTheMeasuredEfficiencyIsTheModels) {
   const TrialSpec t = serpenoid_trial();
   const TrialResult r = run_simulated_trial(ideal_plant(), t, {optimizer::Regime::Low, 2.0, 100.0});
   ASSERT_TRUE(r.valid) << r.reason;
-  // conventions.md's anchor for this gait: abs(x) = 0.1747 L per cycle, S = 0.690,
-  // eta = 0.253 (the example's wave sends it towards -x).
-  EXPECT_NEAR(std::abs(r.truth_displacement), 0.1747, 0.01 * 0.1747);
-  EXPECT_NEAR(std::abs(r.displacement), 0.1747, 0.02 * 0.1747);
+  // The physics notes' anchor for this gait: abs(x) = 0.1747 L per cycle, S = 0.690,
+  // eta = 0.253 (the example's wave sends it towards -x). The anchor is the cycle from phase 0;
+  // a trial averages over every start phase, and the body's heading swings through the cycle,
+  // so the chord along the start heading is up to 2 % shorter away from phase 0.
+  EXPECT_NEAR(std::abs(r.truth_displacement), 0.1747, 0.03 * 0.1747);
+  EXPECT_LE(std::abs(r.truth_displacement), 0.1747 * 1.002);
+  // Truth and camera measured the same way: what is left is the camera's and tracker's error.
+  EXPECT_NEAR(r.displacement, r.truth_displacement, 0.01 * std::abs(r.truth_displacement));
+  EXPECT_NEAR(std::abs(r.displacement), 0.1747, 0.03 * 0.1747);
   EXPECT_NEAR(r.cost, 0.690, 0.03 * 0.690);
   EXPECT_NEAR(std::abs(r.efficiency), 0.253, 0.04 * 0.253);
   // A steady gait: each measured cycle on its own is the anchor too (the trial's spread).

@@ -6,9 +6,14 @@
 #include <optional>
 
 #include "swimbench/bench/trial/trial_measurement.hpp"
+#include "swimbench/vision/cycle_analysis.hpp"
 
 namespace swimbench::bench {
 namespace {
+
+// The longest gap between two of the plant's poses that is bridged (its truth comes at the
+// physics or the status rate, far more often).
+constexpr double kTruthGap = 0.1;
 
 // The plan's phases, in cycles from the start.
 struct Schedule {
@@ -65,9 +70,7 @@ class Sequence {
     std::vector<double> truth_power;
     if (const auto truth = rig_.truth()) {
       truth_power = truth->actuator_power;
-      if (truth->t >= t0_ + static_cast<double>(boundaries_.size()) * spec_.period_s &&
-          static_cast<int>(boundaries_.size()) <= spec_.measure_cycles)
-        boundaries_.push_back(truth->pose);
+      keep_truth(*truth);
       if (truth->wall_clearance < 0.5 * host_.wall_margin)
         return abort(
             r, std::string(kReachedWall) + " (" + std::to_string(truth->wall_clearance) + " m)",
@@ -81,13 +84,12 @@ class Sequence {
 
   void finish(TrialResult& r, const optimizer::FluidModel& model_fluid) {
     rig_.send(std::vector<double>(static_cast<std::size_t>(host_.map.actuators()), 0.0));
-    double truth = 0.0;
-    for (std::size_t k = 1; k < boundaries_.size(); ++k)
-      truth += (boundaries_[k - 1].inverse() * boundaries_[k]).x();
-    // No truth (the tank), or too little of it: not a number rather than a wrong one.
-    r.truth_displacement = boundaries_.size() > 1 ? truth / host_.body_length /
-                                                        static_cast<double>(boundaries_.size() - 1)
-                                                  : std::nan("");
+    // The plant's poses measured as the frames are (every start phase of the first cycle): a
+    // yawing gait's displacement along the start heading depends on the start phase. No truth
+    // (the tank), or too little of it: not a number rather than a wrong one.
+    const vision::CycleDisplacement truth =
+        vision::displacement_per_cycle_over_phases(truth_track_, spec_.period_s, t0_, kTruthGap);
+    r.truth_displacement = truth.valid ? truth.x / host_.body_length : std::nan("");
     std::stable_sort(
         tracked_.begin(), tracked_.end(),
         [](const vision::TrackedFrame& a, const vision::TrackedFrame& b) { return a.t < b.t; });
@@ -176,6 +178,18 @@ class Sequence {
     return false;
   }
 
+  // The plant's pose over the tracked window, as a frame that is always valid.
+  void keep_truth(const RigTruth& truth) {
+    if (truth.t < t0_ || truth.t >= plan_.tracked_end * spec_.period_s) return;
+    if (!truth_track_.empty() && truth.t <= truth_track_.back().t) return;
+    vision::TrackedFrame f;
+    f.valid = true;
+    f.t = truth.t;
+    f.body.centre = {truth.pose.x(), truth.pose.y()};
+    f.body.heading = truth.pose.theta();
+    truth_track_.push_back(std::move(f));
+  }
+
   bool take_frames(TrialResult& r) {
     std::vector<vision::TrackedFrame> frames = rig_.take_frames();
     if (!frames.empty() && heard_) heard_ = rig_.clock();
@@ -214,7 +228,7 @@ class Sequence {
   const double t0_;  // the first measured cycle's start on the rig's clock
   double next_command_ = 0.0;
   std::vector<vision::TrackedFrame> tracked_;
-  std::vector<optimizer::SE2> boundaries_;
+  std::vector<vision::TrackedFrame> truth_track_;
   int lost_in_a_row_ = 0;
   std::optional<double> heard_;  // when a frame last came, once frames were wanted
   bool wanted_ = false;
