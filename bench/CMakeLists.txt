@@ -16,6 +16,7 @@ add_library(swimbench_cli STATIC
   src/nodes/actuate_node.cpp
   src/cli/actuate_command.cpp
   src/nodes/gait_plan_message.cpp
+  src/nodes/lcm_states.cpp
   src/nodes/launcher.cpp
   src/nodes/launch_file.cpp
   src/cli/launch_command.cpp

@@ -3,8 +3,11 @@
 
     scripts/decode_lcm_log.py --types build/release/lcmtypes/python session.lcm [--channel PLANT_TRUTH]
 
-Prints one JSON object per event: {"channel", "timestamp", "type", "fields"} (large byte arrays,
-such as camera images, are summarised by their length). The log format is LCM's event log:
+Prints one JSON object per event: {"channel", "timestamp", "type", "fields", "names"} (large byte
+arrays, such as camera images, are summarised by their length). A field that holds one of a closed
+set of values has constants named after it (client_state: CLIENT_STATE_STREAMING, ...); "names"
+gives each such field's value by its constant's name with the prefix dropped ("STREAMING"), or
+"unknown (N)" for a value no constant names. The log format is LCM's event log:
 big-endian sync word 0xEDA1DA01, event number (int64), timestamp in microseconds (int64),
 channel length (int32), data length (int32), channel, data. Messages whose fingerprint matches
 no known type are reported as unknown, not guessed.
@@ -60,6 +63,20 @@ def fields(msg):
     return out
 
 
+def names(msg):
+    out = {}
+    constants = [c for c in dir(type(msg)) if c.isupper()]
+    for name in msg.__slots__:
+        value = getattr(msg, name)
+        prefix = name.upper() + "_"
+        mine = [c for c in constants if c.startswith(prefix)]
+        if isinstance(value, bool) or not isinstance(value, int) or not mine:
+            continue
+        known = [c[len(prefix):] for c in mine if getattr(type(msg), c) == value]
+        out[name] = known[0] if known else "unknown (%d)" % value
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--types", required=True, help="folder holding the generated swimbench_lcm package")
@@ -76,7 +93,8 @@ def main():
                 print(json.dumps({"channel": channel, "timestamp": utime, "type": "unknown"}))
                 continue
             msg = cls.decode(data)
-            print(json.dumps({"channel": channel, "timestamp": utime, "type": cls.__name__, "fields": fields(msg)}))
+            print(json.dumps({"channel": channel, "timestamp": utime, "type": cls.__name__, "fields": fields(msg),
+                              "names": names(msg)}))
 
 
 if __name__ == "__main__":

@@ -28,7 +28,7 @@ SAFE_WITHIN = {"actuate": 0.3, "run": 0.3, "track": 6.0}
 
 
 def safe(fields):
-    return fields["controller_state"] != "operational" or all(
+    return fields["controller_state"] != "OPERATIONAL" or all(
         abs(u) <= 1e-6 for u in fields["setpoint"])
 
 
@@ -41,7 +41,7 @@ def seconds_to_safe(d, killed_at_us):
     for line in open(path):
         e = json.loads(line)
         if e.get("channel") == "PLANT_TRUTH" and "fields" in e:
-            events.append((e["timestamp"], safe(e["fields"])))
+            events.append((e["timestamp"], safe({**e["fields"], **e.get("names", {})})))
     after = [(t, s) for t, s in events if t >= killed_at_us]
     for i, (t, s) in enumerate(after):
         if s and all(s2 for t2, s2 in after[i:] if t2 <= t + 100000):

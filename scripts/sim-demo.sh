@@ -29,10 +29,10 @@ python3 scripts/decode_lcm_log.py --types "$build/lcmtypes/python" "$dir/session
 python3 - "$dir/events.jsonl" <<'PY'
 import json, math, sys
 ev = [json.loads(l) for l in open(sys.argv[1])]
-truth = [e["fields"] for e in ev if e["channel"] == "PLANT_TRUTH"]
-status = [e["fields"] for e in ev if e["channel"] == "ACTUATOR_STATUS"]
+truth = [{**e["fields"], **e["names"]} for e in ev if e["channel"] == "PLANT_TRUTH"]
+status = [{**e["fields"], **e["names"]} for e in ev if e["channel"] == "ACTUATOR_STATUS"]
 cams = sum(1 for e in ev if e["channel"] == "CAMERA")
-swim = [t for t in truth if t["controller_state"] == "operational"]
+swim = [t for t in truth if t["controller_state"] == "OPERATIONAL"]
 print("messages: %d camera frames, %d truth, %d actuator status" % (cams, len(truth), len(status)))
 if swim:
     a, b = swim[0], swim[-1]

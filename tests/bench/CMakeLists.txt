@@ -8,7 +8,7 @@ add_dependencies(vision_cli_tests swimbench)
 target_link_libraries(vision_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 swimbench_test(plant_tests integration plant_test.cpp)
 target_link_libraries(plant_tests PRIVATE swimbench::plant)
-swimbench_test(lcm_types_tests unit lcm_types_test.cpp)
+swimbench_test(lcm_types_tests unit lcm_types_test.cpp lcm_states_test.cpp)
 target_link_libraries(lcm_types_tests PRIVATE swimbench::lcmtypes)
 # The plant node with LCM in a private network namespace (needs root for unshare -n).
 add_test(NAME plant_node_lcm

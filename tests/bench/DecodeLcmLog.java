@@ -44,9 +44,36 @@ public final class DecodeLcmLog {
         out.append(": ");
         value(out, f.get(message));
       }
+      out.append("}, \"names\": {");
+      names(out, type, message);
       System.out.println(out.append("}}"));
     }
     log.close();
+  }
+
+  // A closed set's value by its constant's name, as the Python decoder gives it: the constants
+  // named FIELD_VALUE beside an integer field.
+  static void names(StringBuilder out, Class<?> type, Object message) throws Exception {
+    boolean first = true;
+    for (Field f : type.getFields()) {
+      Object v = f.get(message);
+      if (Modifier.isStatic(f.getModifiers()) || !(v instanceof Byte || v instanceof Short
+          || v instanceof Integer || v instanceof Long)) continue;
+      String prefix = f.getName().toUpperCase() + "_", name = null;
+      boolean constants = false;
+      for (Field c : type.getFields()) {
+        if (!Modifier.isStatic(c.getModifiers()) || !c.getName().startsWith(prefix)) continue;
+        constants = true;
+        if (name == null && ((Number) c.get(null)).longValue() == ((Number) v).longValue())
+          name = c.getName().substring(prefix.length());
+      }
+      if (!constants) continue;
+      if (!first) out.append(", ");
+      first = false;
+      quote(out, f.getName());
+      out.append(": ");
+      quote(out, name != null ? name : "unknown (" + v + ")");
+    }
   }
 
   static long fingerprint(byte[] data) throws Exception {

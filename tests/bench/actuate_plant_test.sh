@@ -51,19 +51,19 @@ PY
 import json, math, sys
 ev = [json.loads(l) for l in open(sys.argv[1])]
 killed, run = int(sys.argv[2]), sys.argv[3]
-truth = [e["fields"] for e in ev if e["channel"] == "PLANT_TRUTH"]
-status = [e["fields"] for e in ev if e["channel"] == "ACTUATOR_STATUS"]
+truth = [{**e["fields"], **e["names"]} for e in ev if e["channel"] == "PLANT_TRUTH"]
+status = [{**e["fields"], **e["names"]} for e in ev if e["channel"] == "ACTUATOR_STATUS"]
 fail = []
 before = [t for t in truth if t["utime"] < killed]
 after = [t for t in truth if t["utime"] >= killed]
-if not before or before[-1]["controller_state"] != "operational":
+if not before or before[-1]["controller_state"] != "OPERATIONAL":
     fail.append("controller not operational before the kill: %s" % (before[-1]["controller_state"] if before else "no truth"))
-swim = [t for t in before if t["controller_state"] == "operational"]
+swim = [t for t in before if t["controller_state"] == "OPERATIONAL"]
 if swim:
     d = math.hypot(swim[-1]["pose"][0] - swim[0]["pose"][0], swim[-1]["pose"][1] - swim[0]["pose"][1])
     print("run %s: swam %.3f m in %.1f s under the plan" % (run, d, (swim[-1]["utime"] - swim[0]["utime"]) / 1e6))
     if d < 0.05: fail.append("swam only %.3f m" % d)
-stopped = [t for t in after if t["controller_state"] == "stopped"]
+stopped = [t for t in after if t["controller_state"] == "STOPPED"]
 if not stopped:
     fail.append("never vented after the kill")
 else:
@@ -73,7 +73,7 @@ else:
     if abs(stopped[-1]["setpoint"][0]) > 0 or abs(stopped[-1]["setpoint"][1]) > 0: fail.append("setpoints not safe after the vent")
 if not status or max(s["commands_rejected"] for s in status) < 2:
     fail.append("malformed ACTUATOR_COMMANDs not refused and counted: %s" % (status[-1]["commands_rejected"] if status else "no status"))
-if status and not any(s["plan_id"] == int(run) and s["client_state"] == "streaming" for s in status):
+if status and not any(s["plan_id"] == int(run) and s["client_state"] == "STREAMING" for s in status):
     fail.append("ACTUATOR_STATUS never showed the plan streaming")
 print("\n".join(fail) if fail else "run %s PASS" % run)
 sys.exit(1 if fail else 0)

@@ -54,6 +54,7 @@ TEST(GaitPlanMessage, RoundTripAndEveryBadFieldRefused) {
   const auto m = to_message(p, 42);
   EXPECT_EQ(m.mode_points, 10);
   EXPECT_EQ(m.gait_points, 6);
+  EXPECT_EQ(m.direction, swimbench_lcm::gait_plan_t::DIRECTION_X);
   GaitPlan q;
   ASSERT_EQ(from_message(m, q), "");
   EXPECT_EQ(q.id, 3);
@@ -68,7 +69,10 @@ TEST(GaitPlanMessage, RoundTripAndEveryBadFieldRefused) {
   };
   EXPECT_EQ(bad([](auto& x) { x.period_s = 0; }), "period_s must be 0.05..600 s");
   EXPECT_EQ(bad([](auto& x) { x.mode_count = 11; }), "mode_count must be 1..10");
-  EXPECT_EQ(bad([](auto& x) { x.direction = "z"; }), "direction must be x, y or theta");
+  EXPECT_EQ(bad([](auto& x) { x.direction = 3; }),
+            "direction must be DIRECTION_X, _Y or _THETA (0..2), not 3");
+  EXPECT_EQ(bad([](auto& x) { x.direction = -1; }),
+            "direction must be DIRECTION_X, _Y or _THETA (0..2), not -1");
   EXPECT_EQ(bad([](auto& x) { x.gait[0][1] = std::nan(""); }),
             "gait control points must be finite, |v| <= 1000");
   EXPECT_EQ(bad([](auto& x) { x.modes[1][0] = 1e9; }),
@@ -77,6 +81,15 @@ TEST(GaitPlanMessage, RoundTripAndEveryBadFieldRefused) {
   GaitPlan joint;
   joint.modes = {ShapeMode::joint(0.5)};
   EXPECT_THROW(to_message(joint, 0), std::invalid_argument);
+  // The direction travels as its constant and comes back as the gait file's word.
+  GaitPlan turning = p;
+  turning.direction = "theta";
+  const auto t = to_message(turning, 0);
+  EXPECT_EQ(t.direction, swimbench_lcm::gait_plan_t::DIRECTION_THETA);
+  ASSERT_EQ(from_message(t, q), "");
+  EXPECT_EQ(q.direction, "theta");
+  turning.direction = "z";
+  EXPECT_THROW(to_message(turning, 0), std::invalid_argument);
 }
 
 }  // namespace

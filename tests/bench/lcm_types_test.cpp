@@ -25,7 +25,7 @@ swimbench_lcm::gait_plan_t plan() {
   p.plan_id = 7;
   p.period_s = 2.0;
   p.cycles = 5;
-  p.direction = "x";
+  p.direction = swimbench_lcm::gait_plan_t::DIRECTION_X;
   p.mode_count = 2;
   p.mode_points = 3;
   p.modes = {{1, 2, 3}, {4, 5, 6}};
@@ -41,7 +41,7 @@ TEST(LcmTypes, RoundTripKeepsEveryField) {
   swimbench_lcm::gait_plan_t q;
   ASSERT_EQ(q.decode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
   EXPECT_EQ(q.plan_id, 7);
-  EXPECT_EQ(q.direction, "x");
+  EXPECT_EQ(q.direction, swimbench_lcm::gait_plan_t::DIRECTION_X);
   EXPECT_EQ(q.modes[1][2], 6);
   EXPECT_EQ(q.gait[1][3], -0.4);
 }

@@ -86,14 +86,14 @@ if not click:
     print("FAIL: the page never clicked the e-stop"); sys.exit(1)
 truth = [json.loads(l) for l in open(sys.argv[2])]
 before = [t for t in truth if t["fields"]["utime"] < click]
-if not before or before[-1]["fields"]["controller_state"] != "operational":
+if not before or before[-1]["names"]["controller_state"] != "OPERATIONAL":
     print("FAIL: the plant was not operational before the click"); sys.exit(1)
-after = [t for t in truth if t["fields"]["utime"] >= click and t["fields"]["controller_state"] == "stopped"]
+after = [t for t in truth if t["fields"]["utime"] >= click and t["names"]["controller_state"] == "STOPPED"]
 if not after:
     print("FAIL: no PLANT_TRUTH after the click says the controller stopped"); sys.exit(1)
 latency_ms = (after[0]["fields"]["utime"] - click) / 1000
 print(f"e-stop click to a stopped controller in PLANT_TRUTH: {latency_ms:.1f} ms "
-      f"(vent reason: {after[0]['fields']['vent_reason']})")
+      f"(vent reason: {after[0]['names']['vent_reason']})")
 sys.exit(0 if latency_ms < 150 else 1)
 PY
 

@@ -40,13 +40,13 @@ esac
 python3 "$decoder" --types "$types" "$dir/session.lcm" > "$dir/events.jsonl"
 python3 - "$dir/events.jsonl" <<'PY'
 import json, sys
-st = [json.loads(l)["fields"] for l in open(sys.argv[1]) if json.loads(l)["channel"] == "ACTUATOR_STATUS"]
+st = [{**e["fields"], **e["names"]} for e in map(json.loads, open(sys.argv[1])) if e["channel"] == "ACTUATOR_STATUS"]
 refused = max((s["commands_refused_other_source"] for s in st), default=0)
 commanders = sorted({s["commander"] for s in st})
 print("commanders seen:", commanders, "refused:", refused)
 if refused < 1: sys.exit("FAIL: nothing refused")
 if not any(c.startswith("swimbench plan ") for c in commanders): sys.exit("FAIL: the plan was not the commander")
 if any(c.startswith("swimbench run ") for c in commanders): sys.exit("FAIL: the run took the node over")
-if any(s["client_state"] == "e-stopped" for s in st): sys.exit("FAIL: the refused trial e-stopped the robot")
+if any(s["client_state"] == "ESTOPPED" for s in st): sys.exit("FAIL: the refused trial e-stopped the robot")
 print("PASS")
 PY

@@ -30,7 +30,7 @@ ev = [json.loads(l) for l in open(sys.argv[1])]
 by = {}
 for e in ev:
     by.setdefault(e["channel"], []).append(e)
-truth = [e["fields"] for e in by.get("PLANT_TRUTH", [])]
+truth = [{**e["fields"], **e["names"]} for e in by.get("PLANT_TRUTH", [])]
 cams = [e["fields"] for e in by.get("CAMERA", [])]
 status = by.get("NODE_STATUS", [])
 fail = []
@@ -40,8 +40,8 @@ if cams and (cams[0]["width"], cams[0]["height"], cams[0]["pixel_format"], cams[
     fail.append("camera frame format %r" % ((cams[0]["width"], cams[0]["height"], cams[0]["pixel_format"]),))
 if len(truth) != len(cams): fail.append("truth %d != camera %d" % (len(truth), len(cams)))
 states = [t["controller_state"] for t in truth]
-if "operational" not in states: fail.append("never operational")
-if not states or states[-1] != "stopped" or truth[-1]["vent_reason"] != "host heartbeat lost":
+if "OPERATIONAL" not in states: fail.append("never operational")
+if not states or states[-1] != "STOPPED" or truth[-1]["vent_reason"] != "HOST_HEARTBEAT_LOST":
     fail.append("did not vent after the host went: %s / %s" % (states[-1:], truth[-1]["vent_reason"] if truth else None))
 if not 3 <= len(status) <= 5: fail.append("node status %d times in 4 s" % len(status))
 # The node's own reading of its resident memory: a running process holds megabytes, not bytes

@@ -19,6 +19,7 @@
 #include "../plant/yaml_reader.hpp"
 #include "actuator_command_message.hpp"
 #include "gait_plan_message.hpp"
+#include "lcm_states.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/actuate_node.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
@@ -134,10 +135,10 @@ class Actuate {
     swimbench_lcm::actuator_status_t s;
     s.utime = static_cast<std::int64_t>(drv::realtime_now_us());
     s.plan_id = plan_ ? plan_->id : -1;
-    s.client_state = drv::describe(client_.state());
-    s.fault = drv::describe(h.fault);
-    s.node_state = drv::describe(h.node_state);
-    s.vent_reason = drv::describe(h.node_reason);
+    s.client_state = lcm_client_state(client_.state());
+    s.fault = lcm_fault(h.fault);
+    s.node_state = lcm_node_state(h.node_state);
+    s.vent_reason = lcm_vent_reason(h.node_reason);
     s.node_heartbeat_lost = h.node_heartbeat_lost;
     s.status_stale = h.status_stale;
     s.count = static_cast<std::int16_t>(config_.client.protocol.channels);

@@ -4,6 +4,22 @@
 #include <stdexcept>
 
 namespace swimbench::bench {
+namespace {
+
+// The gait file's direction words in the order of gait_plan_t's DIRECTION_ constants.
+constexpr const char* kDirections[] = {"x", "y", "theta"};
+static_assert(swimbench_lcm::gait_plan_t::DIRECTION_X == 0 &&
+                  swimbench_lcm::gait_plan_t::DIRECTION_Y == 1 &&
+                  swimbench_lcm::gait_plan_t::DIRECTION_THETA == 2,
+              "kDirections follows the DIRECTION_ constants");
+
+std::int8_t direction_constant(const std::string& word) {
+  for (std::size_t i = 0; i < std::size(kDirections); ++i)
+    if (word == kDirections[i]) return static_cast<std::int8_t>(i);
+  throw std::invalid_argument("direction must be x, y or theta, not \"" + word + "\"");
+}
+
+}  // namespace
 
 swimbench_lcm::gait_plan_t to_message(const GaitPlan& plan, std::int64_t utime) {
   swimbench_lcm::gait_plan_t m;
@@ -11,7 +27,7 @@ swimbench_lcm::gait_plan_t to_message(const GaitPlan& plan, std::int64_t utime) 
   m.plan_id = plan.id;
   m.period_s = plan.period_s;
   m.cycles = plan.cycles;
-  m.direction = plan.direction;
+  m.direction = direction_constant(plan.direction);
   m.mode_count = static_cast<std::int16_t>(plan.modes.size());
   m.mode_points = 10;
   for (const auto& mode : plan.modes) {
@@ -45,8 +61,8 @@ std::string from_message(const swimbench_lcm::gait_plan_t& m, GaitPlan& plan) {
   if (m.gait_points < 3 || m.gait_points > 100) return "gait_points must be 3..100";
   if (!(m.period_s >= 0.05 && m.period_s <= 600)) return "period_s must be 0.05..600 s";
   if (m.cycles < 0) return "cycles must be >= 0";
-  if (m.direction != "x" && m.direction != "y" && m.direction != "theta")
-    return "direction must be x, y or theta";
+  if (m.direction < 0 || m.direction >= static_cast<std::int8_t>(std::size(kDirections)))
+    return "direction must be DIRECTION_X, _Y or _THETA (0..2), not " + std::to_string(m.direction);
   for (const auto& row : m.modes) {
     for (double v : row) {
       if (!std::isfinite(v) || std::abs(v) > 1000)
@@ -63,7 +79,7 @@ std::string from_message(const swimbench_lcm::gait_plan_t& m, GaitPlan& plan) {
   p.id = m.plan_id;
   p.period_s = m.period_s;
   p.cycles = m.cycles;
-  p.direction = m.direction;
+  p.direction = kDirections[m.direction];
   for (const auto& row : m.modes) p.modes.push_back(optimizer::ShapeMode::spline(row));
   p.gait = optimizer::Gait(m.gait);
   plan = std::move(p);

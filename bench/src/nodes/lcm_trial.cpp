@@ -17,6 +17,7 @@
 #include <swimbench_lcm/trial_result_t.hpp>
 
 #include "body_state_message.hpp"
+#include "lcm_states.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/plant/actuator_map.hpp"
@@ -76,8 +77,8 @@ LcmTrialRunner::~LcmTrialRunner() = default;
 
 namespace {
 
-// ACTUATOR_STATUS.client_state of a client that streams setpoints, in the driver's own words.
-const std::string kStreaming = drv::describe(drv::ClientState::kStreaming);
+// ACTUATOR_STATUS.client_state of a client that streams setpoints.
+constexpr std::int8_t kStreaming = swimbench_lcm::actuator_status_t::CLIENT_STATE_STREAMING;
 
 static_assert(
     static_cast<int>(TrialPhase::kRampIn) == swimbench_lcm::trial_progress_t::RAMP_IN &&
@@ -113,7 +114,9 @@ class LcmRig : public TrialRig {
         // A status that says streaming but is old is a node that went silent.
         const bool silent = !s_.status || s_.status->client_state == kStreaming;
         return "the actuate node is not streaming to the robot (" +
-               (silent ? std::string("no recent ACTUATOR_STATUS") : s_.status->client_state) + ")";
+               (silent ? std::string("no recent ACTUATOR_STATUS")
+                       : client_state_name(s_.status->client_state)) +
+               ")";
       }
       s_.pump(20);
     }
@@ -166,7 +169,7 @@ class LcmRig : public TrialRig {
       return "lost heartbeat: no ACTUATOR_STATUS from the actuate node for 0.5 s";
     if (s_.status->client_state != kStreaming)
       return "actuator fault or lost heartbeat: the client left streaming (" +
-             s_.status->client_state + ", " + s_.status->fault + ")";
+             client_state_name(s_.status->client_state) + ", " + fault_name(s_.status->fault) + ")";
     return "";
   }
   void want_frames(bool) override {}

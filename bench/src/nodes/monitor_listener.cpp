@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lcm_states.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/lcm_frame_source.hpp"
@@ -27,8 +28,17 @@ void take(RigState& s, const lt::node_status_t& m) {
 
 void take(RigState& s, const lt::actuator_status_t& m) {
   ActuatorsSeen& a = s.actuators;
-  a = {m.utime,      m.plan_id,     m.magnitude_clamps, m.slew_clamps, m.client_state, m.fault,
-       m.node_state, m.vent_reason, m.commander,        m.sent,        m.measured};
+  a = {m.utime,
+       m.plan_id,
+       m.magnitude_clamps,
+       m.slew_clamps,
+       client_state_name(m.client_state),
+       fault_name(m.fault),
+       node_state_name(m.node_state),
+       vent_reason_name(m.vent_reason),
+       m.commander,
+       m.sent,
+       m.measured};
 }
 
 void take(RigState& s, const lt::body_state_t& m) {

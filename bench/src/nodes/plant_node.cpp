@@ -22,6 +22,7 @@
 #include <swimbench_lcm/plant_truth_t.hpp>
 #include <thread>
 
+#include "lcm_states.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
@@ -199,8 +200,8 @@ swimbench_lcm::plant_truth_t truth_message(const SimulatedPlant& plant, const Pl
   tm.actuator_moment = t.actuator_moment;
   tm.actuator_power = t.actuator_power;
   tm.body_finite = t.body_finite;
-  tm.controller_state = drv::describe(plant.controller().state());
-  tm.vent_reason = drv::describe(plant.controller().vent_reason());
+  tm.controller_state = lcm_node_state(plant.controller().state());
+  tm.vent_reason = lcm_vent_reason(plant.controller().vent_reason());
   const auto backbone = plant.body().backbone(50);
   tm.points = 50;
   for (const auto& p : backbone) {

@@ -24,7 +24,7 @@ def chunk(kind, message):
 
 plan = gait_plan_t()
 plan.utime, plan.plan_id, plan.source, plan.period_s, plan.cycles = 1, 7, "seed 1", 1.0, 3
-plan.direction, plan.mode_count, plan.mode_points, plan.gait_points = "x", 2, 4, 3
+plan.direction, plan.mode_count, plan.mode_points, plan.gait_points = gait_plan_t.DIRECTION_X, 2, 4, 3
 plan.modes = [[1.0, 2.0, 2.0, 1.0], [0.5, -1.0, 1.0, -0.5]]
 plan.gait = [[0.5, -0.25, -0.25], [0.0, 0.4, -0.4]]
 
