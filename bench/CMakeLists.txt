@@ -17,6 +17,7 @@ add_library(swimbench_cli STATIC
   src/cli/actuate_command.cpp
   src/nodes/gait_plan_message.cpp
   src/nodes/lcm_states.cpp
+  src/nodes/realtime_scheduling.cpp
   src/nodes/launcher.cpp
   src/nodes/launch_file.cpp
   src/cli/launch_command.cpp

@@ -8,7 +8,8 @@
 # VIEWER browser: headless Chromium pages (needs tests/bench/browser/node_modules, from
 # scripts/install-deps.sh); http: scripts/monitor_viewer.py, the page's own requests without a
 # browser, as a page on another machine costs the rig.
-# MAX_FPS=F: the monitor with --max-fps F.
+# MAX_FPS=F: the monitor with --max-fps F. RT=P: the actuate node with --realtime-priority P
+# (SCHED_FIFO; needs root).
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
   exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
@@ -28,7 +29,7 @@ for watchers in 0 "$browsers"; do
   "$build/swimbench" plant --can udp:127.0.0.1:29801@29800 --config examples/plant.yaml \
     --write-calibration "$dir/cal.yaml" --seconds $((seconds + 6)) 2> "$dir/plant.err" &
   "$build/swimbench" actuate --can udp:127.0.0.1:29800@29801 --config examples/actuate.yaml \
-    --seconds $((seconds + 6)) 2> "$dir/actuate.err" &
+    --seconds $((seconds + 6)) ${RT:+--realtime-priority "$RT"} 2> "$dir/actuate.err" &
   sleep 0.8
   "$build/swimbench" track lcm:CAMERA --calib "$dir/cal.yaml" --publish BODY_STATE --out /dev/null \
     2> "$dir/track.err" &

@@ -73,6 +73,10 @@ add_test(NAME estop_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estop_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(estop_lcm PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME actuate_realtime
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/actuate_realtime_test.sh $<TARGET_FILE:swimbench>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(actuate_realtime PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE)
 add_test(NAME timeline_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timeline_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)

@@ -24,6 +24,10 @@ void add_actuate_command(CLI::App& app, int& status) {
       ->required();
   c->add_option("--lcm-url", o->lcm_url, "LCM provider (default: LCM_DEFAULT_URL)");
   c->add_option("--seconds", o->seconds, "stop after S seconds")->check(CLI::PositiveNumber);
+  c->add_option("--realtime-priority", o->realtime_priority,
+                "run the control loop under SCHED_FIFO at this priority, its memory locked "
+                "(1-99; needs root, CAP_SYS_NICE or ulimit -r)")
+      ->check(CLI::Range(1, 99));
   add_node_log_options(c);
   add_channel_prefix_option(c);
   c->callback([o, &status] {

@@ -21,6 +21,7 @@
 #include "gait_plan_message.hpp"
 #include "lcm_states.hpp"
 #include "node_support.hpp"
+#include "realtime_scheduling.hpp"
 #include "swimbench/bench/nodes/actuate_node.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/bench/nodes/node_log.hpp"
@@ -204,6 +205,20 @@ class Actuate {
   long unlogged_changes_ = 0;
 };
 
+// Asked for and refused, the node does not start: a loop the lab believes real-time is not
+// quietly left to the normal scheduler.
+bool control_loop_in_realtime(int priority) {
+  const node::RealtimeResult rt = node::enter_realtime(priority);
+  if (!rt.scheduled) {
+    node::error() << "swimbench actuate: " << rt.problem << "\n";
+    return false;
+  }
+  if (!rt.problem.empty()) node::warn() << "swimbench actuate: " << rt.problem << "\n";
+  node::info() << "swimbench actuate: control loop under SCHED_FIFO at priority " << priority
+               << "\n";
+  return true;
+}
+
 }  // namespace
 
 int run_actuate(const ActuateOptions& o) {
@@ -245,6 +260,7 @@ int run_actuate(const ActuateOptions& o) {
       });
   bool estopped = false;
   node::prepare_process();
+  if (o.realtime_priority > 0 && !control_loop_in_realtime(o.realtime_priority)) return 1;
   const std::uint64_t start = drv::monotonic_now_us();
   std::uint64_t next_status = start, next_node_status = start;
   a.client_.enable(start);

@@ -9,6 +9,7 @@ namespace swimbench::bench {
 struct ActuateOptions {
   std::string can, config, lcm_url;
   double seconds = 0;
+  int realtime_priority = 0;  // SCHED_FIFO priority of the control loop; 0: the normal scheduler
 };
 
 struct PlanOptions {
