@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 # needs no image I/O, and swimbench-imaging, those that read, write or show images.
 add_library(swimbench_cli STATIC
   src/cli/command_line.cpp
+  src/cli/child_process.cpp
   src/cli/imaging_commands.cpp
   src/cli/can_command.cpp
   src/cli/evaluate_command.cpp

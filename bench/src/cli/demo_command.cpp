@@ -8,11 +8,8 @@
 // network namespace of its own with a multicast route on loopback, so that nothing leaves the
 // machine and no route needs configuring.
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fcntl.h>
 
 #include <cerrno>
 #include <chrono>
@@ -23,12 +20,11 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "optimize_support.hpp"
 #include "run_support.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/imaging_commands.hpp"
-
-extern char** environ;
 
 namespace swimbench::bench {
 namespace {
@@ -56,20 +52,7 @@ class NodeProcesses {
     for (pid_t p : pids_) ::waitpid(p, nullptr, 0);
   }
   void start(const std::vector<std::string>& args, const fs::path& log) {
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
-    posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0)
-      throw std::runtime_error("cannot start " + args[1] + " (" + std::strerror(rc) + ")");
-    pids_.push_back(pid);
+    pids_.push_back(start_child(args, log.string()));
   }
   bool all_alive() const {
     for (pid_t p : pids_)

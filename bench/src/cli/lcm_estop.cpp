@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <swimbench_lcm/estop_t.hpp>
 
+#include "../nodes/estop_message.hpp"
 #include "../nodes/node_support.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
 #include "swimbench/drivers/can_transport.hpp"
@@ -44,11 +45,7 @@ std::string LcmEstopListener::poll() {
 int publish_estop(const std::string& url, const std::string& source, const std::string& reason) {
   lcm::LCM lcm(url);
   if (!lcm.good()) return 1;
-  swimbench_lcm::estop_t m;
-  m.utime = static_cast<std::int64_t>(drivers::realtime_now_us());
-  m.source = source;
-  m.reason = reason;
-  return lcm.publish(node::channel("ESTOP"), &m) == 0 ? 0 : 1;
+  return node::publish_estop(lcm.getUnderlyingLCM(), source, reason) ? 0 : 1;
 }
 
 }  // namespace swimbench::bench

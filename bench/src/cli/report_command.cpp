@@ -2,8 +2,6 @@
 // experiment (figures embedded as PNG data, also written to DIR/figures/ or TO/figures/), read
 // from the trial store and the summary alone, so it can be made again at any time, also of a
 // stopped or read-only experiment.
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,6 +20,7 @@
 #include "../figures/figure_html.hpp"
 #include "../figures/interactive_charts.hpp"
 #include "../figures/next_build_section.hpp"
+#include "child_process.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/imaging_commands.hpp"
 #include "swimbench/bench/plant/plant_config.hpp"
@@ -30,29 +29,17 @@
 #include "swimbench/bench/trial/trial_store.hpp"
 #include "swimbench/optimizer/gait_file.hpp"
 
-extern char** environ;
-
 namespace swimbench::bench {
 namespace {
 
 // Runs a program found on PATH with its output discarded; its exit status, or -1 if it could not
 // start or did not exit normally.
 int run_quietly(const std::vector<std::string>& args) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  try {
+    return wait_child(start_child(args, "/dev/null"));
+  } catch (const std::runtime_error&) {
+    return -1;
   }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // A file: URL for an absolute path, with the bytes a URL cannot carry as they are escaped.

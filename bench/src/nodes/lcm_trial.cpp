@@ -10,13 +10,13 @@
 #include <swimbench_lcm/actuator_command_t.hpp>
 #include <swimbench_lcm/actuator_status_t.hpp>
 #include <swimbench_lcm/body_state_t.hpp>
-#include <swimbench_lcm/estop_t.hpp>
 #include <swimbench_lcm/plant_reset_t.hpp>
 #include <swimbench_lcm/plant_truth_t.hpp>
 #include <swimbench_lcm/trial_progress_t.hpp>
 #include <swimbench_lcm/trial_result_t.hpp>
 
 #include "body_state_message.hpp"
+#include "estop_message.hpp"
 #include "lcm_states.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
@@ -196,11 +196,7 @@ class LcmRig : public TrialRig {
                                0.0));
       return;
     }
-    swimbench_lcm::estop_t e;
-    e.utime = static_cast<std::int64_t>(drv::realtime_now_us());
-    e.source = "swimbench run";
-    e.reason = why;
-    s_.lcm.publish(node::channel("ESTOP"), &e);
+    node::publish_estop(s_.lcm.getUnderlyingLCM(), "swimbench run", why);
   }
   // TRIAL_PROGRESS four times a second, and at once when a measured cycle completes.
   void report(const TrialSpec& spec, const TrialStanding& now) override {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "estop_message.hpp"
 #include "lcm_states.hpp"
 #include "node_support.hpp"
 #include "swimbench/bench/nodes/channel_prefix.hpp"
@@ -116,14 +117,7 @@ RigListener::~RigListener() {
 }
 
 bool RigListener::publish_estop(const std::string& source, const std::string& reason) {
-  lt::estop_t m;
-  m.utime = static_cast<std::int64_t>(drivers::realtime_now_us());
-  m.source = source;
-  m.reason = reason;
-  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  return lcm_publish(lcm_, node::channel("ESTOP").c_str(), buf.data(),
-                     static_cast<unsigned>(buf.size())) == 0;
+  return node::publish_estop(lcm_, source, reason);
 }
 
 void RigListener::status_loop() {
