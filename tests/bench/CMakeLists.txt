@@ -73,9 +73,16 @@ add_test(NAME estop_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estop_lcm_test.sh $<TARGET_FILE:swimbench>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(estop_lcm PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+# AddressSanitizer makes mlockall a no-op (it could not lock its shadow memory): the sanitizer
+# build's node is real-time but its pages are not locked.
+if(SWIMBENCH_SANITIZE)
+  set(SWIMBENCH_MEMORY_LOCKED unchecked)
+else()
+  set(SWIMBENCH_MEMORY_LOCKED locked)
+endif()
 add_test(NAME actuate_realtime
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/actuate_realtime_test.sh $<TARGET_FILE:swimbench>
-                 ${PROJECT_SOURCE_DIR}/examples)
+                 ${PROJECT_SOURCE_DIR}/examples ${SWIMBENCH_MEMORY_LOCKED})
 set_tests_properties(actuate_realtime PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE)
 add_test(NAME timeline_lcm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timeline_lcm_test.sh $<TARGET_FILE:swimbench>

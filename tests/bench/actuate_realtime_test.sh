@@ -5,12 +5,13 @@
 # operational: the loop still runs); without CAP_SYS_NICE and with no real-time limit the node
 # must refuse to start (exit 1, the reason on stderr) rather than run on the normal scheduler;
 # an out-of-range priority is bad input (exit 2).
-# Usage: actuate_realtime_test.sh SWIMBENCH EXAMPLES_DIR
+# Usage: actuate_realtime_test.sh SWIMBENCH EXAMPLES_DIR [locked|unchecked]
+# (unchecked: a sanitizer build, whose AddressSanitizer turns mlockall into a no-op)
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
   exec unshare -n env SWIMBENCH_IN_NETNS=1 bash "$0" "$@"
 fi
-swimbench=$1 examples=$2
+swimbench=$1 examples=$2 memory=${3:-locked}
 source "$(dirname "$0")/../../scripts/lcm-netns.sh"
 fail=0
 "$swimbench" plant --can udp:127.0.0.1:29951@29950 --config "$examples/plant.yaml" --seconds 4 \
@@ -25,7 +26,9 @@ read -r prio policy < <(sed 's/.*) //' "/proc/$actuate/stat" | awk '{ print $38,
 locked=$(awk '/^VmLck:/ { print $2 }' "/proc/$actuate/status")
 echo "actuate: policy $policy, priority $prio, $locked kB locked"
 [ "$policy" = 1 ] && [ "$prio" = 20 ] || { echo "FAIL: not SCHED_FIFO at 20"; fail=1; }
-[ "${locked:-0}" -gt 0 ] || { echo "FAIL: no memory locked"; fail=1; }
+if [ "$memory" = locked ]; then
+  [ "${locked:-0}" -gt 0 ] || { echo "FAIL: no memory locked"; fail=1; }
+fi
 wait "$actuate" || { echo "FAIL: actuate exited $?"; cat "$dir/actuate.err"; fail=1; }
 grep -q "control loop under SCHED_FIFO at priority 20" "$dir/actuate.err" ||
   { echo "FAIL: no word of the real-time loop"; cat "$dir/actuate.err"; fail=1; }
