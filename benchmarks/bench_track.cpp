@@ -2,20 +2,23 @@
 // prints a table; not a test):
 //   build/release/benchmarks/bench_track [--frames 10000] [--size 640x480] [--seed 1]
 //   build/release/benchmarks/bench_track --artefacts [--frames 3000] [--only TEXT]   one row per
-//     tank artefact (--only: the rows whose name contains TEXT)
+//     tank artefact (--only: the rows whose name contains TEXT; --estimated-background: the
+//     tracker given no background frame, as `swimbench track` without --background)
 // A travelling-wave swimmer (the paper's serpenoid amplitude) circles in the tank; frames carry a
 // lighting gradient, vignetting, noise, blur, perspective and lens distortion. Reports the centre
 // error (fraction of body length), curvature RMS error (fraction of peak curvature) on the
 // interior 90 % and at the ends, displacement-per-cycle error, head-tail flips, invalid frames,
 // and tracking time per frame on one core (rendering excluded). With --artefacts: the same swim
 // with each artefact of a real tank on alone, then all of them together (tank_artefacts.hpp),
-// and the frames that are valid but wrong (head and tail swapped, or the backbone off the body).
+// the frames that are valid but wrong (head and tail swapped, or the backbone off the body), and
+// the invalid ones by reason.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -54,13 +57,14 @@ CameraCalibration tank_camera(int w, int h, double ppm) {
 
 struct Stats {
   int frames = 0, invalid = 0, flips = 0, off_body = 0;
+  std::map<TrackFailure, int> why_invalid;
   std::vector<double> centre_err, kappa_interior, kappa_ends, latency_ms;
   double disp_err = NAN;
   int cycles = 0;
 };
 
 Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAppearance& body,
-           int frames, unsigned seed, double max_gap) {
+           int frames, unsigned seed, double max_gap, bool learned_background = true) {
   const double fps = 60.0;
   SyntheticSwimmer swimmer;
   swimmer.speed = 0.03;
@@ -69,7 +73,7 @@ Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAp
   TrackerOptions options;
   options.body_length = swimmer.length;
   BodyTracker tracker(cal, options);
-  tracker.set_background(render_background(cal, body, scene));
+  if (learned_background) tracker.set_background(render_background(cal, body, scene));
   FrameRenderer renderer(cal, body, scene, seed);
   Stats st;
   std::vector<TrackedFrame> tracked;
@@ -84,6 +88,7 @@ Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAp
     ++st.frames;
     if (!out.valid) {
       ++st.invalid;
+      ++st.why_invalid[out.failure];
       tracked.push_back(out);
       continue;
     }
@@ -127,6 +132,17 @@ Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAp
   st.cycles = d.cycles;
   st.disp_err = std::hypot(d.x - tx, d.y - ty) / std::hypot(tx, ty);
   return st;
+}
+
+// The invalid frames by reason, most frequent first ("-" when all are valid).
+std::string invalid_reasons(const Stats& s) {
+  std::vector<std::pair<int, TrackFailure>> by_count;
+  for (const auto& [why, n] : s.why_invalid) by_count.emplace_back(n, why);
+  std::sort(by_count.rbegin(), by_count.rend());
+  std::string out;
+  for (const auto& [n, why] : by_count)
+    out += (out.empty() ? "" : ", ") + std::string(describe(why)) + " " + std::to_string(n);
+  return out.empty() ? "-" : out;
 }
 
 double throughput(const Stats& s) {
@@ -181,24 +197,26 @@ std::vector<Artefact> artefacts() {
   };
 }
 
-void print_artefacts(const CameraCalibration& cal, int frames, unsigned seed, const char* only) {
+void print_artefacts(const CameraCalibration& cal, int frames, unsigned seed, const char* only,
+                     bool learned_background) {
   std::printf(
       "| artefact (%d frames) | valid | flips among valid | off body among valid | centre error "
       "median / p99 (of L) | curvature RMS over valid (of peak), median / RMS | displacement "
-      "per cycle | frames/s |\n|---|---|---|---|---|---|---|---|\n",
+      "per cycle | frames/s | invalid frames by reason |\n|---|---|---|---|---|---|---|---|---|\n",
       frames);
   const BodyAppearance body;
   auto row = [&](const char* name, const SceneEffects& scene) {
     if (only && !std::strstr(name, only)) return;
-    const Stats s = swim(cal, scene, body, frames, seed, 0.1);
+    const Stats s = swim(cal, scene, body, frames, seed, 0.1, learned_background);
     char disp[48] = "-- (no whole cycle)";
     if (s.cycles > 0)
       std::snprintf(disp, sizeof disp, "%.2f %% (%d cycles)", 100 * s.disp_err, s.cycles);
-    std::printf("| %s | %.1f %% | %d | %d | %.3f %% / %.3f %% | %.1f %% / %.1f %% | %s | %.0f |\n",
-                name, 100.0 * (s.frames - s.invalid) / s.frames, s.flips, s.off_body,
-                100 * percentile(s.centre_err, 50), 100 * percentile(s.centre_err, 99),
-                100 * percentile(s.kappa_interior, 50), 100 * rms(s.kappa_interior), disp,
-                throughput(s));
+    std::printf(
+        "| %s | %.1f %% | %d | %d | %.3f %% / %.3f %% | %.1f %% / %.1f %% | %s | %.0f | %s |\n",
+        name, 100.0 * (s.frames - s.invalid) / s.frames, s.flips, s.off_body,
+        100 * percentile(s.centre_err, 50), 100 * percentile(s.centre_err, 99),
+        100 * percentile(s.kappa_interior, 50), 100 * rms(s.kappa_interior), disp, throughput(s),
+        invalid_reasons(s).c_str());
     std::fflush(stdout);
   };
   row("none", SceneEffects{});
@@ -224,8 +242,10 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   bool table = false;
   const char* only = nullptr;  // --only TEXT: the artefact rows whose name contains it
+  bool learned_background = true;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--artefacts")) table = true;
+    if (!std::strcmp(argv[i], "--estimated-background")) learned_background = false;
     if (i + 1 >= argc) continue;
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &w, &h);
@@ -235,7 +255,7 @@ int main(int argc, char** argv) {
   cv::setNumThreads(1);  // "one core": OpenCV would otherwise spread some calls over threads
   const CameraCalibration cal = tank_camera(w, h, w / 0.64);  // the view spans 0.64 m across
   if (table) {
-    print_artefacts(cal, frames > 0 ? frames : 3000, seed, only);
+    print_artefacts(cal, frames > 0 ? frames : 3000, seed, only, learned_background);
     return 0;
   }
   const Stats s =

@@ -56,6 +56,11 @@ run=$!
 EXPECT_RUN=1 SCREENSHOT=${SCREENSHOT:-} node "$browser/monitor_page_check.mjs" "http://127.0.0.1:$port/" plant actuate track \
   > "$dir/browser.json" 2> "$dir/browser.err" || { echo "FAIL: the page check failed"; fail=1; }
 wait "$run" || true  # the page's e-stop ends it (status 3)
+# What the experiment said, and its nodes' last words, when the page did not see it through.
+if [ "$fail" -ne 0 ]; then
+  echo "--- swimbench run (stdout, stderr):"; cat "$dir/run.out" "$dir/run.err"
+  for f in "$dir"/logs/*.log; do echo "--- $f (last lines):"; tail -n 15 "$f"; done
+fi
 cat "$dir/browser.json" "$dir/browser.err"
 sleep 0.5
 python3 "$(dirname "$0")/monitor_bad_requests.py" 127.0.0.1 $port || { echo "FAIL: bad requests"; fail=1; }

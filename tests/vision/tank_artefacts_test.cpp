@@ -217,7 +217,7 @@ INSTANTIATE_TEST_SUITE_P(
              [](SceneEffects& e) {
                e.tank.glare = {Glare{{0.0, -0.1}, {0.2, 0.05}, 5.0, 0.05, 90}};
              },
-             0.6, 0.9},
+             0.9, 0.9},
         Case{"bubbles", [](SceneEffects& e) { e.tank.bubbles = 20; }, 0.95, 0.95},
         Case{"tether", [](SceneEffects& e) { e.tank.tether = true; }, 0.9, 0.98},
         Case{"low contrast", [](SceneEffects& e) { e.tank.contrast = 0.5; }, 0.98, 0.98},
@@ -234,7 +234,7 @@ INSTANTIATE_TEST_SUITE_P(
                e.tank.motion_blur = 0.5;
                e.noise_sigma = 7;
              },
-             0.5, 0.65}),
+             0.65, 0.65}),
     [](const ::testing::TestParamInfo<Case>& c) {
       std::string n = c.param.name;
       for (auto& ch : n)
@@ -386,6 +386,62 @@ TEST(TrackerUnder, ASpotBesideTheTailIsNotTheMarker) {
   ASSERT_TRUE(out.valid) << describe(out.failure) << " " << out.detail;
   EXPECT_FALSE(out.head_from_marker);
   EXPECT_LT(cv::norm(out.backbone.back() - body.back()), 0.01);
+}
+
+// A straight, still body along x (the head at x = +0.15) on a clean camera: one clear frame,
+// then one of the scene `then` (its background frame rendered anew, as for an object placed in
+// the tank), tracked by one tracker.
+TrackedFrame after_a_clear_frame(const SceneEffects& then) {
+  const CameraCalibration cal = lens_camera(640, 480, 1000, LensModel{});
+  SyntheticSwimmer s;
+  s.amplitude = 0;
+  s.speed = 0;
+  TrackerOptions o;
+  o.body_length = s.length;
+  const auto truth = s.backbone(0);
+  BodyTracker tracker(cal, o);
+  const SceneEffects clear;
+  tracker.set_background(render_background(cal, BodyAppearance{}, clear));
+  EXPECT_TRUE(
+      tracker.track(FrameRenderer(cal, BodyAppearance{}, clear, 1).render(truth, 0), 0, 0).valid);
+  tracker.set_background(render_background(cal, BodyAppearance{}, then));
+  FrameRenderer r(cal, BodyAppearance{}, then, 2);
+  return tracker.track(r.render(truth, 1.0 / 60), 1, 1.0 / 60);
+}
+
+// Glare over the head hides the marker and can hide the head's tip: the body then measures a
+// few percent short, within the length tolerance, and with the head taken from the last frame
+// its backbone slid along the body (the benchmark's frame 38 with everything on but the pole,
+// estimated background: 3.9 % short, a point 24.4 mm from the truth). Without the marker a body
+// that short is refused; a whole one stays valid.
+TEST(TrackerUnder, AShortBodyWithNoMarkerSeenIsNotTakenWhole) {
+  SceneEffects e;
+  e.show_marker = false;
+  const TrackedFrame whole = after_a_clear_frame(e);
+  ASSERT_TRUE(whole.valid) << describe(whole.failure) << " " << whole.detail;
+  EXPECT_FALSE(whole.head_from_marker);
+  EXPECT_GT(whole.backbone.back().x, 0.144);
+  e.occluders = {cv::Rect2d(0.14, -0.03, 0.04, 0.06)};  // the head's last 10 mm
+  const TrackedFrame cut = after_a_clear_frame(e);
+  EXPECT_FALSE(cut.valid) << "valid, " << cut.length << " m long";
+  EXPECT_EQ(cut.failure, TrackFailure::kLength) << cut.detail;
+}
+
+// A glare that saturates the water round the head can wash the marker out; with the head taken
+// from the last frame, a tether's stub or a pale tip could stand in for its end unseen (the
+// test's own all-at-once scene, frame 23 before this rule: valid, 1.6 % long, 26 mm off). Such a
+// frame says its head is unknown. The same glare over the middle of the body leaves it valid.
+TEST(TrackerUnder, NoMarkerAndTheHeadInSaturatedLightIsNotTrusted) {
+  SceneEffects e;
+  e.tank.glare = {Glare{{0.0, 0.0}, {0.0, 0.0}, 5.0, 0.03, 90}};  // still, 3 cm
+  const TrackedFrame middle = after_a_clear_frame(e);
+  ASSERT_TRUE(middle.valid) << describe(middle.failure) << " " << middle.detail;
+  EXPECT_TRUE(middle.head_from_marker);
+  e.tank.glare[0].centre = {0.15, 0.0};
+  e.show_marker = false;  // washed out at the head (this glare leaves a rim of it)
+  const TrackedFrame head = after_a_clear_frame(e);
+  EXPECT_FALSE(head.valid) << "valid with the head in the glare";
+  EXPECT_EQ(head.failure, TrackFailure::kHeadUnknown) << head.detail;
 }
 
 }  // namespace

@@ -57,6 +57,18 @@ TEST(TrackInput, WhatTheTrackerWritesReadsBackAsTheSameFrame) {
   EXPECT_EQ(h.detail, "marker at the tail");
 }
 
+// A track file written before the head-unknown reason was reworded still reads as that reason.
+TEST(TrackInput, AnEarlierWordingOfAReasonReadsAsThatReason) {
+  TrackedFrame lost;
+  lost.failure = TrackFailure::kHeadUnknown;
+  std::string line = track_json_line(lost);
+  const std::string now = std::string("\"") + describe(TrackFailure::kHeadUnknown) + "\"";
+  const std::size_t at = line.find(now);
+  ASSERT_NE(at, std::string::npos) << line;
+  line.replace(at, now.size(), "\"head end unknown (no marker, no earlier frame)\"");
+  EXPECT_EQ(parse_track_line(line).failure, TrackFailure::kHeadUnknown) << line;
+}
+
 TEST(TrackInput, EveryBadLineIsRefusedWithItsNumberAndTheRestRead) {
   const std::string good = track_json_line(valid_frame(0));
   const auto with = [&](const std::string& key, const std::string& value) {

@@ -136,7 +136,7 @@ const char* describe(TrackFailure f) {
     case TrackFailure::kLength:
       return "length off the known body length";
     case TrackFailure::kHeadUnknown:
-      return "head end unknown (no marker, no earlier frame)";
+      return "head end unknown (no marker, and no earlier frame or its end washed out)";
     case TrackFailure::kFlip:
       return "sudden head-tail flip";
     case TrackFailure::kShape:
@@ -240,7 +240,14 @@ bool BodyTracker::to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out
 // the whole frame, never from the search window: a tracker that skipped frames (a live node that
 // fell behind, or one started late) must find the same silhouette as one that saw them all.
 bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out) {
-  const cv::Mat bg = background_.empty() ? estimate_background(gray) : background_;
+  // Light that comes and goes (a glare patch, wider than the body) is in this frame's estimate
+  // but not in a background frame: where the estimate is brighter, it is the background.
+  cv::Mat bg = estimate_background(gray);
+  if (!background_.empty()) {
+    cv::max(background_, bg, lit_background_);
+    bg = lit_background_;
+  }
+  frame_background_ = bg;
   // Body: darker than the background (or brighter, by polarity). Marker: the opposite sign.
   cv::subtract(options_.dark_body ? bg : gray, options_.dark_body ? gray : bg, body_diff_);
   cv::subtract(options_.dark_body ? gray : bg, options_.dark_body ? bg : gray, marker_diff_);
@@ -457,6 +464,11 @@ bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, 
     return reject(out, TrackFailure::kHeadUnknown, "no head marker seen yet");
   }
   if (reversed) std::reverse(mid.begin(), mid.end());
+  // The marker confirms the head's end; without it, an end in washed-out light may be hidden, or
+  // something else may have taken its place (a tether's stub), and nothing would show it.
+  if (!from_marker && in_saturated_light(mid.back()))
+    return reject(out, TrackFailure::kHeadUnknown,
+                  "no marker seen and the head's end in saturated light (glare)");
   out.head_from_marker = from_marker;
   return true;
 }
@@ -492,6 +504,13 @@ bool BodyTracker::measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out
     char buf[96];
     std::snprintf(buf, sizeof buf, "length %.4f m, known %.4f m (%.0f %% off)", out.length,
                   options_.body_length, 100 * rel);
+    return reject(out, TrackFailure::kLength, buf);
+  }
+  const double short_by = (options_.body_length - out.length) / options_.body_length;
+  if (!out.head_from_marker && short_by > options_.unmarked_short_tolerance) {
+    char buf[112];
+    std::snprintf(buf, sizeof buf, "length %.4f m, %.1f %% short with no marker: the head hidden?",
+                  out.length, 100 * short_by);
     return reject(out, TrackFailure::kLength, buf);
   }
   out.backbone = resample_by_arclength(tank, options_.points);

@@ -338,6 +338,20 @@ bool BodyTracker::ends_in_view(const Silhouette& body, const std::vector<cv::Poi
   return true;
 }
 
+// Whether the background within a body width of a point (full-frame pixels) reaches the
+// sensor's top: light added there (glare) has washed the body's contrast out, of either polarity.
+bool BodyTracker::in_saturated_light(const cv::Point2f& px) const {
+  if (frame_background_.empty()) return false;
+  const int r = static_cast<int>(std::ceil(width_px_));
+  const cv::Rect near =
+      cv::Rect(static_cast<int>(px.x) - r, static_cast<int>(px.y) - r, 2 * r + 1, 2 * r + 1) &
+      cv::Rect(0, 0, frame_background_.cols, frame_background_.rows);
+  if (near.area() == 0) return false;
+  double hi = 0;
+  cv::minMaxLoc(frame_background_(near), nullptr, &hi);
+  return hi >= kSaturatedLevel;
+}
+
 // Which end of the midline (0 its front, 1 its back) the head marker marks: a marker-like
 // bright region on the silhouette within marker_end_fraction of one end. Regions near both ends
 // (a bubble on the tail) or none: unknown (false), and continuity decides. `from_end` is the

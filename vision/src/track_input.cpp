@@ -41,6 +41,7 @@ TrackFailure failure_named(const std::string& reason) {
                          TrackFailure::kSeveralBodies, TrackFailure::kCoiled, TrackFailure::kLength,
                          TrackFailure::kHeadUnknown, TrackFailure::kFlip, TrackFailure::kShape})
     if (reason == describe(f)) return f;
+  if (reason == "head end unknown (no marker, no earlier frame)") return TrackFailure::kHeadUnknown;
   return TrackFailure::kNoBody;  // a reason of a later version: the frame is invalid all the same
 }
 

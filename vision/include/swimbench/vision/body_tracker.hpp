@@ -16,13 +16,16 @@
 namespace swimbench::vision {
 
 struct TrackerOptions {
-  double body_length = 0.3;          // metres, known from the robot
-  double max_half_width = 0.012;     // metres, the body's widest half-width (for the expected area)
-  double marker_radius = 0.005;      // metres, the head marker's radius
-  double marker_offset = 0.02;       // metres from the head end along the body to its centre
-  int points = 50;                   // backbone points, tail to head
-  bool dark_body = true;             // false: a bright body on a dark background
-  double length_tolerance = 0.05;    // relative: a longer or shorter curve is not the body
+  double body_length = 0.3;        // metres, known from the robot
+  double max_half_width = 0.012;   // metres, the body's widest half-width (for the expected area)
+  double marker_radius = 0.005;    // metres, the head marker's radius
+  double marker_offset = 0.02;     // metres from the head end along the body to its centre
+  int points = 50;                 // backbone points, tail to head
+  bool dark_body = true;           // false: a bright body on a dark background
+  double length_tolerance = 0.05;  // relative: a longer or shorter curve is not the body
+  // Relative, with no marker seen: a curve this much shorter may have its head hidden (in glare,
+  // say), where the marker would have shown it (a whole body measures about 1 % short).
+  double unmarked_short_tolerance = 0.025;
   double curvature_smoothing = 1.5;  // Gaussian sigma on the tangent angle, in backbone points
   // A clean midline's residual (pixels; rounding to whole pixels, about 1/sqrt(12)). A noisier
   // midline has its curvature smoothed in proportion, up to twice as much (0: never).
@@ -108,6 +111,7 @@ class BodyTracker {
                     TrackedFrame& out) const;
   bool is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept, const cv::Mat& dist,
               double r) const;
+  bool in_saturated_light(const cv::Point2f& px) const;
   bool marker_end(const Silhouette& body, const std::vector<cv::Point2f>& mid, int& end,
                   double& from_end, double& off_axis) const;
   bool outline(const Silhouette& body, std::vector<cv::Point>& contour, TrackedFrame& out);
@@ -124,10 +128,13 @@ class BodyTracker {
   double marker_disk_px_, marker_diameter_px_, width_px_;  // the marker; the widest width
   std::optional<cv::Point2f> last_head_px_;
   static constexpr int kMarkerFramesToOverrule = 3;
+  static constexpr double kSaturatedLevel = 250;  // grey levels: at the sensor's top, or nearly
   int marker_disagreements_ = 0;  // consecutive frames the marker contradicted continuity
   cv::Rect last_box_;             // the body's bounding box in the last valid frame
   // Per-frame buffers kept between frames: reallocating them costs more than using them.
   cv::Mat body_diff_, marker_diff_, body_mask_, marker_mask_, dark_mask_, marker_grown_;
+  cv::Mat lit_background_;    // the background frame with this frame's extra light (glare)
+  cv::Mat frame_background_;  // the background this frame was measured against
   cv::Mat labels_, stats_, centroids_;
   cv::Mat near_dark_, marker_labels_, marker_stats_, marker_centroids_;  // keep_marker_like's
 };
