@@ -76,6 +76,7 @@ add_library(swimbench_cli_imaging STATIC
   src/nodes/monitor_listener.cpp
   src/nodes/monitor_node.cpp
   src/nodes/monitor_page.cpp
+  src/nodes/monitor_routes.cpp
   src/cli/monitor_command.cpp
   src/cli/reproduce_command.cpp
   src/cli/report_command.cpp

@@ -189,8 +189,8 @@ add_test(NAME lean_command_line
 set_tests_properties(lean_command_line PROPERTIES LABELS integration TIMEOUT 60)
 
 # libFuzzer: the plant (read and simulated), actuate, experiment and launch files, the calibration,
-# LCM messages into their consumers, a track file into its measure, 20 s each (clang, its own ASan
-# + UBSan: in the build without sanitizers).
+# LCM messages into their consumers, a track file into its measure, a connection into the operator
+# page's server, 20 s each (clang, its own ASan + UBSan: in the build without sanitizers).
 # A longer run: tests/fuzz/run_fuzzers.sh tests/bench/fuzz/fuzzers.list 600 DIR build/lcmtypes
 if(NOT SWIMBENCH_SANITIZE)
   add_test(NAME bench_fuzz

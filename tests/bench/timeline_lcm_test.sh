@@ -59,21 +59,26 @@ order=("plant.log .*INFO swimbench plant: controller operational" "session.lcm .
        "actuate.log .*GAIT_PLAN 7 from" "session.lcm .*ESTOP ("
        "actuate.log .*WARN swimbench actuate: e-stop from swimbench estop on .*timeline test"
        "plant.log .*controller stopped (e-stop)" "can.log .*$frame")
+# A node's line on a message and lcm-logger's record of it are two receipts of one datagram: on a
+# loaded machine the logger is sometimes scheduled later (actuate's line on the plan came 1.1 ms
+# before the logger's record once, in a sanitizer build beside a benchmark). Those reactions are
+# checked against their cause's time below, within the logger's lateness; every other pair is
+# seconds apart and must be in order.
+receipt() { [[ "$1" == actuate.log* || "$1" == "plant.log .*controller stopped (e-stop)" ]]; }
 for ((i = 1; i < ${#order[@]}; i++)); do
+  receipt "${order[i]}" && continue
   a=${at[${order[i-1]}]} b=${at[${order[i]}]}
-  # The plant's stop and actuate's e-stop line both follow the ESTOP, in either order (the plant's
-  # came 0.3 ms first once, in a sanitizer build): the plant's is checked against the ESTOP.
-  [ "${order[i]}" = "plant.log .*controller stopped (e-stop)" ] && a=${at[${order[3]}]}
   [ "$a" -lt "$b" ] || { echo "FAIL: '${order[i]}' (line $b) is not after '${order[i-1]}' (line $a)"; fail=1; }
 done
 # Causes and reactions within a second: the plan and its acceptance, the e-stop and each node's
-# reaction to it (actuate's venting, the plant's stop).
+# reaction to it (actuate's venting, the plant's stop); a reaction no more than 50 ms before the
+# logger's record of its cause.
 for pair in "1 2" "3 4" "3 5"; do
   set -- $pair
   ta=$(utime_of "${at[${order[$1]}]}") tb=$(utime_of "${at[${order[$2]}]}")
   d=$((tb - ta))
   echo "${order[$2]%% *} after ${order[$1]%% *}: $d us"
-  [ "$d" -ge 0 ] && [ "$d" -lt 1000000 ] || { echo "FAIL: $d us between them"; fail=1; }
+  [ "$d" -ge -50000 ] && [ "$d" -lt 1000000 ] || { echo "FAIL: $d us between them"; fail=1; }
 done
 cut -c1-27 "$dir/timeline" | sort -c || { echo "FAIL: the timeline is not in time order"; fail=1; }
 grep -q "launch.log" "$dir/timeline" || { echo "FAIL: the launcher's own log is not there"; fail=1; }

@@ -6,8 +6,8 @@
 # Usage: run_fuzzers.sh LIST SECONDS OUT_DIR [INCLUDE_DIR...]
 #   LIST: a bash file next to the targets (tests/<lib>/fuzz/fuzzers.list) that sets
 #     sources  (paths from the project root), targets (file names next to LIST),
-#     includes (from the project root), libs (link flags), seeds (from the project root),
-#     and max_len.
+#     includes (from the project root), cflags (compile flags, optional), libs (link flags),
+#     seeds (from the project root), and max_len.
 set -euo pipefail
 list=$(realpath "$1")
 seconds=${2:-20}
@@ -18,7 +18,7 @@ src=$(realpath "$(dirname "$0")/../..")
 if ! command -v clang++ >/dev/null; then
   echo "fuzzers cannot run: clang++ missing (package clang)"; exit 1
 fi
-sources=() targets=() includes=() libs=() seeds=() max_len=8192 only=()
+sources=() targets=() includes=() cflags=() libs=() seeds=() max_len=8192 only=()
 # shellcheck source=/dev/null
 source "$list"
 # FUZZ_ONLY="fuzz_a fuzz_b" runs just those (a long run of one target).
@@ -34,6 +34,7 @@ fi
 flags=(-std=c++20 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined
        -isystem /usr/include/eigen3 -isystem /usr/include/opencv4)
 for d in "${includes[@]}"; do flags+=(-I"$src/$d"); done
+flags+=("${cflags[@]}")
 for d in "$@"; do flags+=(-I"$d"); done
 objs=()
 for s in "${sources[@]}"; do

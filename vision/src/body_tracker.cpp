@@ -185,17 +185,18 @@ void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
 // (and any spot of its size or smaller) is taken out first by the opposite filter: a closing
 // keeps bright spots, and a marker left in the background would stand out by its rim only, so
 // the body's tip beyond it would come loose from the silhouette.
-cv::Mat BodyTracker::estimate_background(const cv::Mat& gray) const {
-  cv::Mat small, bg;
-  cv::pyrDown(gray, small);
+const cv::Mat& BodyTracker::estimate_background(const cv::Mat& gray) {
+  cv::pyrDown(gray, half_);
   const int k = std::max(3, static_cast<int>(std::ceil(width_px_ / 2 * 2.5)) | 1);  // half size
   const int m = std::max(3, static_cast<int>(std::ceil(1.5 * marker_diameter_px_ / 2)) | 1);
   const auto spot = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(m, m));
   const auto kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k));
-  cv::morphologyEx(small, bg, options_.dark_body ? cv::MORPH_OPEN : cv::MORPH_CLOSE, spot);
-  cv::morphologyEx(bg, bg, options_.dark_body ? cv::MORPH_CLOSE : cv::MORPH_OPEN, kernel);
-  cv::resize(bg, bg, gray.size(), 0, 0, cv::INTER_LINEAR);
-  return bg;
+  cv::morphologyEx(half_, half_background_, options_.dark_body ? cv::MORPH_OPEN : cv::MORPH_CLOSE,
+                   spot);
+  cv::morphologyEx(half_background_, half_background_,
+                   options_.dark_body ? cv::MORPH_CLOSE : cv::MORPH_OPEN, kernel);
+  cv::resize(half_background_, estimated_background_, gray.size(), 0, 0, cv::INTER_LINEAR);
+  return estimated_background_;
 }
 
 TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
@@ -242,11 +243,9 @@ bool BodyTracker::to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out
 bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out) {
   // Light that comes and goes (a glare patch, wider than the body) is in this frame's estimate
   // but not in a background frame: where the estimate is brighter, it is the background.
-  cv::Mat bg = estimate_background(gray);
-  if (!background_.empty()) {
-    cv::max(background_, bg, lit_background_);
-    bg = lit_background_;
-  }
+  const cv::Mat& estimate = estimate_background(gray);
+  if (!background_.empty()) cv::max(background_, estimate, lit_background_);
+  const cv::Mat& bg = background_.empty() ? estimate : lit_background_;
   frame_background_ = bg;
   // Body: darker than the background (or brighter, by polarity). Marker: the opposite sign.
   cv::subtract(options_.dark_body ? bg : gray, options_.dark_body ? gray : bg, body_diff_);

@@ -47,6 +47,13 @@ std::string unknown(std::int8_t value) {
   return "unknown (" + std::to_string(value) + ")";
 }
 
+// The name of the constant at `value` in a closed set's table; a value outside it, as a number.
+template <class E, std::size_t N>
+std::string name_at(const E (&table)[N], std::int8_t value) {
+  if (value < 0 || static_cast<std::size_t>(value) >= N) return unknown(value);
+  return drv::describe(table[value]);
+}
+
 }  // namespace
 
 std::int8_t lcm_client_state(drv::ClientState state) {
@@ -66,14 +73,11 @@ std::int8_t lcm_vent_reason(drv::VentReason reason) {
 }
 
 std::string client_state_name(std::int8_t value) {
-  if (value < 0 || value >= static_cast<std::int8_t>(std::size(kClientStates)))
-    return unknown(value);
-  return drv::describe(kClientStates[value]);
+  return name_at(kClientStates, value);
 }
 
 std::string fault_name(std::int8_t value) {
-  if (value < 0 || value >= static_cast<std::int8_t>(std::size(kFaults))) return unknown(value);
-  return drv::describe(kFaults[value]);
+  return name_at(kFaults, value);
 }
 
 std::string node_state_name(std::int8_t value) {

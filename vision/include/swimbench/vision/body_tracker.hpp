@@ -99,7 +99,7 @@ class BodyTracker {
 
  private:
   struct Silhouette;
-  cv::Mat estimate_background(const cv::Mat& gray) const;
+  const cv::Mat& estimate_background(const cv::Mat& gray);
   // The stages of one frame, in order; each returns false with the reason in `out`.
   bool to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out) const;
   bool segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out);
@@ -133,6 +133,7 @@ class BodyTracker {
   cv::Rect last_box_;             // the body's bounding box in the last valid frame
   // Per-frame buffers kept between frames: reallocating them costs more than using them.
   cv::Mat body_diff_, marker_diff_, body_mask_, marker_mask_, dark_mask_, marker_grown_;
+  cv::Mat half_, half_background_, estimated_background_;  // estimate_background's
   cv::Mat lit_background_;    // the background frame with this frame's extra light (glare)
   cv::Mat frame_background_;  // the background this frame was measured against
   cv::Mat labels_, stats_, centroids_;
