@@ -49,7 +49,7 @@ std::pair<std::int64_t, std::vector<unsigned char>> draw_frame(RigState& s,
   return {number, vis::encode_jpeg(img, 75)};
 }
 
-// A frame newer than `after`: waited for up to a second (so that a page asks again as soon as
+// A frame newer than `after`: waited for up to `frame_wait` (so that a page asks again as soon as
 // it has shown one, at the camera's rate), then drawn once for every page that asks. With a
 // `min_interval`, a new drawing waits until that long after the last one: every page then gets at
 // most 1/min_interval frames a second, and the server encodes no more than that.
@@ -103,7 +103,7 @@ void add_routes(httplib::Server& http, RigState& s, FrameCache& cache, RigListen
     const auto [number, jpeg] = next_frame(s, cache, after, o);
     res.set_header("Cache-Control", "no-store");
     if (jpeg.empty()) {
-      res.status = 204;  // no newer frame within a second: ask again
+      res.status = 204;  // no newer frame within the wait: ask again
       return;
     }
     res.set_header("X-Frame", std::to_string(number));
