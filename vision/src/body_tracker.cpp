@@ -163,6 +163,8 @@ BodyTracker::BodyTracker(const CameraCalibration& calibration, const TrackerOpti
 
 void BodyTracker::set_background(const cv::Mat& gray) {
   gray.copyTo(background_);
+  cv::pyrDown(background_, half_frame_background_);
+  cv::pyrDown(half_frame_background_, quarter_frame_background_);
 }
 
 void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
@@ -178,6 +180,8 @@ void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
     }
   }
   background_ = bg;
+  cv::pyrDown(background_, half_frame_background_);
+  cv::pyrDown(half_frame_background_, quarter_frame_background_);
 }
 
 // Without a learned background: a grey closing (dark body) or opening (bright body) wider than
@@ -185,7 +189,7 @@ void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
 // (and any spot of its size or smaller) is taken out first by the opposite filter: a closing
 // keeps bright spots, and a marker left in the background would stand out by its rim only, so
 // the body's tip beyond it would come loose from the silhouette.
-const cv::Mat& BodyTracker::estimate_background(const cv::Mat& gray) {
+void BodyTracker::estimate_background(const cv::Mat& gray) {
   cv::pyrDown(gray, half_);
   const int k = std::max(3, static_cast<int>(std::ceil(width_px_ / 2 * 2.5)) | 1);  // half size
   const int m = std::max(3, static_cast<int>(std::ceil(1.5 * marker_diameter_px_ / 2)) | 1);
@@ -195,8 +199,71 @@ const cv::Mat& BodyTracker::estimate_background(const cv::Mat& gray) {
                    spot);
   cv::morphologyEx(half_background_, half_background_,
                    options_.dark_body ? cv::MORPH_CLOSE : cv::MORPH_OPEN, kernel);
-  cv::resize(half_background_, estimated_background_, gray.size(), 0, 0, cv::INTER_LINEAR);
-  return estimated_background_;
+}
+
+// Light that comes and goes over the floor (a glare patch), carried across the body from the
+// floor beside it: over a box two body widths wide, the mean of what the floor shows above the
+// background frame (above nothing without one), the body and the pixels next to it left out
+// (their first threshold against `half_lit`, the background so far). The closing bridges the
+// body only at the level of the dimmer of its two sides: under a patch not much wider than the
+// body, the body kept half its contrast and fell apart at a lower contrast. At quarter
+// resolution, as light this smooth allows, into half_floor_light_; false, and nothing done,
+// where the closing shows no light above the background frame by min_contrast or more.
+bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
+  const bool dark = options_.dark_body, framed = !quarter_frame_background_.empty();
+  if (framed) {
+    cv::subtract(half_background_, half_frame_background_, half_diff_);
+    double most = 0;
+    cv::minMaxLoc(half_diff_, nullptr, &most);
+    if (most < options_.min_contrast) return false;
+  }
+  cv::pyrDown(half_, quarter_);
+  cv::pyrDown(half_lit, quarter_lit_);
+  cv::subtract(dark ? quarter_lit_ : quarter_, dark ? quarter_ : quarter_lit_, quarter_diff_);
+  const double otsu =
+      cv::threshold(quarter_diff_, quarter_floor_, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  cv::threshold(quarter_diff_, quarter_floor_, std::max(otsu, options_.min_contrast), 255,
+                cv::THRESH_BINARY_INV);
+  cv::erode(quarter_floor_, quarter_floor_, cv::Mat());
+  quarter_floor_.convertTo(floor_weight_, CV_32F, 1.0 / 255);
+  if (framed)
+    cv::subtract(quarter_, quarter_frame_background_, floor_light_, cv::noArray(), CV_32F);
+  else
+    quarter_.convertTo(floor_light_, CV_32F);
+  cv::multiply(floor_light_, floor_weight_, floor_light_);
+  const int k = std::max(3, static_cast<int>(std::ceil(width_px_ / 4 * 2)) | 1);  // quarter size
+  cv::boxFilter(floor_light_, floor_light_, -1, cv::Size(k, k));
+  cv::boxFilter(floor_weight_, floor_weight_, -1, cv::Size(k, k));
+  cv::max(floor_weight_, 1e-3, floor_weight_);  // no floor in the box: no light carried
+  cv::divide(floor_light_, floor_weight_, floor_light_);
+  cv::max(floor_light_, 0.0, floor_light_);  // light is only ever added
+  if (framed) cv::add(floor_light_, quarter_frame_background_, floor_light_, cv::noArray(), CV_32F);
+  floor_light_.convertTo(quarter_diff_, CV_8U);
+  cv::resize(quarter_diff_, half_floor_light_, half_.size(), 0, 0, cv::INTER_LINEAR);
+  return true;
+}
+
+// The background this frame is measured against: the background frame (without one, the
+// frame's own estimate), raised wherever the estimate, or the floor's light carried across the
+// body, is brighter: light that comes and goes is not in a background frame.
+void BodyTracker::light_background(const cv::Mat& gray) {
+  estimate_background(gray);
+  if (quarter_frame_background_.empty())
+    half_lit_ = half_background_;
+  else
+    cv::max(half_frame_background_, half_background_, half_lit_);
+  const cv::Mat* estimate = &half_background_;
+  if (estimate_floor_light(half_lit_)) {
+    cv::max(half_background_, half_floor_light_, half_estimate_);
+    estimate = &half_estimate_;
+  }
+  cv::resize(*estimate, estimated_background_, gray.size(), 0, 0, cv::INTER_LINEAR);
+  if (background_.empty()) {
+    frame_background_ = estimated_background_;
+  } else {
+    cv::max(background_, estimated_background_, lit_background_);
+    frame_background_ = lit_background_;
+  }
 }
 
 TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
@@ -241,12 +308,8 @@ bool BodyTracker::to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out
 // the whole frame, never from the search window: a tracker that skipped frames (a live node that
 // fell behind, or one started late) must find the same silhouette as one that saw them all.
 bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out) {
-  // Light that comes and goes (a glare patch, wider than the body) is in this frame's estimate
-  // but not in a background frame: where the estimate is brighter, it is the background.
-  const cv::Mat& estimate = estimate_background(gray);
-  if (!background_.empty()) cv::max(background_, estimate, lit_background_);
-  const cv::Mat& bg = background_.empty() ? estimate : lit_background_;
-  frame_background_ = bg;
+  light_background(gray);
+  const cv::Mat& bg = frame_background_;
   // Body: darker than the background (or brighter, by polarity). Marker: the opposite sign.
   cv::subtract(options_.dark_body ? bg : gray, options_.dark_body ? gray : bg, body_diff_);
   cv::subtract(options_.dark_body ? gray : bg, options_.dark_body ? bg : gray, marker_diff_);
