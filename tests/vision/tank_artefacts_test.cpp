@@ -237,7 +237,7 @@ INSTANTIATE_TEST_SUITE_P(
                e.tank.motion_blur = 0.5;
                e.noise_sigma = 7;
              },
-             0.7, 0.7}),  // 490 of 600 (434 before), 227 of the first 300
+             0.7, 0.7}),  // 497 of 600 (434 before), 234 of the first 300
     [](const ::testing::TestParamInfo<Case>& c) {
       std::string n = c.param.name;
       for (auto& ch : n)

@@ -207,8 +207,10 @@ void BodyTracker::estimate_background(const cv::Mat& gray) {
 // (their first threshold against `half_lit`, the background so far). The closing bridges the
 // body only at the level of the dimmer of its two sides: under a patch not much wider than the
 // body, the body kept half its contrast and fell apart at a lower contrast. At quarter
-// resolution, as light this smooth allows, into half_floor_light_; false, and nothing done,
-// where the closing shows no light above the background frame by min_contrast or more.
+// resolution, as light this smooth allows, into half_floor_light_. False, and not to be used,
+// where the closing shows no light above the background frame by min_contrast or more, or where
+// the light carried across raises the background nowhere by that much (a frame without glare:
+// the closing is as bright as the floor beside the body already).
 bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
   const bool dark = options_.dark_body, framed = !quarter_frame_background_.empty();
   if (framed) {
@@ -240,7 +242,10 @@ bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
   if (framed) cv::add(floor_light_, quarter_frame_background_, floor_light_, cv::noArray(), CV_32F);
   floor_light_.convertTo(quarter_diff_, CV_8U);
   cv::resize(quarter_diff_, half_floor_light_, half_.size(), 0, 0, cv::INTER_LINEAR);
-  return true;
+  cv::subtract(half_floor_light_, half_lit, half_diff_);
+  double raised = 0;
+  cv::minMaxLoc(half_diff_, nullptr, &raised);
+  return raised >= options_.min_contrast;
 }
 
 // The background this frame is measured against: the background frame (without one, the
