@@ -140,7 +140,6 @@ class BodyTracker {
   cv::Mat half_lit_, half_diff_, half_estimate_;                  // light_background's
   cv::Mat quarter_, quarter_lit_, quarter_diff_, quarter_floor_;  // estimate_floor_light's
   cv::Mat floor_weight_, floor_light_, half_floor_light_;
-  cv::Mat saturated_;         // body_candidates': the frame at the sensor's top
   cv::Mat lit_background_;    // the background frame with this frame's extra light (glare)
   cv::Mat frame_background_;  // the background this frame was measured against
   cv::Mat labels_, stats_, centroids_;
