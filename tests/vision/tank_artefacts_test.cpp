@@ -219,8 +219,8 @@ INSTANTIATE_TEST_SUITE_P(
              },
              // Its light carried across the body keeps the body whole under it, but a marker
              // washed out in it cuts the head's tip off ("its end hidden"): 565 of 600 frames
-             // (576 before), 265 of the first 300.
-             0.85, 0.85},
+             // (576 before), 265 of the first 300. Without a background frame, as before.
+             0.85, 0.9},
         Case{"bubbles", [](SceneEffects& e) { e.tank.bubbles = 20; }, 0.95, 0.95},
         Case{"tether", [](SceneEffects& e) { e.tank.tether = true; }, 0.9, 0.98},
         Case{"low contrast", [](SceneEffects& e) { e.tank.contrast = 0.5; }, 0.98, 0.98},
@@ -237,7 +237,7 @@ INSTANTIATE_TEST_SUITE_P(
                e.tank.motion_blur = 0.5;
                e.noise_sigma = 7;
              },
-             0.7, 0.7}),  // 497 of 600 (434 before), 234 of the first 300
+             0.7, 0.65}),  // 497 of 600 (434 before), 234 of the first 300
     [](const ::testing::TestParamInfo<Case>& c) {
       std::string n = c.param.name;
       for (auto& ch : n)

@@ -203,22 +203,23 @@ void BodyTracker::estimate_background(const cv::Mat& gray) {
 
 // Light that comes and goes over the floor (a glare patch), carried across the body from the
 // floor beside it: over a box two body widths wide, the mean of what the floor shows above the
-// background frame (above nothing without one), the body and the pixels next to it left out
+// background frame, the body and the pixels next to it left out
 // (their first threshold against `half_lit`, the background so far). The closing bridges the
 // body only at the level of the dimmer of its two sides: under a patch not much wider than the
 // body, the body kept half its contrast and fell apart at a lower contrast. At quarter
 // resolution, as light this smooth allows, into half_floor_light_. False, and not to be used,
-// where the closing shows no light above the background frame by min_contrast or more, or where
-// the light carried across raises the background nowhere by that much (a frame without glare:
-// the closing is as bright as the floor beside the body already).
+// without a background frame, where the closing shows no light above it by min_contrast or
+// more, or where the light carried across raises the background nowhere by that much (a frame
+// without glare: the closing is as bright as the floor beside the body already). Without a
+// background frame the tracker stays as it was: worked out in every frame there, this cost
+// 0.12 ms a frame and made the sanitizer build's live rig (monitor_browser) fail once in five.
 bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
-  const bool dark = options_.dark_body, framed = !quarter_frame_background_.empty();
-  if (framed) {
-    cv::subtract(half_background_, half_frame_background_, half_diff_);
-    double most = 0;
-    cv::minMaxLoc(half_diff_, nullptr, &most);
-    if (most < options_.min_contrast) return false;
-  }
+  if (quarter_frame_background_.empty()) return false;
+  const bool dark = options_.dark_body;
+  cv::subtract(half_background_, half_frame_background_, half_diff_);
+  double most = 0;
+  cv::minMaxLoc(half_diff_, nullptr, &most);
+  if (most < options_.min_contrast) return false;
   cv::pyrDown(half_, quarter_);
   cv::pyrDown(half_lit, quarter_lit_);
   cv::subtract(dark ? quarter_lit_ : quarter_, dark ? quarter_ : quarter_lit_, quarter_diff_);
@@ -228,10 +229,7 @@ bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
                 cv::THRESH_BINARY_INV);
   cv::erode(quarter_floor_, quarter_floor_, cv::Mat());
   quarter_floor_.convertTo(floor_weight_, CV_32F, 1.0 / 255);
-  if (framed)
-    cv::subtract(quarter_, quarter_frame_background_, floor_light_, cv::noArray(), CV_32F);
-  else
-    quarter_.convertTo(floor_light_, CV_32F);
+  cv::subtract(quarter_, quarter_frame_background_, floor_light_, cv::noArray(), CV_32F);
   cv::multiply(floor_light_, floor_weight_, floor_light_);
   const int k = std::max(3, static_cast<int>(std::ceil(width_px_ / 4 * 2)) | 1);  // quarter size
   cv::boxFilter(floor_light_, floor_light_, -1, cv::Size(k, k));
@@ -239,7 +237,7 @@ bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
   cv::max(floor_weight_, 1e-3, floor_weight_);  // no floor in the box: no light carried
   cv::divide(floor_light_, floor_weight_, floor_light_);
   cv::max(floor_light_, 0.0, floor_light_);  // light is only ever added
-  if (framed) cv::add(floor_light_, quarter_frame_background_, floor_light_, cv::noArray(), CV_32F);
+  cv::add(floor_light_, quarter_frame_background_, floor_light_, cv::noArray(), CV_32F);
   floor_light_.convertTo(quarter_diff_, CV_8U);
   cv::resize(quarter_diff_, half_floor_light_, half_.size(), 0, 0, cv::INTER_LINEAR);
   cv::subtract(half_floor_light_, half_lit, half_diff_);
