@@ -179,9 +179,7 @@ void BodyTracker::learn_background(const std::vector<cv::Mat>& frames) {
       bg.at<std::uint8_t>(y, x) = v[n / 2];
     }
   }
-  background_ = bg;
-  cv::pyrDown(background_, half_frame_background_);
-  cv::pyrDown(half_frame_background_, quarter_frame_background_);
+  set_background(bg);
 }
 
 // Without a learned background: a grey closing (dark body) or opening (bright body) wider than
@@ -204,7 +202,8 @@ void BodyTracker::estimate_background(const cv::Mat& gray) {
 // Light that comes and goes over the floor (a glare patch), carried across the body from the
 // floor beside it: over a box two body widths wide, the mean of what the floor shows above the
 // background frame, the body and the pixels next to it left out
-// (their first threshold against `half_lit`, the background so far). The closing bridges the
+// (their first threshold against the background so far, the brighter of the closing and the
+// background frame). The closing bridges the
 // body only at the level of the dimmer of its two sides: under a patch not much wider than the
 // body, the body kept half its contrast and fell apart at a lower contrast. At quarter
 // resolution, as light this smooth allows, into half_floor_light_. False, and not to be used,
@@ -213,15 +212,16 @@ void BodyTracker::estimate_background(const cv::Mat& gray) {
 // without glare: the closing is as bright as the floor beside the body already). Without a
 // background frame the tracker stays as it was: worked out in every frame there, this cost
 // 0.12 ms a frame and made the sanitizer build's live rig (monitor_browser) fail once in five.
-bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
+bool BodyTracker::estimate_floor_light() {
   if (quarter_frame_background_.empty()) return false;
   const bool dark = options_.dark_body;
   cv::subtract(half_background_, half_frame_background_, half_diff_);
   double most = 0;
   cv::minMaxLoc(half_diff_, nullptr, &most);
   if (most < options_.min_contrast) return false;
+  cv::max(half_frame_background_, half_background_, half_lit_);
   cv::pyrDown(half_, quarter_);
-  cv::pyrDown(half_lit, quarter_lit_);
+  cv::pyrDown(half_lit_, quarter_lit_);
   cv::subtract(dark ? quarter_lit_ : quarter_, dark ? quarter_ : quarter_lit_, quarter_diff_);
   const double otsu =
       cv::threshold(quarter_diff_, quarter_floor_, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
@@ -240,7 +240,7 @@ bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
   cv::add(floor_light_, quarter_frame_background_, floor_light_, cv::noArray(), CV_32F);
   floor_light_.convertTo(quarter_diff_, CV_8U);
   cv::resize(quarter_diff_, half_floor_light_, half_.size(), 0, 0, cv::INTER_LINEAR);
-  cv::subtract(half_floor_light_, half_lit, half_diff_);
+  cv::subtract(half_floor_light_, half_lit_, half_diff_);
   double raised = 0;
   cv::minMaxLoc(half_diff_, nullptr, &raised);
   return raised >= options_.min_contrast;
@@ -251,12 +251,8 @@ bool BodyTracker::estimate_floor_light(const cv::Mat& half_lit) {
 // body, is brighter: light that comes and goes is not in a background frame.
 void BodyTracker::light_background(const cv::Mat& gray) {
   estimate_background(gray);
-  if (quarter_frame_background_.empty())
-    half_lit_ = half_background_;
-  else
-    cv::max(half_frame_background_, half_background_, half_lit_);
   const cv::Mat* estimate = &half_background_;
-  if (estimate_floor_light(half_lit_)) {
+  if (estimate_floor_light()) {
     cv::max(half_background_, half_floor_light_, half_estimate_);
     estimate = &half_estimate_;
   }

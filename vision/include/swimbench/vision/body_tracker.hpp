@@ -100,7 +100,7 @@ class BodyTracker {
  private:
   struct Silhouette;
   void estimate_background(const cv::Mat& gray);
-  bool estimate_floor_light(const cv::Mat& half_lit);
+  bool estimate_floor_light();
   void light_background(const cv::Mat& gray);
   // The stages of one frame, in order; each returns false with the reason in `out`.
   bool to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out) const;
@@ -135,10 +135,11 @@ class BodyTracker {
   cv::Rect last_box_;             // the body's bounding box in the last valid frame
   // Per-frame buffers kept between frames: reallocating them costs more than using them.
   cv::Mat body_diff_, marker_diff_, body_mask_, marker_mask_, dark_mask_, marker_grown_;
-  cv::Mat half_, half_background_, estimated_background_;         // estimate_background's
-  cv::Mat half_frame_background_, quarter_frame_background_;      // the background frame, smaller
-  cv::Mat half_lit_, half_diff_, half_estimate_;                  // light_background's
-  cv::Mat quarter_, quarter_lit_, quarter_diff_, quarter_floor_;  // estimate_floor_light's
+  cv::Mat half_, half_background_, estimated_background_;     // estimate_background's
+  cv::Mat half_frame_background_, quarter_frame_background_;  // the background frame, smaller
+  cv::Mat half_estimate_;                                     // light_background's
+  cv::Mat half_lit_, half_diff_, quarter_, quarter_lit_, quarter_diff_,
+      quarter_floor_;  // estimate_floor_light's
   cv::Mat floor_weight_, floor_light_, half_floor_light_;
   cv::Mat lit_background_;    // the background frame with this frame's extra light (glare)
   cv::Mat frame_background_;  // the background this frame was measured against
