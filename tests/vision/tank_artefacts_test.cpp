@@ -133,6 +133,24 @@ TEST(TankArtefacts, BubblesRiseAndContrastAndBlurChangeTheBody) {
   EXPECT_GT(greys(r.render(moved, 1.0 / 60)), 1.5 * greys(sharp.render(moved, 1.0 / 60)));
 }
 
+// A renderer told to skip frames draws the next frame as one that drew them all would (the
+// camera's noise included), and not as one that did not skip.
+TEST(TankArtefacts, ARendererThatSkipsFramesDrawsTheFrameItWouldHave) {
+  const CameraCalibration cal = test::distorted_camera();
+  const SyntheticSwimmer s = circling();
+  SceneEffects e;
+  e.noise_sigma = 7;
+  e.tank.caustics = 25;
+  FrameRenderer all(cal, BodyAppearance{}, e, 3), skipped(cal, BodyAppearance{}, e, 3),
+      fresh(cal, BodyAppearance{}, e, 3);
+  for (int f = 0; f < 4; ++f) all.render(s.backbone(f / 60.0), f / 60.0);
+  skipped.skip(4);
+  const double t = 4 / 60.0;
+  const cv::Mat want = all.render(s.backbone(t), t);
+  EXPECT_EQ(cv::norm(want, skipped.render(s.backbone(t), t), cv::NORM_INF), 0);
+  EXPECT_GT(cv::norm(want, fresh.render(s.backbone(t), t), cv::NORM_INF), 0);
+}
+
 struct Outcome {
   int frames = 0, valid = 0, flips = 0, off_body = 0;
 };
@@ -465,6 +483,75 @@ TEST(TrackerUnder, AGlareOverTheBodyAtALowerContrastDoesNotCutIt) {
   const TrackedFrame edge = after_a_clear_frame(e);
   ASSERT_TRUE(edge.valid) << describe(edge.failure) << " " << edge.detail;
   EXPECT_NEAR(edge.length, 0.3, 0.01);
+}
+
+// The tracking benchmark's swimmer, camera and scene with everything on but the glare and the
+// pole (`bench_track --artefacts`, the last row), tracked from frame `first` to `last`: how many
+// frames are valid; every valid one must have its head at the head and lie on the body.
+int valid_frames_of_the_benchmark(int first, int last) {
+  LensModel lens;
+  lens.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
+  lens.keystone = 0.04;
+  const CameraCalibration cal = lens_camera(640, 480, 1000, lens);
+  SyntheticSwimmer s;
+  s.speed = 0.03;
+  s.turn_rate = 0.2;
+  s.start = {{0.0, -0.15}, 0.0};
+  SceneEffects e;
+  e.tank.caustics = 25;
+  e.tank.uneven_lighting = 20;
+  e.tank.bubbles = 12;
+  e.tank.tether = true;
+  e.tank.contrast = 0.6;
+  e.tank.motion_blur = 0.5;
+  e.noise_sigma = 7;
+  TrackerOptions o;
+  o.body_length = s.length;
+  BodyTracker tracker(cal, o);
+  tracker.set_background(render_background(cal, BodyAppearance{}, e));
+  FrameRenderer r(cal, BodyAppearance{}, e, 1);
+  r.skip(first);  // the camera's noise as the benchmark drew it
+  int valid = 0;
+  for (int f = first; f <= last; ++f) {
+    const double t = f / 60.0;
+    const auto truth = s.backbone(t);
+    const TrackedFrame out = tracker.track(r.render(truth, t), f, t);
+    if (!out.valid) continue;
+    ++valid;
+    const auto tb = resample_by_arclength(truth, static_cast<int>(out.backbone.size()));
+    EXPECT_LT(cv::norm(out.backbone.back() - tb.back()), cv::norm(out.backbone.back() - tb.front()))
+        << "frame " << f << ": valid with head and tail swapped";
+    double off = 0;
+    for (std::size_t i = 0; i < tb.size(); ++i)
+      off = std::max(off, cv::norm(out.backbone[i] - tb[i]));
+    EXPECT_LE(off, 0.024) << "frame " << f
+                          << ": valid, further from the truth than the body is wide";
+  }
+  return valid;
+}
+
+// The tether leaves the head beside the marker along the body's axis while the head's tip bends
+// away, and the caustics break it a few centimetres on: its stub passes for the tip, and the
+// midline ends in it ("the marker 28 mm from the head end", frames 724 to 726). Where the marker
+// says the end runs on too far, the tip piece there is taken away and the frame tried again: valid
+// on the body.
+TEST(TrackerUnder, ATetherStubPastTheMarkerIsTakenAway) {
+  EXPECT_GE(valid_frames_of_the_benchmark(720, 727), 7) << "of 8 (5 before)";
+}
+
+// A bubble on the body beside the marker, both within a fifth of the body of the head's end: the
+// bubble once stood for the marker when it came second ("the marker 57 mm from the head end"),
+// and the frame was lost. Of two, the marker is the one at its offset from the end.
+TEST(TrackerUnder, ABubbleOnTheBodyNearTheMarkerIsNotTakenForIt) {
+  EXPECT_GE(valid_frames_of_the_benchmark(498, 502), 3) << "of 5 (1 before)";
+}
+
+// A broken stretch of the tether near an end, a line thinner than the tether cut on average,
+// once made the frame say "a dark piece past an end of the body" where a bit of it survived the
+// erosion beside the marker. Those frames stay valid now, and the pole's hidden tip (the test
+// above) is still refused.
+TEST(TrackerUnder, ABrokenTetherNearAnEndIsNotAHiddenEnd) {
+  EXPECT_GE(valid_frames_of_the_benchmark(2300, 2309), 7) << "of 10 (4 before)";
 }
 
 }  // namespace

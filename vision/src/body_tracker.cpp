@@ -271,14 +271,22 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   out.t = t;
   cv::Mat gray;
   Silhouette body;
-  std::vector<cv::Point> contour;
   std::vector<cv::Point2f> mid;
-  if (!to_gray(input, gray, out) || !segment(gray, body, out) || !cut_thin_parts(body, out) ||
-      !outline(body, contour, out) || !midline(contour, mid, out) ||
-      !ends_in_view(body, mid, out) || !orient(body, mid, out) || !measure(mid, out)) {
-    out.valid = false;
+  std::optional<cv::Point2f> overlong_end;
+  out.valid = false;
+  if (!to_gray(input, gray, out) || !segment(gray, body, out) || !cut_thin_parts(body, out))
     return out;
+  bool followed = follow_body(body, mid, out, overlong_end);
+  // Where the marker says the head's end runs on too far, a tether's stub kept as the tip may
+  // have taken the tip's place: once more without that piece, and the first reason if that fails.
+  if (!followed && overlong_end && without_tip_at(body, *overlong_end)) {
+    const TrackFailure first = out.failure;
+    const std::string why = out.detail;
+    std::optional<cv::Point2f> again;
+    followed = follow_body(body, mid, out, again);
+    if (!followed) detail::reject(out, first, why);
   }
+  if (!followed || !measure(mid, out)) return out;
   out.valid = true;
   out.failure = TrackFailure::kNone;
   last_head_px_ = mid.back();
@@ -470,9 +478,18 @@ bool BodyTracker::midline(const std::vector<cv::Point>& contour, std::vector<cv:
   return true;
 }
 
+// The outline, its midline, both ends in view, and which end is the head.
+bool BodyTracker::follow_body(const Silhouette& body, std::vector<cv::Point2f>& mid,
+                              TrackedFrame& out, std::optional<cv::Point2f>& overlong_end) {
+  std::vector<cv::Point> contour;
+  return outline(body, contour, out) && midline(contour, mid, out) &&
+         ends_in_view(body, mid, out) && orient(body, mid, out, overlong_end);
+}
+
 // Tail to head: the marker if seen at one end of the body, else the end nearest the last head.
 // First, the midline must lie on the silhouette (a midline cut across a gap is not the body's).
-bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out) {
+bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
+                         std::optional<cv::Point2f>& overlong_end) {
   int inside = 0;
   const cv::Rect inner(0, 0, body.region.cols, body.region.rows);
   for (const auto& p : mid) {
@@ -491,6 +508,7 @@ bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, 
   // The marker sits on the body's axis: one beside the midline says the midline is not it (it
   // follows a tether's stub, say, where the head is hidden).
   if (from_marker && off_axis > 0.5 * width_px_) {
+    overlong_end = end == 1 ? mid.back() : mid.front();
     return reject(
         out, TrackFailure::kShape,
         "the marker " + std::to_string(static_cast<int>(off_axis)) + " px off the midline");
@@ -501,6 +519,7 @@ bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, 
   const double tolerance = std::max({options_.marker_radius, 3 * metres_per_pixel_,
                                      options_.marker_offset_tolerance * options_.body_length});
   if (from_marker && off > tolerance) {
+    if (from_end > options_.marker_offset) overlong_end = end == 1 ? mid.back() : mid.front();
     char buf[112];
     std::snprintf(buf, sizeof buf, "the marker %.0f mm from the head end, %.0f mm expected",
                   1000 * from_end, 1000 * options_.marker_offset);

@@ -195,6 +195,11 @@ cv::Mat FrameRenderer::render(const std::vector<cv::Point2d>& backbone) {
   return render(backbone, static_cast<double>(frames_) * scene_.tank.frame_interval_s);
 }
 
+void FrameRenderer::skip(long frames) {
+  frames_ += frames;
+  if (!noise_.empty()) rng_.discard(3 * static_cast<unsigned long long>(frames));  // as below
+}
+
 cv::Mat FrameRenderer::render(const std::vector<cv::Point2d>& backbone, double t) {
   ++frames_;
   cv::Mat img = background_.clone();
@@ -247,7 +252,7 @@ cv::Mat FrameRenderer::render(const std::vector<cv::Point2d>& backbone, double t
     unblurred.copyTo(img(roi));
   }
   if (field_) field_->add_moving_light(img, t);
-  if (!noise_.empty()) {
+  if (!noise_.empty()) {  // three draws a frame (skip relies on it)
     const cv::Mat& n = noise_[rng_() % noise_.size()];
     const int dx = static_cast<int>(rng_() % kNoisePad), dy = static_cast<int>(rng_() % kNoisePad);
     img += n(cv::Rect(dx, dy, img.cols, img.rows));

@@ -264,7 +264,8 @@ bool BodyTracker::cut_thin_parts(Silhouette& body, TrackedFrame& out) const {
   const int k = 2 * static_cast<int>(std::ceil(r)) + 1;
   cv::dilate(keep, keep, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
   keep &= body.region;
-  int n = detail::label_regions(body.region & ~keep, labels, stats, centroids);
+  const cv::Mat thin = body.region & ~keep;
+  int n = detail::label_regions(thin, labels, stats, centroids);
   int dropped = 0;
   std::vector<int> tips;
   for (int i = 1; i < n; ++i) {
@@ -273,10 +274,15 @@ bool BodyTracker::cut_thin_parts(Silhouette& body, TrackedFrame& out) const {
     else
       ++dropped;
   }
-  if (dropped == 0) return true;
+  if (dropped == 0) {
+    body.tips = thin;
+    return true;
+  }
+  body.tips = cv::Mat::zeros(thin.size(), CV_8U);
   for (int i : tips) {
     const cv::Rect b = component_box(stats, i);
     keep(b).setTo(255, labels(b) == i);
+    body.tips(b).setTo(255, labels(b) == i);
   }
   n = detail::label_regions(keep, labels, stats, centroids);
   int best = 0;
@@ -285,7 +291,37 @@ bool BodyTracker::cut_thin_parts(Silhouette& body, TrackedFrame& out) const {
       best = i;
   if (best == 0) return reject(out, TrackFailure::kNoBody, "only thin parts, no body");
   body.region = labels == best;
+  body.tips &= body.region;
   body.box = component_box(stats, best) + body.offset;
+  return true;
+}
+
+// Takes away the tip piece at a midline's end (full-frame pixels), when there is one: where the
+// marker says that end runs on too far, the piece is a tether's stub and the body's own tip is
+// the other piece there (or none). False if no tip piece lies within half a body width of it.
+bool BodyTracker::without_tip_at(Silhouette& body, const cv::Point2f& end) const {
+  if (body.tips.empty()) return false;
+  const cv::Point c(static_cast<int>(std::lround(end.x)) - body.offset.x,
+                    static_cast<int>(std::lround(end.y)) - body.offset.y);
+  const int reach = std::max(2, static_cast<int>(std::ceil(0.5 * width_px_)));
+  const cv::Rect near = cv::Rect(c.x - reach, c.y - reach, 2 * reach + 1, 2 * reach + 1) &
+                        cv::Rect(0, 0, body.tips.cols, body.tips.rows);
+  if (near.area() == 0 || cv::countNonZero(body.tips(near)) == 0) return false;
+  cv::Mat labels, stats, centroids;
+  detail::label_regions(body.tips, labels, stats, centroids);
+  int id = 0, nearest = reach * reach + 1;
+  for (int y = near.y; y < near.br().y; ++y)
+    for (int x = near.x; x < near.br().x; ++x) {
+      const int d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
+      if (labels.at<int>(y, x) > 0 && d2 < nearest) {
+        nearest = d2;
+        id = labels.at<int>(y, x);
+      }
+    }
+  if (id == 0) return false;
+  const cv::Mat piece = labels == id;
+  body.region.setTo(0, piece);
+  body.tips.setTo(0, piece);
   return true;
 }
 
@@ -293,14 +329,19 @@ bool BodyTracker::cut_thin_parts(Silhouette& body, TrackedFrame& out) const {
 // dark piece just past the gap: the silhouette ends short of the body's end, and the midline's
 // zigzag along the cut can make up the lost length. So a dark piece within one body width of
 // an end of the midline, a hundredth of the body or larger, no thin line (a tether's broken
-// stretch survives no erosion by a few pixels) and at least 3/4 as dark as the body, makes the
-// frame invalid. Only at the ends, and only that dark: elsewhere such pieces are the floor's,
-// between a caustic's bright lines at a low contrast, and barely past the threshold.
+// stretch: thin on average, and most of it survives no erosion by a few pixels) and at least
+// 3/4 as dark as the body, makes the frame invalid. Only at the ends, and only that dark: elsewhere
+// such pieces are the floor's, between a caustic's bright lines at a low contrast, and barely past
+// the threshold.
 bool BodyTracker::ends_in_view(const Silhouette& body, const std::vector<cv::Point2f>& mid,
                                TrackedFrame& out) const {
   const cv::Point window = body.offset - body.roi.tl();
   const int reach = static_cast<int>(std::ceil(width_px_));
   const int thin = static_cast<int>(std::max(2.0, 0.5 * options_.thin_fraction * width_px_));
+  // A piece this thin on average (its area over its box's diagonal) is a line, whatever bits of
+  // it survive the erosion (where a broken tether crosses a caustic's dark cell, or meets the
+  // body beside the marker); the end of a body beyond a cover is at least twice as wide.
+  const double line_width = 0.6 * options_.thin_fraction * width_px_;
   const cv::Mat core_disk =
       cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * thin + 1, 2 * thin + 1});
   std::vector<int> checked;
@@ -321,6 +362,7 @@ bool BodyTracker::ends_in_view(const Silhouette& body, const std::vector<cv::Poi
         const int area = stats_.at<int>(i, cv::CC_STAT_AREA);
         if (area < 0.01 * expected_area_px_) continue;
         const cv::Rect b = component_box(stats_, i);
+        if (area < line_width * std::hypot(b.width, b.height)) continue;  // a line
         if (body_dark < 0) {
           const cv::Rect bb = component_box(stats_, body.label);
           body_dark = cv::mean(body_diff_(bb + window), labels_(bb) == body.label)[0];
@@ -367,6 +409,7 @@ bool BodyTracker::marker_end(const Silhouette& body, const std::vector<cv::Point
   const std::vector<cv::Point2d> line(mid.begin(), mid.end());
   const std::vector<double> s = cumulative_arclength(line);
   const double near = options_.marker_end_fraction * s.back();
+  const double offset_px = options_.marker_offset / metres_per_pixel_;
   bool front = false, back = false;
   double at_front = 0, at_back = 0, off_front = 0, off_back = 0;
   for (int i = 1; i < n; ++i) {
@@ -379,12 +422,17 @@ bool BodyTracker::marker_end(const Silhouette& body, const std::vector<cv::Point
       continue;  // not on the body
     double off = 0;
     const double a = project_arclength(line, s, c + cv::Point2d(body.offset), &off);
-    if (a <= near) {
+    // Of two bright spots near one end (a bubble on the body beside the marker), the one at the
+    // marker's offset from that end.
+    const auto better = [&](bool seen, double was, double now) {
+      return !seen || std::abs(now - offset_px) < std::abs(was - offset_px);
+    };
+    if (a <= near && better(front, at_front, a)) {
       front = true;
       at_front = a;
       off_front = off;
     }
-    if (a >= s.back() - near) {
+    if (a >= s.back() - near && better(back, at_back, s.back() - a)) {
       back = true;
       at_back = s.back() - a;
       off_back = off;

@@ -19,6 +19,9 @@ struct BodyTracker::Silhouette {
   cv::Point offset;  // roi's top-left corner in the frame
   cv::Rect box;      // the body's bounding box in the frame
   int label = 0;     // its label among the search window's dark regions
+  // 255 on the thin pieces kept as the body's own tapered tips, in `region`'s coordinates (a
+  // tether's short stub along the body's axis passes for one; the marker can tell).
+  cv::Mat tips;
 };
 
 namespace detail {

@@ -109,6 +109,9 @@ class BodyTracker {
   bool cut_by_window(int id, const cv::Rect& window, const cv::Rect& full) const;
   void keep_marker_like(cv::Mat& bright);
   bool cut_thin_parts(Silhouette& body, TrackedFrame& out) const;
+  bool without_tip_at(Silhouette& body, const cv::Point2f& end) const;
+  bool follow_body(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
+                   std::optional<cv::Point2f>& overlong_end);
   bool ends_in_view(const Silhouette& body, const std::vector<cv::Point2f>& mid,
                     TrackedFrame& out) const;
   bool is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept, const cv::Mat& dist,
@@ -119,7 +122,8 @@ class BodyTracker {
   bool outline(const Silhouette& body, std::vector<cv::Point>& contour, TrackedFrame& out);
   bool midline(const std::vector<cv::Point>& contour, std::vector<cv::Point2f>& mid,
                TrackedFrame& out) const;
-  bool orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out);
+  bool orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
+              std::optional<cv::Point2f>& overlong_end);
   bool measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out) const;
 
   CameraCalibration calibration_;

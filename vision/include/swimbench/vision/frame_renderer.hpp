@@ -54,6 +54,9 @@ class FrameRenderer {
   // renderer's own clock advances by tank.frame_interval_s per frame.
   cv::Mat render(const std::vector<cv::Point2d>& backbone, double t);
   cv::Mat render(const std::vector<cv::Point2d>& backbone);
+  // As if `frames` frames had been rendered (the clock and the camera's noise move on), without
+  // drawing them: a test can look at one stretch of a long rendered video as it was.
+  void skip(long frames);
 
  private:
   static constexpr int kNoisePad = 17;
