@@ -288,19 +288,25 @@ double curvature_error(const SceneEffects& e, int frames, const TrackerOptions& 
   return n > 0 ? std::sqrt(se / n) : 1e9;
 }
 
+// Every artefact but the glare and the pole, at the benchmark's strengths.
+SceneEffects all_but_glare_and_pole() {
+  SceneEffects e;
+  e.tank.caustics = 25;
+  e.tank.uneven_lighting = 20;
+  e.tank.bubbles = 12;
+  e.tank.tether = true;
+  e.tank.contrast = 0.6;
+  e.tank.motion_blur = 0.5;
+  e.noise_sigma = 7;
+  return e;
+}
+
 // A midline made ragged by edge noise (caustics, a lower contrast, camera noise, blur) has its
 // curvature smoothed more, in proportion to its residual: nearer the true wave than at the
 // clean frames' smoothing, by a tenth at least; a clean midline loses at most 5 % of its accuracy
 // (on this camera it is a little over 0.3 px, so it too is smoothed a little more).
 TEST(TrackerUnder, ANoisyMidlineHasItsCurvatureSmoothedMore) {
-  SceneEffects noisy;
-  noisy.tank.caustics = 25;
-  noisy.tank.uneven_lighting = 20;
-  noisy.tank.bubbles = 12;
-  noisy.tank.tether = true;
-  noisy.tank.contrast = 0.6;
-  noisy.tank.motion_blur = 0.5;
-  noisy.noise_sigma = 7;
+  const SceneEffects noisy = all_but_glare_and_pole();
   TrackerOptions fixed;
   fixed.clean_residual_px = 0;
   const int frames = kFrames / 3;
@@ -314,6 +320,23 @@ TEST(TrackerUnder, ANoisyMidlineHasItsCurvatureSmoothedMore) {
               adaptive, set, clean_adaptive, clean_set);
 }
 
+// The tracking benchmark's camera (`bench_track`: a slight tilt, barrel distortion, 640x480 over
+// 0.64 m) and its swimmer circling the tank's centre.
+CameraCalibration benchmark_camera() {
+  LensModel lens;
+  lens.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
+  lens.keystone = 0.04;
+  return lens_camera(640, 480, 1000, lens);
+}
+
+SyntheticSwimmer benchmark_swimmer() {
+  SyntheticSwimmer s;
+  s.speed = 0.03;
+  s.turn_rate = 0.2;
+  s.start = {{0.0, -0.15}, 0.0};
+  return s;
+}
+
 // A pole (1 cm, the background's colour) across the tail near its tip hides a gap and leaves the
 // tip beyond it as a separate piece: the silhouette ends short, and the midline's zigzag along
 // the cut made up the lost length, so that two frames of the tracking benchmark (`bench_track
@@ -321,14 +344,8 @@ TEST(TrackerUnder, ANoisyMidlineHasItsCurvatureSmoothedMore) {
 // passes the pole) were valid with the tail 29 and 31 mm from the truth. Now such a frame says
 // its end is hidden; any valid one lies on the body.
 TEST(TrackerUnder, APoleHidingTheTailTipLeavesNoShortValidBackbone) {
-  LensModel lens;
-  lens.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
-  lens.keystone = 0.04;
-  const CameraCalibration cal = lens_camera(640, 480, 1000, lens);
-  SyntheticSwimmer s;
-  s.speed = 0.03;
-  s.turn_rate = 0.2;
-  s.start = {{0.0, -0.15}, 0.0};
+  const CameraCalibration cal = benchmark_camera();
+  const SyntheticSwimmer s = benchmark_swimmer();
   SceneEffects e;
   e.occluders = {cv::Rect2d(0.12, -0.25, 0.01, 0.2)};
   TrackerOptions o;
@@ -489,22 +506,9 @@ TEST(TrackerUnder, AGlareOverTheBodyAtALowerContrastDoesNotCutIt) {
 // pole (`bench_track --artefacts`, the last row), tracked from frame `first` to `last`: how many
 // frames are valid; every valid one must have its head at the head and lie on the body.
 int valid_frames_of_the_benchmark(int first, int last) {
-  LensModel lens;
-  lens.distortion = {-0.12, 0.04, 0.0005, -0.0003, 0.0};
-  lens.keystone = 0.04;
-  const CameraCalibration cal = lens_camera(640, 480, 1000, lens);
-  SyntheticSwimmer s;
-  s.speed = 0.03;
-  s.turn_rate = 0.2;
-  s.start = {{0.0, -0.15}, 0.0};
-  SceneEffects e;
-  e.tank.caustics = 25;
-  e.tank.uneven_lighting = 20;
-  e.tank.bubbles = 12;
-  e.tank.tether = true;
-  e.tank.contrast = 0.6;
-  e.tank.motion_blur = 0.5;
-  e.noise_sigma = 7;
+  const CameraCalibration cal = benchmark_camera();
+  const SyntheticSwimmer s = benchmark_swimmer();
+  const SceneEffects e = all_but_glare_and_pole();
   TrackerOptions o;
   o.body_length = s.length;
   BodyTracker tracker(cal, o);
