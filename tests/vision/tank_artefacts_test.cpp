@@ -502,13 +502,14 @@ TEST(TrackerUnder, AGlareOverTheBodyAtALowerContrastDoesNotCutIt) {
   EXPECT_NEAR(edge.length, 0.3, 0.01);
 }
 
-// The tracking benchmark's swimmer, camera and scene with everything on but the glare and the
-// pole (`bench_track --artefacts`, the last row), tracked from frame `first` to `last`: how many
-// frames are valid; every valid one must have its head at the head and lie on the body.
-int valid_frames_of_the_benchmark(int first, int last) {
+// The tracking benchmark's swimmer and camera in scene `e` (by default everything on but the
+// glare and the pole: `bench_track --artefacts`, the last row), tracked from frame `first` to
+// `last`: how many frames are valid; every valid one must have its head at the head and lie on
+// the body.
+int valid_frames_of_the_benchmark(int first, int last,
+                                  const SceneEffects& e = all_but_glare_and_pole()) {
   const CameraCalibration cal = benchmark_camera();
   const SyntheticSwimmer s = benchmark_swimmer();
-  const SceneEffects e = all_but_glare_and_pole();
   TrackerOptions o;
   o.body_length = s.length;
   BodyTracker tracker(cal, o);
@@ -556,6 +557,18 @@ TEST(TrackerUnder, ABubbleOnTheBodyNearTheMarkerIsNotTakenForIt) {
 // above) is still refused.
 TEST(TrackerUnder, ABrokenTetherNearAnEndIsNotAHiddenEnd) {
   EXPECT_GE(valid_frames_of_the_benchmark(2300, 2309), 7) << "of 10 (4 before)";
+}
+
+// A glare that saturates the picture over the head washes the marker out, and where the marker
+// spans the head it cuts the tip off: the benchmark's frames 17 to 36 with everything on but
+// the pole were all invalid ("a dark piece past an end", then "no marker seen and the head's end
+// in saturated light"). Where continuity says the head is, a gap of saturated light no wider
+// than the marker between the end and a tip-sized piece is taken for the marker: the frames
+// after the clear ones (10 to 16) are valid where the tip can be joined, and on the body.
+TEST(TrackerUnder, AMarkerWashedOutInTheGlareIsBridged) {
+  SceneEffects e = all_but_glare_and_pole();
+  e.tank.glare = {Glare{{0.0, -0.12}, {0.2, 0.05}, 5.0, 0.05, 90}};  // the benchmark's
+  EXPECT_GE(valid_frames_of_the_benchmark(10, 36, e), 15) << "of 27 (7 before, all before 17)";
 }
 
 }  // namespace

@@ -315,6 +315,7 @@ bool BodyTracker::to_gray(const cv::Mat& input, cv::Mat& gray, TrackedFrame& out
 // the whole frame, never from the search window: a tracker that skipped frames (a live node that
 // fell behind, or one started late) must find the same silhouette as one that saw them all.
 bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out) {
+  gray_ = gray;
   light_background(gray);
   const cv::Mat& bg = frame_background_;
   // Body: darker than the background (or brighter, by polarity). Marker: the opposite sign.
@@ -479,11 +480,14 @@ bool BodyTracker::midline(const std::vector<cv::Point>& contour, std::vector<cv:
 }
 
 // The outline, its midline, both ends in view, and which end is the head.
-bool BodyTracker::follow_body(const Silhouette& body, std::vector<cv::Point2f>& mid,
-                              TrackedFrame& out, std::optional<cv::Point2f>& overlong_end) {
+bool BodyTracker::follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
+                              std::optional<cv::Point2f>& overlong_end) {
   std::vector<cv::Point> contour;
-  return outline(body, contour, out) && midline(contour, mid, out) &&
-         ends_in_view(body, mid, out) && orient(body, mid, out, overlong_end);
+  if (!outline(body, contour, out) || !midline(contour, mid, out)) return false;
+  if (bridge_washed_out_marker(body, mid) &&
+      (!outline(body, contour, out) || !midline(contour, mid, out)))
+    return false;
+  return ends_in_view(body, mid, out) && orient(body, mid, out, overlong_end);
 }
 
 // Tail to head: the marker if seen at one end of the body, else the end nearest the last head.

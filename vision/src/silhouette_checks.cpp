@@ -10,15 +10,11 @@
 #include "tracker_stages.hpp"
 
 namespace swimbench::vision {
+using detail::component_box;
 using detail::cumulative_arclength;
 using detail::project_arclength;
 using detail::reject;
 namespace {
-
-cv::Rect component_box(const cv::Mat& stats, int i) {
-  return {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-          stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)};
-}
 
 // The pixels within 3 of region `id` (a 7x7 square's reach) but not in it, and how many of them
 // are dark (dark_mask), by a separable maximum over the region's box alone: caustics make
@@ -338,10 +334,6 @@ bool BodyTracker::ends_in_view(const Silhouette& body, const std::vector<cv::Poi
   const cv::Point window = body.offset - body.roi.tl();
   const int reach = static_cast<int>(std::ceil(width_px_));
   const int thin = static_cast<int>(std::max(2.0, 0.5 * options_.thin_fraction * width_px_));
-  // A piece this thin on average (its area over its box's diagonal) is a line, whatever bits of
-  // it survive the erosion (where a broken tether crosses a caustic's dark cell, or meets the
-  // body beside the marker); the end of a body beyond a cover is at least twice as wide.
-  const double line_width = 0.6 * options_.thin_fraction * width_px_;
   const cv::Mat core_disk =
       cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * thin + 1, 2 * thin + 1});
   std::vector<int> checked;
@@ -362,7 +354,7 @@ bool BodyTracker::ends_in_view(const Silhouette& body, const std::vector<cv::Poi
         const int area = stats_.at<int>(i, cv::CC_STAT_AREA);
         if (area < 0.01 * expected_area_px_) continue;
         const cv::Rect b = component_box(stats_, i);
-        if (area < line_width * std::hypot(b.width, b.height)) continue;  // a line
+        if (is_line(area, b)) continue;
         if (body_dark < 0) {
           const cv::Rect bb = component_box(stats_, body.label);
           body_dark = cv::mean(body_diff_(bb + window), labels_(bb) == body.label)[0];

@@ -34,6 +34,12 @@ inline int label_regions(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, c
   return cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S, cv::CCL_GRANA);
 }
 
+// Region i's bounding box, from label_regions' stats.
+inline cv::Rect component_box(const cv::Mat& stats, int i) {
+  return {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+          stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)};
+}
+
 // Marks the frame invalid with the reason; returns false, so that a stage can end with it.
 inline bool reject(TrackedFrame& out, TrackFailure failure, std::string detail) {
   out.failure = failure;

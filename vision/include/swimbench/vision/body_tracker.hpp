@@ -4,6 +4,8 @@
 // order from the bright head marker (temporal continuity when the marker is not seen), M points
 // evenly spaced in arclength in tank metres, signed curvature, centre and mean heading.
 // A frame it cannot trust is returned invalid with the reason; none is dropped.
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -110,8 +112,16 @@ class BodyTracker {
   void keep_marker_like(cv::Mat& bright);
   bool cut_thin_parts(Silhouette& body, TrackedFrame& out) const;
   bool without_tip_at(Silhouette& body, const cv::Point2f& end) const;
-  bool follow_body(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
+  bool bridge_washed_out_marker(Silhouette& body, const std::vector<cv::Point2f>& mid);
+  bool follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
                    std::optional<cv::Point2f>& overlong_end);
+  // A dark piece longer than the body is wide and this thin on average (its area over its box's
+  // diagonal) is a line, whatever bits of it survive an erosion (where a broken tether crosses a
+  // caustic's dark cell, or meets the body beside the marker); a body's end is twice as wide.
+  bool is_line(int area, const cv::Rect& box) const {
+    return std::max(box.width, box.height) > width_px_ &&
+           area < 0.6 * options_.thin_fraction * width_px_ * std::hypot(box.width, box.height);
+  }
   bool ends_in_view(const Silhouette& body, const std::vector<cv::Point2f>& mid,
                     TrackedFrame& out) const;
   bool is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept, const cv::Mat& dist,
@@ -147,6 +157,7 @@ class BodyTracker {
   cv::Mat floor_weight_, floor_light_, half_floor_light_;
   cv::Mat lit_background_;    // the background frame with this frame's extra light (glare)
   cv::Mat frame_background_;  // the background this frame was measured against
+  cv::Mat gray_;              // this frame, grey (a header on track's own)
   cv::Mat labels_, stats_, centroids_;
   cv::Mat near_dark_, marker_labels_, marker_stats_, marker_centroids_;  // keep_marker_like's
 };

@@ -1,0 +1,102 @@
+// A glare that saturates the picture over the head washes the marker out: as white as the water
+// round it, the marker is not seen, and where it spans the head it cuts the head's tip off the
+// body. The silhouette then ends at the marker, a small dark piece lies past it, and the frame
+// was lost ("its end hidden", or "no marker seen and the head's end in saturated light").
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker_stages.hpp"
+
+namespace swimbench::vision {
+using detail::component_box;
+
+namespace {
+
+// The nearest pixel to c of a dark region other than the body's (labels) that `fits`, within
+// `reach`; its label, or 0 if none.
+template <typename Fits>
+int nearest_other_piece(const cv::Mat& labels, int body_label, cv::Point c, int reach,
+                        const Fits& fits, cv::Point& at) {
+  const cv::Rect near = cv::Rect(c.x - reach, c.y - reach, 2 * reach + 1, 2 * reach + 1) &
+                        cv::Rect(0, 0, labels.cols, labels.rows);
+  int id = 0, nearest = reach * reach + 1;
+  for (int y = near.y; y < near.br().y; ++y)
+    for (int x = near.x; x < near.br().x; ++x) {
+      const int i = labels.at<int>(y, x);
+      const int d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
+      if (i != 0 && i != body_label && d2 < nearest && fits(i)) {
+        nearest = d2;
+        id = i;
+        at = {x, y};
+      }
+    }
+  return id;
+}
+
+}  // namespace
+
+// Where the last frame's head was, its end now in saturated light with no marker in sight, and
+// a dark piece the size of a tip past it across a gap no wider than the marker, filled with
+// saturated light: the gap is taken for the marker. The piece and a marker's
+// disk in the gap join the silhouette, the disk joins the marker mask, and the caller traces
+// the outline again; every later check still holds, the marker's offset from the new end among
+// them. Only at the head's end by continuity: a marker made up at the tail would swap the two.
+bool BodyTracker::bridge_washed_out_marker(Silhouette& body, const std::vector<cv::Point2f>& mid) {
+  if (!last_head_px_ || frame_background_.empty()) return false;
+  const cv::Point2f& h = *last_head_px_;
+  const bool front = cv::norm(h - mid.front()) < cv::norm(h - mid.back());
+  const cv::Point2f end = front ? mid.front() : mid.back();
+  if (cv::norm(h - end) > options_.continuity_radius * length_px_ || !in_saturated_light(end))
+    return false;
+  const cv::Point window = body.offset - body.roi.tl();
+  const cv::Point c(static_cast<int>(std::lround(end.x)) - window.x,
+                    static_cast<int>(std::lround(end.y)) - window.y);
+  const int reach = static_cast<int>(std::ceil(marker_diameter_px_)) + 3;
+  const cv::Rect near = cv::Rect(c.x - reach, c.y - reach, 2 * reach + 1, 2 * reach + 1) &
+                        cv::Rect(0, 0, labels_.cols, labels_.rows);
+  if (near.area() == 0 || cv::countNonZero(marker_mask_(near)) > 0) return false;
+  // A tip's size (not a speck of noise, not the rest of the body) and no line (a tether).
+  const auto tip_like = [&](int i) {
+    const int area = stats_.at<int>(i, cv::CC_STAT_AREA);
+    return area >= 0.002 * expected_area_px_ && area <= 0.05 * expected_area_px_ &&
+           !is_line(area, component_box(stats_, i));
+  };
+  cv::Point at;
+  const int id = nearest_other_piece(labels_, body.label, c, reach, tip_like, at);
+  if (id == 0) return false;
+  const cv::Rect b = component_box(stats_, id);
+  // Across the gap, a marker's worth of light at the sensor's top (its rim blurred), and most of
+  // what is not dark there.
+  int light = 0, saturated = 0;
+  cv::LineIterator gap(labels_, c, at, 8);
+  for (int k = 0; k < gap.count; ++k, ++gap) {
+    if (labels_.at<int>(gap.pos()) != 0) continue;
+    ++light;
+    saturated += gray_.at<std::uint8_t>(gap.pos() + window) >= kSaturatedLevel;
+  }
+  if (saturated < 0.5 * marker_diameter_px_ || 2 * saturated < light) return false;
+  const cv::Point centre((c.x + at.x) / 2, (c.y + at.y) / 2);
+  const int radius = static_cast<int>(std::lround(0.5 * marker_diameter_px_));
+  const cv::Rect disk(centre.x - radius, centre.y - radius, 2 * radius + 1, 2 * radius + 1);
+  const cv::Rect grown = ((body.roi | b | disk) - cv::Point(2, 2) + cv::Size(4, 4)) &
+                         cv::Rect(0, 0, labels_.cols, labels_.rows);
+  cv::Mat region = cv::Mat::zeros(grown.size(), CV_8U), tips = region.clone();
+  body.region.copyTo(region(body.roi - grown.tl()));
+  if (!body.tips.empty()) body.tips.copyTo(tips(body.roi - grown.tl()));
+  const cv::Mat piece = labels_(b) == id;
+  region(b - grown.tl()).setTo(255, piece);
+  cv::circle(region, centre - grown.tl(), radius, 255, cv::FILLED);
+  cv::circle(marker_mask_, centre, radius, 255, cv::FILLED);
+  labels_(b).setTo(body.label, piece);  // no longer a piece past the end
+  body.region = region;
+  body.tips = tips;
+  body.roi = grown;
+  body.offset = grown.tl() + window;
+  body.box |= b + window;
+  return true;
+}
+
+}  // namespace swimbench::vision
