@@ -100,9 +100,12 @@ add_test(NAME monitor_browser
                  ${SWIMBENCH_LCM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/decode_lcm_log.py)
 set_tests_properties(monitor_browser PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE)
 # A sanitizer build's rig is three times as slow: a page at the camera's rate beside it starved
-# its trials (commands expired before actuate read them), so the page there asks for fewer.
+# its trials (commands expired before actuate read them), so the page there asks for fewer. Its
+# track node keeps about one camera frame in four, and on a loaded machine the first trial began
+# half a minute after the page loaded and was invalid (a phase of the cycle with no valid
+# frame): the page there waits up to 60 s, not 35, for a trial's measure phase.
 if(SWIMBENCH_SANITIZE)
-  set_tests_properties(monitor_browser PROPERTIES ENVIRONMENT MONITOR_MAX_FPS=15)
+  set_tests_properties(monitor_browser PROPERTIES ENVIRONMENT "MONITOR_MAX_FPS=15;PAGE_WAIT_S=60")
 endif()
 # The Java types: the same log decoded by Java (as lcm-spy does) and by Python; lcm-spy started.
 if(SWIMBENCH_LCM_JAVA)

@@ -35,11 +35,23 @@ nodes:
               --actuate, $examples/actuate.yaml${MONITOR_MAX_FPS:+, --max-fps, $MONITOR_MAX_FPS}]
     delay: 1.0
 YAML
+# Until something listens on loopback port $1, at most $2 tenths of a second (a sanitizer build on
+# a loaded machine starts slowly).
+wait_listening() {
+  for _ in $(seq "$2"); do
+    python3 -c "import socket, sys; socket.create_connection(('127.0.0.1', int(sys.argv[1])), 1)" \
+      "$1" 2> /dev/null && return 0
+    sleep 0.1
+  done
+}
 lcm-logger -q "$dir/session.lcm" &
 logger=$!
 "$swimbench" launch "$dir/set.yaml" --seconds 90 --log-dir "$dir/logs" > /dev/null 2>&1 &
 launch=$!
 sleep 1.5
+# The set's monitor may take seconds more to listen: under the sanitizers on a loaded machine it
+# did so 4.5 s after launch started it, and the page's first request was refused.
+wait_listening $port 200
 # A running experiment drives the robot (the page must show its trials as they run and end).
 cat > "$dir/experiment.yaml" <<YAML
 plant: $examples/plant.yaml
@@ -67,11 +79,7 @@ python3 "$(dirname "$0")/monitor_bad_requests.py" 127.0.0.1 $port || { echo "FAI
 # --max-fps holds every page to that rate (a viewer making the page's requests, for 3 s).
 "$swimbench" monitor --bind 127.0.0.1:$((port + 1)) --max-fps 10 --seconds 60 2> "$dir/capped.err" &
 capped=$!
-for _ in $(seq 100); do  # until it listens (a sanitizer build on a loaded machine starts slowly)
-  python3 -c "import socket, sys; socket.create_connection(('127.0.0.1', int(sys.argv[1])), 1)" \
-    $((port + 1)) 2> /dev/null && break
-  sleep 0.1
-done
+wait_listening $((port + 1)) 100
 rate=$(python3 "$(dirname "$0")/../../scripts/monitor_viewer.py" 127.0.0.1:$((port + 1)) 3) || rate=0
 echo "a page of a monitor with --max-fps 10: $rate frames a second"
 awk -v r="$rate" 'BEGIN { exit !(r > 0 && r <= 10.5) }' || { echo "FAIL: --max-fps 10 gave $rate"; fail=1; }

@@ -65,11 +65,13 @@ try {
   // The running experiment: the trial in progress (TRIAL_PROGRESS), then a finished one
   // (TRIAL_RESULT), as `swimbench run` sends them.
   if (process.env.EXPECT_RUN) {
-    // Up to 35 s: a trial whose commands came too late on a loaded machine is aborted, and the
-    // measure phase is then the next trial's (the set runs for 90 s).
+    // Up to 35 s (PAGE_WAIT_S): a trial whose commands came too late on a loaded machine is
+    // aborted, or one whose tracker fell behind is invalid, and the measure phase is then the
+    // next trial's (the set runs for 90 s).
+    const wait = 1000 * Number(process.env.PAGE_WAIT_S || 35);
     const shown = async (pattern) => {
       await page.waitForFunction((p) => window.runningSeen.some((t) => new RegExp(p).test(t)),
-        { timeout: 35000 }, pattern);
+        { timeout: wait }, pattern);
       return page.evaluate((p) => window.runningSeen.find((t) => new RegExp(p).test(t)), pattern);
     };
     result.running = await shown(
