@@ -55,7 +55,8 @@ class FrameRenderer {
   cv::Mat render(const std::vector<cv::Point2d>& backbone, double t);
   cv::Mat render(const std::vector<cv::Point2d>& backbone);
   // As if `frames` frames had been rendered (the clock and the camera's noise move on), without
-  // drawing them: a test can look at one stretch of a long rendered video as it was.
+  // drawing them: a test can look at one stretch of a long rendered video as it was. Motion blur,
+  // which spreads the body from the last frame's place, starts with the second frame drawn.
   void skip(long frames);
 
  private:
