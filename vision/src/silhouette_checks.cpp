@@ -305,15 +305,9 @@ bool BodyTracker::without_tip_at(Silhouette& body, const cv::Point2f& end) const
   if (near.area() == 0 || cv::countNonZero(body.tips(near)) == 0) return false;
   cv::Mat labels, stats, centroids;
   detail::label_regions(body.tips, labels, stats, centroids);
-  int id = 0, nearest = reach * reach + 1;
-  for (int y = near.y; y < near.br().y; ++y)
-    for (int x = near.x; x < near.br().x; ++x) {
-      const int d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
-      if (labels.at<int>(y, x) > 0 && d2 < nearest) {
-        nearest = d2;
-        id = labels.at<int>(y, x);
-      }
-    }
+  cv::Point at;
+  const int id = detail::nearest_other_piece(
+      labels, 0, c, reach, [](int) { return true; }, at);
   if (id == 0) return false;
   const cv::Mat piece = labels == id;
   body.region.setTo(0, piece);

@@ -40,6 +40,27 @@ inline cv::Rect component_box(const cv::Mat& stats, int i) {
           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)};
 }
 
+// The nearest pixel to c of a dark region other than the body's (labels) that `fits`, within
+// `reach`; its label, or 0 if none.
+template <typename Fits>
+inline int nearest_other_piece(const cv::Mat& labels, int body_label, cv::Point c, int reach,
+                               const Fits& fits, cv::Point& at) {
+  const cv::Rect near = cv::Rect(c.x - reach, c.y - reach, 2 * reach + 1, 2 * reach + 1) &
+                        cv::Rect(0, 0, labels.cols, labels.rows);
+  int id = 0, nearest = reach * reach + 1;
+  for (int y = near.y; y < near.br().y; ++y)
+    for (int x = near.x; x < near.br().x; ++x) {
+      const int i = labels.at<int>(y, x);
+      const int d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
+      if (i != 0 && i != body_label && d2 < nearest && fits(i)) {
+        nearest = d2;
+        id = i;
+        at = {x, y};
+      }
+    }
+  return id;
+}
+
 // Marks the frame invalid with the reason; returns false, so that a stage can end with it.
 inline bool reject(TrackedFrame& out, TrackFailure failure, std::string detail) {
   out.failure = failure;

@@ -13,31 +13,6 @@
 namespace swimbench::vision {
 using detail::component_box;
 
-namespace {
-
-// The nearest pixel to c of a dark region other than the body's (labels) that `fits`, within
-// `reach`; its label, or 0 if none.
-template <typename Fits>
-int nearest_other_piece(const cv::Mat& labels, int body_label, cv::Point c, int reach,
-                        const Fits& fits, cv::Point& at) {
-  const cv::Rect near = cv::Rect(c.x - reach, c.y - reach, 2 * reach + 1, 2 * reach + 1) &
-                        cv::Rect(0, 0, labels.cols, labels.rows);
-  int id = 0, nearest = reach * reach + 1;
-  for (int y = near.y; y < near.br().y; ++y)
-    for (int x = near.x; x < near.br().x; ++x) {
-      const int i = labels.at<int>(y, x);
-      const int d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
-      if (i != 0 && i != body_label && d2 < nearest && fits(i)) {
-        nearest = d2;
-        id = i;
-        at = {x, y};
-      }
-    }
-  return id;
-}
-
-}  // namespace
-
 // Where the last frame's head was, its end now in saturated light with no marker in sight, and
 // a dark piece the size of a tip past it across a gap no wider than the marker, filled with
 // saturated light: the gap is taken for the marker. The piece and a marker's
@@ -65,7 +40,7 @@ bool BodyTracker::bridge_washed_out_marker(Silhouette& body, const std::vector<c
            !is_line(area, component_box(stats_, i));
   };
   cv::Point at;
-  const int id = nearest_other_piece(labels_, body.label, c, reach, tip_like, at);
+  const int id = detail::nearest_other_piece(labels_, body.label, c, reach, tip_like, at);
   if (id == 0) return false;
   const cv::Rect b = component_box(stats_, id);
   // Across the gap, a marker's worth of light at the sensor's top (its rim blurred), and most of
