@@ -11,6 +11,7 @@ add_library(swimbench_vision STATIC
   src/frame_renderer.cpp
   src/silhouette_checks.cpp
   src/washed_out_marker.cpp
+  src/split_body.cpp
   src/synthetic_swimmer.cpp
   src/tank_artefacts.cpp
   src/track_input.cpp

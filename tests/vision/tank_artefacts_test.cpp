@@ -535,6 +535,13 @@ int valid_frames_of_the_benchmark(int first, int last,
   return valid;
 }
 
+// Everything on but the pole, with the benchmark's glare.
+SceneEffects the_benchmark_with_glare() {
+  SceneEffects e = all_but_glare_and_pole();
+  e.tank.glare = {Glare{{0.0, -0.12}, {0.2, 0.05}, 5.0, 0.05, 90}};
+  return e;
+}
+
 // The tether leaves the head beside the marker along the body's axis while the head's tip bends
 // away, and the caustics break it a few centimetres on: its stub passes for the tip, and the
 // midline ends in it ("the marker 28 mm from the head end", frames 724 to 726). Where the marker
@@ -566,9 +573,26 @@ TEST(TrackerUnder, ABrokenTetherNearAnEndIsNotAHiddenEnd) {
 // than the marker between the end and a tip-sized piece is taken for the marker: the frames
 // after the clear ones (10 to 16) are valid where the tip can be joined, and on the body.
 TEST(TrackerUnder, AMarkerWashedOutInTheGlareIsBridged) {
-  SceneEffects e = all_but_glare_and_pole();
-  e.tank.glare = {Glare{{0.0, -0.12}, {0.2, 0.05}, 5.0, 0.05, 90}};  // the benchmark's
-  EXPECT_GE(valid_frames_of_the_benchmark(10, 36, e), 15) << "of 27 (7 before, all before 17)";
+  EXPECT_GE(valid_frames_of_the_benchmark(10, 36, the_benchmark_with_glare()), 15)
+      << "of 27 (7 before, all before 17)";
+}
+
+// Where the glare's rim lies over the head, the marker keeps its light but loses its contrast
+// against the raised water: a speck of it still stands out, too small to be taken for the
+// marker, and its light falls short of the sensor's top. Each of those once stopped the bridge
+// to the tip beyond it ("a dark piece past an end").
+TEST(TrackerUnder, AMarkerDimmedByTheGlaresRimIsBridged) {
+  EXPECT_GE(valid_frames_of_the_benchmark(1425, 1436, the_benchmark_with_glare()), 6)
+      << "of 12 (3 before)";
+}
+
+// A glare across the body's middle lowers its contrast there below the body's threshold: the
+// silhouette falls apart in two, still darker than the water between them. Once "a dark piece
+// past an end" (the other half beside the one followed), or "2 body-sized regions".
+TEST(TrackerUnder, ABodyCutInTwoByTheGlareIsJoined) {
+  const SceneEffects e = the_benchmark_with_glare();
+  EXPECT_GE(valid_frames_of_the_benchmark(388, 401, e), 7) << "of 14 (2 before)";
+  EXPECT_GE(valid_frames_of_the_benchmark(2183, 2190, e), 7) << "of 8 (4 before)";
 }
 
 }  // namespace

@@ -324,6 +324,9 @@ bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& o
   const double otsu =
       cv::threshold(body_diff_, dark_mask_, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   const double level = std::max(otsu, options_.min_contrast);
+  // Where a glare lowers the body's contrast, its faint stretch still stands out of the camera's
+  // noise by this much, even where it does not reach the body's threshold.
+  gap_level_ = std::max(0.5 * options_.min_contrast, level / 3);
   // Search near the last body first: most of the cost is per pixel, and the robot moves far
   // less than a third of its length between frames. The whole frame if lost.
   const cv::Rect full(0, 0, gray.cols, gray.rows);
@@ -346,7 +349,7 @@ bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& o
                   "largest dark region " + std::to_string(largest) + " px, expected about " +
                       std::to_string(static_cast<int>(expected_area_px_)) + " px");
   }
-  if (candidates.size() > 1) {
+  if (!two_halves(candidates) && candidates.size() > 1) {
     return reject(out, TrackFailure::kSeveralBodies,
                   std::to_string(candidates.size()) + " body-sized regions");
   }
@@ -358,6 +361,21 @@ bool BodyTracker::segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& o
   body.offset = body.roi.tl() + window.tl();
   body.box = box + window.tl();
   body.label = id;
+  return true;
+}
+
+// Two body-sized regions no larger together than a body may be one body cut in two (a glare
+// across its middle): the larger is followed, and the frame stays valid only if the other joins
+// it at an end (join_split_body), else "2 body-sized regions" stands.
+bool BodyTracker::two_halves(std::vector<int>& candidates) {
+  other_half_ = 0;
+  if (candidates.size() != 2) return false;
+  const int a = stats_.at<int>(candidates[0], cv::CC_STAT_AREA);
+  const int b = stats_.at<int>(candidates[1], cv::CC_STAT_AREA);
+  if (a + b > options_.max_area_fraction * expected_area_px_) return false;
+  if (a < b) std::swap(candidates[0], candidates[1]);
+  other_half_ = candidates[1];
+  candidates.pop_back();
   return true;
 }
 
@@ -484,6 +502,11 @@ bool BodyTracker::follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, T
                               std::optional<cv::Point2f>& overlong_end) {
   std::vector<cv::Point> contour;
   if (!outline(body, contour, out) || !midline(contour, mid, out)) return false;
+  if (join_split_body(body, mid) &&
+      (!cut_thin_parts(body, out) || !outline(body, contour, out) || !midline(contour, mid, out)))
+    return false;
+  if (other_half_ != 0)
+    return reject(out, TrackFailure::kSeveralBodies, "2 body-sized regions, not joined");
   if (bridge_washed_out_marker(body, mid) &&
       (!outline(body, contour, out) || !midline(contour, mid, out)))
     return false;

@@ -13,9 +13,11 @@
 namespace swimbench::vision {
 using detail::component_box;
 
-// Where the last frame's head was, its end now in saturated light with no marker in sight, and
-// a dark piece the size of a tip past it across a gap no wider than the marker, filled with
-// saturated light: the gap is taken for the marker. The piece and a marker's
+// Where the last frame's head was, its end now in saturated light with no marker in sight (at
+// most a speck of one, smaller than the tracker would take for it), and a dark piece the size of
+// a tip past it across a gap no wider than the marker, where the light reaches the water's or
+// more somewhere (the marker is white; the glare dims its contrast, not its light): the gap is
+// taken for the marker. The piece and a marker's
 // disk in the gap join the silhouette, the disk joins the marker mask, and the caller traces
 // the outline again; every later check still holds, the marker's offset from the new end among
 // them. Only at the head's end by continuity: a marker made up at the tail would swap the two.
@@ -32,27 +34,32 @@ bool BodyTracker::bridge_washed_out_marker(Silhouette& body, const std::vector<c
   const int reach = static_cast<int>(std::ceil(marker_diameter_px_)) + 3;
   const cv::Rect near = cv::Rect(c.x - reach, c.y - reach, 2 * reach + 1, 2 * reach + 1) &
                         cv::Rect(0, 0, labels_.cols, labels_.rows);
-  if (near.area() == 0 || cv::countNonZero(marker_mask_(near)) > 0) return false;
-  // A tip's size (not a speck of noise, not the rest of the body) and no line (a tether).
+  if (near.area() == 0 ||
+      cv::countNonZero(marker_mask_(near)) >= options_.min_marker_fraction * marker_disk_px_)
+    return false;
+  // A tip's size (not a speck of noise, not the rest of the body), no line (a tether), and not
+  // thinner on average than half a line's width even where shorter than one (a tether's
+  // fragment 1.3 px wide on average, 22 px long, was once bridged to: a valid head 27 mm off).
   const auto tip_like = [&](int i) {
     const int area = stats_.at<int>(i, cv::CC_STAT_AREA);
+    const cv::Rect b = component_box(stats_, i);
     return area >= 0.002 * expected_area_px_ && area <= 0.05 * expected_area_px_ &&
-           !is_line(area, component_box(stats_, i));
+           !is_line(area, b) &&
+           area >= 0.3 * options_.thin_fraction * width_px_ * std::hypot(b.width, b.height);
   };
   cv::Point at;
   const int id = detail::nearest_other_piece(labels_, body.label, c, reach, tip_like, at);
   if (id == 0) return false;
   const cv::Rect b = component_box(stats_, id);
-  // Across the gap, a marker's worth of light at the sensor's top (its rim blurred), and most of
-  // what is not dark there.
-  int light = 0, saturated = 0;
+  // Across the gap, outside the dark regions, a pixel at least as light as the water there.
+  bool light = false;
   cv::LineIterator gap(labels_, c, at, 8);
-  for (int k = 0; k < gap.count; ++k, ++gap) {
-    if (labels_.at<int>(gap.pos()) != 0) continue;
-    ++light;
-    saturated += gray_.at<std::uint8_t>(gap.pos() + window) >= kSaturatedLevel;
+  for (int k = 0; k < gap.count && !light; ++k, ++gap) {
+    const cv::Point p = gap.pos() + window;
+    light = labels_.at<int>(gap.pos()) == 0 &&
+            gray_.at<std::uint8_t>(p) >= frame_background_.at<std::uint8_t>(p);
   }
-  if (saturated < 0.5 * marker_diameter_px_ || 2 * saturated < light) return false;
+  if (!light) return false;
   const cv::Point centre((c.x + at.x) / 2, (c.y + at.y) / 2);
   const int radius = static_cast<int>(std::lround(0.5 * marker_diameter_px_));
   const cv::Rect disk(centre.x - radius, centre.y - radius, 2 * radius + 1, 2 * radius + 1);

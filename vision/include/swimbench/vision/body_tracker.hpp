@@ -109,10 +109,14 @@ class BodyTracker {
   bool segment(const cv::Mat& gray, Silhouette& body, TrackedFrame& out);
   int body_candidates(const cv::Rect& window, double level, std::vector<int>& candidates);
   bool cut_by_window(int id, const cv::Rect& window, const cv::Rect& full) const;
+  bool two_halves(std::vector<int>& candidates);
   void keep_marker_like(cv::Mat& bright);
   bool cut_thin_parts(Silhouette& body, TrackedFrame& out) const;
   bool without_tip_at(Silhouette& body, const cv::Point2f& end) const;
   bool bridge_washed_out_marker(Silhouette& body, const std::vector<cv::Point2f>& mid);
+  bool join_split_body(Silhouette& body, const std::vector<cv::Point2f>& mid);
+  bool gap_is_dark(cv::Point c, cv::Point at, cv::Point window) const;
+  void join_piece(Silhouette& body, int id, cv::Point c, cv::Point at, cv::Point window);
   bool follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
                    std::optional<cv::Point2f>& overlong_end);
   // A dark piece longer than the body is wide and this thin on average (its area over its box's
@@ -145,6 +149,12 @@ class BodyTracker {
   std::optional<cv::Point2f> last_head_px_;
   static constexpr int kMarkerFramesToOverrule = 3;
   static constexpr double kSaturatedLevel = 250;  // grey levels: at the sensor's top, or nearly
+  // Of the expected area: a dark piece this large beside an end is a part of the body (smaller:
+  // a tip, a speck, a tether's fragment).
+  static constexpr double kBodyPartFraction = 0.05;
+  double gap_level_ =
+      0;                // grey levels: the contrast a faint stretch of the body keeps (this frame)
+  int other_half_ = 0;  // a second body-sized region's label, this frame: it must join the body
   int marker_disagreements_ = 0;  // consecutive frames the marker contradicted continuity
   cv::Rect last_box_;             // the body's bounding box in the last valid frame
   // Per-frame buffers kept between frames: reallocating them costs more than using them.
