@@ -10,7 +10,6 @@
 #include "tracker_stages.hpp"
 
 namespace swimbench::vision {
-using detail::component_box;
 
 // Where a midline end lies in saturated light and another dark piece of a body's part lies
 // within two body widths of it (the midline stops short of the silhouette's end), across a gap
@@ -54,30 +53,17 @@ bool BodyTracker::gap_is_dark(cv::Point c, cv::Point at, cv::Point window) const
 // Piece `id` and the gap's dark pixels near the line c-`at` into the silhouette.
 void BodyTracker::join_piece(Silhouette& body, int id, cv::Point c, cv::Point at,
                              cv::Point window) {
-  const cv::Rect b = component_box(stats_, id);
   const int half = std::max(1, static_cast<int>(std::lround(0.5 * width_px_)));
   const cv::Rect band =
       cv::Rect(std::min(c.x, at.x) - half, std::min(c.y, at.y) - half,
                std::abs(c.x - at.x) + 2 * half + 1, std::abs(c.y - at.y) + 2 * half + 1);
-  const cv::Rect grown = ((body.roi | b | band) - cv::Point(2, 2) + cv::Size(4, 4)) &
-                         cv::Rect(0, 0, labels_.cols, labels_.rows);
-  cv::Mat region = cv::Mat::zeros(grown.size(), CV_8U), tips = region.clone();
-  body.region.copyTo(region(body.roi - grown.tl()));
-  if (!body.tips.empty()) body.tips.copyTo(tips(body.roi - grown.tl()));
-  const cv::Mat piece = labels_(b) == id;
-  region(b - grown.tl()).setTo(255, piece);
+  const cv::Rect grown = take_in_piece(body, id, band, window);
   cv::Mat line = cv::Mat::zeros(grown.size(), CV_8U);
   cv::line(line, c - grown.tl(), at - grown.tl(), 255, 2 * half + 1);
   cv::Mat faint;
   cv::threshold(body_diff_(grown + window), faint, gap_level_ - 1, 255, cv::THRESH_BINARY);
-  region |= line & faint;
-  labels_(b).setTo(body.label, piece);  // no longer a piece past the end
+  body.region |= line & faint;
   if (id == other_half_) other_half_ = 0;
-  body.region = region;
-  body.tips = tips;
-  body.roi = grown;
-  body.offset = grown.tl() + window;
-  body.box |= b + window;
 }
 
 }  // namespace swimbench::vision

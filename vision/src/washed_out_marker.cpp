@@ -50,7 +50,6 @@ bool BodyTracker::bridge_washed_out_marker(Silhouette& body, const std::vector<c
   cv::Point at;
   const int id = detail::nearest_other_piece(labels_, body.label, c, reach, tip_like, at);
   if (id == 0) return false;
-  const cv::Rect b = component_box(stats_, id);
   // Across the gap, outside the dark regions, a pixel at least as light as the water there.
   bool light = false;
   cv::LineIterator gap(labels_, c, at, 8);
@@ -63,22 +62,32 @@ bool BodyTracker::bridge_washed_out_marker(Silhouette& body, const std::vector<c
   const cv::Point centre((c.x + at.x) / 2, (c.y + at.y) / 2);
   const int radius = static_cast<int>(std::lround(0.5 * marker_diameter_px_));
   const cv::Rect disk(centre.x - radius, centre.y - radius, 2 * radius + 1, 2 * radius + 1);
-  const cv::Rect grown = ((body.roi | b | disk) - cv::Point(2, 2) + cv::Size(4, 4)) &
+  const cv::Rect grown = take_in_piece(body, id, disk, window);
+  cv::circle(body.region, centre - grown.tl(), radius, 255, cv::FILLED);
+  cv::circle(marker_mask_, centre, radius, 255, cv::FILLED);
+  return true;
+}
+
+// The silhouette's box grown to hold piece `id` and `extra` (search-window pixels), the piece's
+// pixels in it and labelled the body's (no longer a piece past an end); the new box, so that
+// the caller can draw in `extra`.
+cv::Rect BodyTracker::take_in_piece(Silhouette& body, int id, const cv::Rect& extra,
+                                    cv::Point window) {
+  const cv::Rect b = component_box(stats_, id);
+  const cv::Rect grown = ((body.roi | b | extra) - cv::Point(2, 2) + cv::Size(4, 4)) &
                          cv::Rect(0, 0, labels_.cols, labels_.rows);
   cv::Mat region = cv::Mat::zeros(grown.size(), CV_8U), tips = region.clone();
   body.region.copyTo(region(body.roi - grown.tl()));
   if (!body.tips.empty()) body.tips.copyTo(tips(body.roi - grown.tl()));
   const cv::Mat piece = labels_(b) == id;
   region(b - grown.tl()).setTo(255, piece);
-  cv::circle(region, centre - grown.tl(), radius, 255, cv::FILLED);
-  cv::circle(marker_mask_, centre, radius, 255, cv::FILLED);
-  labels_(b).setTo(body.label, piece);  // no longer a piece past the end
+  labels_(b).setTo(body.label, piece);
   body.region = region;
   body.tips = tips;
   body.roi = grown;
   body.offset = grown.tl() + window;
   body.box |= b + window;
-  return true;
+  return grown;
 }
 
 }  // namespace swimbench::vision

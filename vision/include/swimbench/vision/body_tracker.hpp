@@ -117,6 +117,7 @@ class BodyTracker {
   bool join_split_body(Silhouette& body, const std::vector<cv::Point2f>& mid);
   bool gap_is_dark(cv::Point c, cv::Point at, cv::Point window) const;
   void join_piece(Silhouette& body, int id, cv::Point c, cv::Point at, cv::Point window);
+  cv::Rect take_in_piece(Silhouette& body, int id, const cv::Rect& extra, cv::Point window);
   bool follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
                    std::optional<cv::Point2f>& overlong_end);
   // A dark piece longer than the body is wide and this thin on average (its area over its box's
