@@ -57,7 +57,7 @@ void BodyTracker::join_piece(Silhouette& body, int id, cv::Point c, cv::Point at
   const cv::Rect band =
       cv::Rect(std::min(c.x, at.x) - half, std::min(c.y, at.y) - half,
                std::abs(c.x - at.x) + 2 * half + 1, std::abs(c.y - at.y) + 2 * half + 1);
-  const cv::Rect grown = take_in_piece(body, id, band, window);
+  const cv::Rect grown = take_in_piece(body, id, band);
   cv::Mat line = cv::Mat::zeros(grown.size(), CV_8U);
   cv::line(line, c - grown.tl(), at - grown.tl(), 255, 2 * half + 1);
   cv::Mat faint;

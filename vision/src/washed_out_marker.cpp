@@ -17,10 +17,10 @@ using detail::component_box;
 // most a speck of one, smaller than the tracker would take for it), and a dark piece the size of
 // a tip past it across a gap no wider than the marker, where the light reaches the water's or
 // more somewhere (the marker is white; the glare dims its contrast, not its light): the gap is
-// taken for the marker. The piece and a marker's
-// disk in the gap join the silhouette, the disk joins the marker mask, and the caller traces
-// the outline again; every later check still holds, the marker's offset from the new end among
-// them. Only at the head's end by continuity: a marker made up at the tail would swap the two.
+// taken for the marker. The piece and a marker's disk in the gap join the silhouette, the disk
+// joins the marker mask, and the caller traces the outline again; every later check still holds,
+// the marker's offset from the new end among them. Only at the head's end by continuity: a marker
+// made up at the tail would swap the two.
 bool BodyTracker::bridge_washed_out_marker(Silhouette& body, const std::vector<cv::Point2f>& mid) {
   if (!last_head_px_ || frame_background_.empty()) return false;
   const cv::Point2f& h = *last_head_px_;
@@ -62,7 +62,7 @@ bool BodyTracker::bridge_washed_out_marker(Silhouette& body, const std::vector<c
   const cv::Point centre((c.x + at.x) / 2, (c.y + at.y) / 2);
   const int radius = static_cast<int>(std::lround(0.5 * marker_diameter_px_));
   const cv::Rect disk(centre.x - radius, centre.y - radius, 2 * radius + 1, 2 * radius + 1);
-  const cv::Rect grown = take_in_piece(body, id, disk, window);
+  const cv::Rect grown = take_in_piece(body, id, disk);
   cv::circle(body.region, centre - grown.tl(), radius, 255, cv::FILLED);
   cv::circle(marker_mask_, centre, radius, 255, cv::FILLED);
   return true;
@@ -71,8 +71,8 @@ bool BodyTracker::bridge_washed_out_marker(Silhouette& body, const std::vector<c
 // The silhouette's box grown to hold piece `id` and `extra` (search-window pixels), the piece's
 // pixels in it and labelled the body's (no longer a piece past an end); the new box, so that
 // the caller can draw in `extra`.
-cv::Rect BodyTracker::take_in_piece(Silhouette& body, int id, const cv::Rect& extra,
-                                    cv::Point window) {
+cv::Rect BodyTracker::take_in_piece(Silhouette& body, int id, const cv::Rect& extra) {
+  const cv::Point window = body.offset - body.roi.tl();
   const cv::Rect b = component_box(stats_, id);
   const cv::Rect grown = ((body.roi | b | extra) - cv::Point(2, 2) + cv::Size(4, 4)) &
                          cv::Rect(0, 0, labels_.cols, labels_.rows);

@@ -117,7 +117,7 @@ class BodyTracker {
   bool join_split_body(Silhouette& body, const std::vector<cv::Point2f>& mid);
   bool gap_is_dark(cv::Point c, cv::Point at, cv::Point window) const;
   void join_piece(Silhouette& body, int id, cv::Point c, cv::Point at, cv::Point window);
-  cv::Rect take_in_piece(Silhouette& body, int id, const cv::Rect& extra, cv::Point window);
+  cv::Rect take_in_piece(Silhouette& body, int id, const cv::Rect& extra);
   bool follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
                    std::optional<cv::Point2f>& overlong_end);
   // A dark piece longer than the body is wide and this thin on average (its area over its box's
@@ -153,8 +153,8 @@ class BodyTracker {
   // Of the expected area: a dark piece this large beside an end is a part of the body (smaller:
   // a tip, a speck, a tether's fragment).
   static constexpr double kBodyPartFraction = 0.05;
-  double gap_level_ =
-      0;                // grey levels: the contrast a faint stretch of the body keeps (this frame)
+  // Grey levels: the contrast a faint stretch of the body keeps (this frame).
+  double gap_level_ = 0;
   int other_half_ = 0;  // a second body-sized region's label, this frame: it must join the body
   int marker_disagreements_ = 0;  // consecutive frames the marker contradicted continuity
   cv::Rect last_box_;             // the body's bounding box in the last valid frame
