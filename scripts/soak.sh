@@ -7,8 +7,8 @@
 # the frames a node holds for a moment do not) and open descriptors,
 # the camera frames the tracker never got, the actuate node's command tick lateness and the
 # plant's physics tick lateness (p50, p99, max), and the trials run. It fails when a node dies, a
-# node's resident and anonymous memory (their floors as above) both grow by 1 % or more (a leak
-# raises both), a node's descriptors grow, or a command tick is ever later than the controller's
+# node's resident and anonymous memory (their floors as above) both grow by more than 1 % and
+# more than they swung in the first quarter (a leak raises both), a node's descriptors grow, or a command tick is ever later than the controller's
 # 150 ms watchdog.
 # Usage (as root): scripts/soak.sh MINUTES [BUILD_DIR=build/release]
 set -euo pipefail
@@ -112,6 +112,10 @@ for n in ("plant", "actuate", "track", "run"):
     last = [g for g in got if g[0] >= t1 - quarter]
     r0, r1 = min(g[1] for g in first), min(g[1] for g in last)
     a0, a1 = min(g[3] for g in first), min(g[3] for g in last)
+    # How far the node's memory already swung within the first quarter: the floor is one
+    # sample, and a frame more or less in flight at that moment moves it by as much.
+    r_swing = max(g[1] for g in first) - r0
+    a_swing = max(g[3] for g in first) - a0
     f0, f1 = got[0][2], got[-1][2]
     growth, anon_growth = (r1 - r0) / r0, (a1 - a0) / max(a0, 1)
     print("| %s | %d kB | %d kB | %+.2f %% | %d kB | %d kB | %+.2f %% | %d, %d |" %
@@ -119,10 +123,13 @@ for n in ("plant", "actuate", "track", "run"):
     # A leak is anonymous memory (heap, stacks), and it raises the resident size with it. Either
     # alone moves for other reasons: the resident size's file pages (the libraries' code) grow
     # as code first runs, when a later trial takes a path the first did not; the anonymous
-    # floor moves with the heap's arenas for a while after start. Growth in both is a leak.
+    # floor moves with the heap's arenas for a while after start, and by a camera frame or two
+    # (600 kB of the plant's 16 MB) with what is in flight when a sample is taken. Growth in
+    # both, by more than 1 % and more than the first quarter's own swing, is a leak.
     # The run keeps its experiment's trials in memory, and each experiment is a new run:
     # reported, not judged.
-    if n != "run" and growth >= 0.01 and anon_growth >= 0.01:
+    leaked = (r1 - r0 > max(0.01 * r0, r_swing)) and (a1 - a0 > max(0.01 * a0, a_swing))
+    if n != "run" and leaked:
         fail.append("%s grew by %.2f %% (anonymous memory by %.2f %%)" %
                     (n, 100 * growth, 100 * anon_growth))
     if n != "run" and f1 > f0: fail.append("%s holds %d descriptors, %d after the first trial" % (n, f1, f0))
