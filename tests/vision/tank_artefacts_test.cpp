@@ -505,16 +505,17 @@ TEST(TrackerUnder, AGlareOverTheBodyAtALowerContrastDoesNotCutIt) {
 // The tracking benchmark's swimmer and camera in scene `e` (by default everything on but the
 // glare and the pole: `bench_track --artefacts`, the last row), tracked from frame `first` to
 // `last`: how many frames are valid; every valid one must have its head at the head and lie on
-// the body.
+// the body (within `max_off` metres of the truth everywhere: by default the body's width).
 int valid_frames_of_the_benchmark(int first, int last,
-                                  const SceneEffects& e = all_but_glare_and_pole()) {
+                                  const SceneEffects& e = all_but_glare_and_pole(),
+                                  double max_off = 0.024, unsigned seed = 1) {
   const CameraCalibration cal = benchmark_camera();
   const SyntheticSwimmer s = benchmark_swimmer();
   TrackerOptions o;
   o.body_length = s.length;
   BodyTracker tracker(cal, o);
   tracker.set_background(render_background(cal, BodyAppearance{}, e));
-  FrameRenderer r(cal, BodyAppearance{}, e, 1);
+  FrameRenderer r(cal, BodyAppearance{}, e, seed);
   r.skip(first);  // the camera's noise as the benchmark drew it
   int valid = 0;
   for (int f = first; f <= last; ++f) {
@@ -529,8 +530,8 @@ int valid_frames_of_the_benchmark(int first, int last,
     double off = 0;
     for (std::size_t i = 0; i < tb.size(); ++i)
       off = std::max(off, cv::norm(out.backbone[i] - tb[i]));
-    EXPECT_LE(off, 0.024) << "frame " << f
-                          << ": valid, further from the truth than the body is wide";
+    EXPECT_LE(off, max_off) << "frame " << f << ": valid, " << 1000 * off
+                            << " mm from the truth at worst";
   }
   return valid;
 }
@@ -593,6 +594,21 @@ TEST(TrackerUnder, ABodyCutInTwoByTheGlareIsJoined) {
   const SceneEffects e = the_benchmark_with_glare();
   EXPECT_GE(valid_frames_of_the_benchmark(388, 401, e), 7) << "of 14 (2 before)";
   EXPECT_GE(valid_frames_of_the_benchmark(2183, 2190, e), 7) << "of 8 (4 before)";
+}
+
+// Where an end's tip is lost and a tether's stub (with a bubble on it, joined as marker-like)
+// stands in its place, the midline can run up the stub while the body's real end hangs off its
+// side. The length passes, a bubble at the stub can pass for the marker, and the frame was valid
+// 72 mm off the body (seed 3, frame 2736); elsewhere the midline cut across the silhouette
+// ("midline points off the silhouette"). A silhouette part more than a body width off the
+// midline now makes the frame invalid, and it is tried once more without the tip piece at the
+// nearer end. Every valid frame here lies within half the body's width of the truth.
+TEST(TrackerUnder, AMidlineThatMissesPartOfTheBodyIsRefused) {
+  const SceneEffects e = the_benchmark_with_glare();
+  const double half_width = 0.012;
+  EXPECT_GE(valid_frames_of_the_benchmark(2690, 2740, e, half_width, 3), 45) << "of 51";
+  EXPECT_GE(valid_frames_of_the_benchmark(1200, 1240, e, half_width), 40) << "of 41 (38 before)";
+  EXPECT_GE(valid_frames_of_the_benchmark(2100, 2135, e, half_width), 29) << "of 36 (27 before)";
 }
 
 }  // namespace

@@ -277,8 +277,9 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   if (!to_gray(input, gray, out) || !segment(gray, body, out) || !cut_thin_parts(body, out))
     return out;
   bool followed = follow_body(body, mid, out, overlong_end);
-  // Where the marker says the head's end runs on too far, a tether's stub kept as the tip may
-  // have taken the tip's place: once more without that piece, and the first reason if that fails.
+  // Where the marker says the head's end runs on too far, or the midline misses a part of the
+  // silhouette beside an end, a tether's stub kept as the tip may have taken the tip's place:
+  // once more without that piece, and the first reason if that fails.
   if (!followed && overlong_end && without_tip_at(body, *overlong_end)) {
     const TrackFailure first = out.failure;
     const std::string why = out.detail;
@@ -510,7 +511,8 @@ bool BodyTracker::follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, T
   if (bridge_washed_out_marker(body, mid) &&
       (!outline(body, contour, out) || !midline(contour, mid, out)))
     return false;
-  return ends_in_view(body, mid, out) && orient(body, mid, out, overlong_end);
+  return ends_in_view(body, mid, out) && midline_covers_body(body, mid, out, overlong_end) &&
+         orient(body, mid, out, overlong_end);
 }
 
 // Tail to head: the marker if seen at one end of the body, else the end nearest the last head.

@@ -129,6 +129,8 @@ class BodyTracker {
   }
   bool ends_in_view(const Silhouette& body, const std::vector<cv::Point2f>& mid,
                     TrackedFrame& out) const;
+  bool midline_covers_body(const Silhouette& body, const std::vector<cv::Point2f>& mid,
+                           TrackedFrame& out, std::optional<cv::Point2f>& stub_end);
   bool is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept, const cv::Mat& dist,
               double r) const;
   bool in_saturated_light(const cv::Point2f& px) const;
@@ -170,6 +172,7 @@ class BodyTracker {
   cv::Mat frame_background_;  // the background this frame was measured against
   cv::Mat gray_;              // this frame, grey (a header on track's own)
   cv::Mat labels_, stats_, centroids_;
+  cv::Mat uncovered_;                                                    // midline_covers_body's
   cv::Mat near_dark_, marker_labels_, marker_stats_, marker_centroids_;  // keep_marker_like's
 };
 
