@@ -8,8 +8,8 @@
 # the camera frames the tracker never got, the actuate node's command tick lateness and the
 # plant's physics tick lateness (p50, p99, max), and the trials run. It fails when a node dies, a
 # node's resident and anonymous memory (their floors as above) both grow by more than 1 % and
-# more than they swung in the first quarter (a leak raises both), a node's descriptors grow, or a command tick is ever later than the controller's
-# 150 ms watchdog.
+# more than they swung in the first quarter (a leak raises both), a node's descriptors grow, or
+# a command tick is ever later than the controller's 150 ms watchdog.
 # Usage (as root): scripts/soak.sh MINUTES [BUILD_DIR=build/release]
 set -euo pipefail
 if [ "${SWIMBENCH_IN_NETNS:-}" != 1 ]; then
