@@ -272,15 +272,15 @@ TrackedFrame BodyTracker::track(const cv::Mat& input, long index, double t) {
   cv::Mat gray;
   Silhouette body;
   std::vector<cv::Point2f> mid;
-  std::optional<cv::Point2f> overlong_end;
+  std::optional<cv::Point2f> stub_end;
   out.valid = false;
   if (!to_gray(input, gray, out) || !segment(gray, body, out) || !cut_thin_parts(body, out))
     return out;
-  bool followed = follow_body(body, mid, out, overlong_end);
+  bool followed = follow_body(body, mid, out, stub_end);
   // Where the marker says the head's end runs on too far, or the midline misses a part of the
   // silhouette beside an end, a tether's stub kept as the tip may have taken the tip's place:
   // once more without that piece, and the first reason if that fails.
-  if (!followed && overlong_end && without_tip_at(body, *overlong_end)) {
+  if (!followed && stub_end && without_tip_at(body, *stub_end)) {
     const TrackFailure first = out.failure;
     const std::string why = out.detail;
     std::optional<cv::Point2f> again;
@@ -500,7 +500,7 @@ bool BodyTracker::midline(const std::vector<cv::Point>& contour, std::vector<cv:
 
 // The outline, its midline, both ends in view, and which end is the head.
 bool BodyTracker::follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
-                              std::optional<cv::Point2f>& overlong_end) {
+                              std::optional<cv::Point2f>& stub_end) {
   std::vector<cv::Point> contour;
   if (!outline(body, contour, out) || !midline(contour, mid, out)) return false;
   if (join_split_body(body, mid) &&
@@ -511,14 +511,14 @@ bool BodyTracker::follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, T
   if (bridge_washed_out_marker(body, mid) &&
       (!outline(body, contour, out) || !midline(contour, mid, out)))
     return false;
-  return ends_in_view(body, mid, out) && midline_covers_body(body, mid, out, overlong_end) &&
-         orient(body, mid, out, overlong_end);
+  return ends_in_view(body, mid, out) && midline_covers_body(body, mid, out, stub_end) &&
+         orient(body, mid, out, stub_end);
 }
 
 // Tail to head: the marker if seen at one end of the body, else the end nearest the last head.
 // First, the midline must lie on the silhouette (a midline cut across a gap is not the body's).
 bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
-                         std::optional<cv::Point2f>& overlong_end) {
+                         std::optional<cv::Point2f>& stub_end) {
   int inside = 0;
   const cv::Rect inner(0, 0, body.region.cols, body.region.rows);
   for (const auto& p : mid) {
@@ -537,7 +537,7 @@ bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, 
   // The marker sits on the body's axis: one beside the midline says the midline is not it (it
   // follows a tether's stub, say, where the head is hidden).
   if (from_marker && off_axis > 0.5 * width_px_) {
-    overlong_end = end == 1 ? mid.back() : mid.front();
+    stub_end = end == 1 ? mid.back() : mid.front();
     return reject(
         out, TrackFailure::kShape,
         "the marker " + std::to_string(static_cast<int>(off_axis)) + " px off the midline");
@@ -548,7 +548,7 @@ bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, 
   const double tolerance = std::max({options_.marker_radius, 3 * metres_per_pixel_,
                                      options_.marker_offset_tolerance * options_.body_length});
   if (from_marker && off > tolerance) {
-    if (from_end > options_.marker_offset) overlong_end = end == 1 ? mid.back() : mid.front();
+    if (from_end > options_.marker_offset) stub_end = end == 1 ? mid.back() : mid.front();
     char buf[112];
     std::snprintf(buf, sizeof buf, "the marker %.0f mm from the head end, %.0f mm expected",
                   1000 * from_end, 1000 * options_.marker_offset);

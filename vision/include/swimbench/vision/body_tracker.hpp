@@ -119,7 +119,7 @@ class BodyTracker {
   void join_piece(Silhouette& body, int id, cv::Point c, cv::Point at, cv::Point window);
   cv::Rect take_in_piece(Silhouette& body, int id, const cv::Rect& extra);
   bool follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
-                   std::optional<cv::Point2f>& overlong_end);
+                   std::optional<cv::Point2f>& stub_end);
   // A dark piece longer than the body is wide and this thin on average (its area over its box's
   // diagonal) is a line, whatever bits of it survive an erosion (where a broken tether crosses a
   // caustic's dark cell, or meets the body beside the marker); a body's end is twice as wide.
@@ -140,7 +140,7 @@ class BodyTracker {
   bool midline(const std::vector<cv::Point>& contour, std::vector<cv::Point2f>& mid,
                TrackedFrame& out) const;
   bool orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
-              std::optional<cv::Point2f>& overlong_end);
+              std::optional<cv::Point2f>& stub_end);
   bool measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out) const;
 
   CameraCalibration calibration_;
