@@ -4,7 +4,8 @@
 # change, every node's status, the commanded curvature beside the measured one, and the trials of
 # a `swimbench run --nodes sim` as they run and end; its click on the e-stop must stop the plant's controller
 # within 150 ms of the click (the first PLANT_TRUTH that says so, by the clock both share); then
-# at least 20 malformed or unserved requests are refused (4xx, counted) and the server stays up.
+# at least 20 malformed or unserved requests are refused (4xx, counted) and the server stays up;
+# four pages may follow the live view at once, a fifth is refused (503) and the state stays served.
 # A --bind or --actuate file it cannot use is refused with status 2.
 # Usage: monitor_test.sh SWIMBENCH EXAMPLES_DIR BROWSER_DIR LCM_TYPES_DIR DECODE_PY
 set -euo pipefail
@@ -76,6 +77,7 @@ fi
 cat "$dir/browser.json" "$dir/browser.err"
 sleep 0.5
 python3 "$(dirname "$0")/monitor_bad_requests.py" 127.0.0.1 $port || { echo "FAIL: bad requests"; fail=1; }
+python3 "$(dirname "$0")/monitor_live_views.py" 127.0.0.1 $port 4 || { echo "FAIL: the live views' limit"; fail=1; }
 # --max-fps holds every page to that rate (a viewer making the page's requests, for 3 s).
 "$swimbench" monitor --bind 127.0.0.1:$((port + 1)) --max-fps 10 --seconds 60 2> "$dir/capped.err" &
 capped=$!

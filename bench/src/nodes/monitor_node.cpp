@@ -61,6 +61,9 @@ int run_monitor(const MonitorOptions& o) {
   if (!o.actuate.empty()) state.footprints = lab_footprints(read_actuate_config(o.actuate));
   monitor::RigListener ears(o.lcm_url, state);
   httplib::Server http;
+  // The live views hold a thread each (at most RouteOptions::max_live_views): with the library's
+  // 8, four pages and their state polls would leave none for an e-stop.
+  http.new_task_queue = [] { return new httplib::ThreadPool(16); };
   monitor::FrameCache cache;
   const auto min_interval = o.max_fps > 0 ? std::chrono::duration_cast<std::chrono::nanoseconds>(
                                                 std::chrono::duration<double>(1.0 / o.max_fps))

@@ -1,6 +1,6 @@
 // The operator page: one file, no outside scripts, so that it opens at a tank without network.
-// It polls /state.json five times a second and asks for each next camera frame as soon as it
-// has shown the last (one request at a time, so a slow link shows fewer frames, not older ones).
+// It polls /state.json five times a second and follows the live view (/frames.mjpg, one answer
+// with every next frame), drawing the newest frame it has each time it has drawn the last.
 namespace swimbench::bench::monitor {
 
 const char* page_html() {
@@ -27,7 +27,7 @@ td, th { text-align: left; padding: 2px 8px 2px 0; vertical-align: top; }
 <button id="estop" title="Space or E">E-STOP</button></header>
 <main>
 <div>
-<section><h2>Camera <span id="frameinfo"></span></h2><img id="camera" alt="camera">
+<section><h2>Camera <span id="frameinfo"></span></h2><canvas id="camera" width="640" height="480"></canvas>
 <div id="bodyinfo"></div></section>
 <section><h2>Curvature along the body (1/m, tail to head)</h2>
 <canvas id="curvature" width="620" height="160"></canvas>
@@ -133,21 +133,87 @@ function poll() {
     .catch(() => { $("link").textContent = "no connection"; })
     .finally(() => setTimeout(poll, 200));
 }
-// Frames in their own loop: the next one is asked for as soon as this one is shown, and the
-// server answers when there is a newer one, so the page follows the camera as fast as it can.
+// The live view: one answer carries every next frame (multipart, each part with its length and
+// frame number). The reader keeps only the newest complete frame, and each drawing takes the
+// newest there is, so a page that draws slowly shows fewer frames, never older ones.
+const live = { newest: null, wake: null };
+function findHeaderEnd(b) {
+  for (let i = 0; i + 3 < b.length; ++i)
+    if (b[i] === 13 && b[i + 1] === 10 && b[i + 2] === 13 && b[i + 3] === 10) return i;
+  return -1;
+}
+// The bytes read so far as chunks; joined only as far as a part's headers or its whole length.
+function takeBytes(chunks, n) {
+  const out = new Uint8Array(n);
+  let at = 0;
+  while (at < n) {
+    const c = chunks[0], k = Math.min(c.length, n - at);
+    out.set(k === c.length ? c : c.subarray(0, k), at);
+    at += k;
+    if (k === c.length) chunks.shift(); else chunks[0] = c.subarray(k);
+  }
+  return out;
+}
+async function readLiveView(reader) {
+  const chunks = [], ascii = new TextDecoder("latin1");
+  let have = 0, length = -1, frame = -1;
+  for (;;) {
+    const { value, done } = await reader.read();
+    if (done) return;
+    chunks.push(value); have += value.length;
+    for (;;) {
+      if (length < 0) {
+        if (have === 0) break;
+        if (chunks.length > 1) { const all = takeBytes(chunks, have); chunks.push(all); }
+        const end = findHeaderEnd(chunks[0].subarray(0, Math.min(chunks[0].length, 512)));
+        if (end < 0) { if (have > 512) throw new Error("live view: a part without its headers"); break; }
+        const head = ascii.decode(chunks[0].subarray(0, end));
+        length = Number((/Content-Length: *(\d+)/i.exec(head) || [])[1]);
+        frame = Number((/X-Frame: *(\d+)/i.exec(head) || [])[1]);
+        if (!(length > 0)) throw new Error("live view: a part without its length");
+        takeBytes(chunks, end + 4); have -= end + 4;
+      }
+      if (have < length + 2) break;
+      const jpeg = takeBytes(chunks, length);
+      takeBytes(chunks, 2); have -= length + 2;
+      live.newest = { frame, jpeg };
+      length = -1;
+      if (live.wake) { live.wake(); live.wake = null; }
+    }
+  }
+}
+// WebCodecs decodes the bytes as they are (a page on localhost or https has it); elsewhere
+// through a Blob.
+async function decodeJpeg(jpeg) {
+  if (typeof ImageDecoder === "undefined")
+    return createImageBitmap(new Blob([jpeg], { type: "image/jpeg" }));
+  const d = new ImageDecoder({ data: jpeg, type: "image/jpeg" });
+  try { return (await d.decode()).image; } finally { d.close(); }
+}
+async function drawLiveView() {
+  const img = $("camera"), g = img.getContext("2d");
+  window.framesShown = 0;
+  for (;;) {
+    if (!live.newest) await new Promise((r) => { live.wake = r; });
+    const { frame, jpeg } = live.newest;
+    live.newest = null;
+    try {
+      const bmp = await decodeJpeg(jpeg);
+      const w = bmp.displayWidth || bmp.width, h = bmp.displayHeight || bmp.height;
+      if (img.width !== w || img.height !== h) { img.width = w; img.height = h; }
+      g.drawImage(bmp, 0, 0);
+      bmp.close();
+      img.dataset.frame = frame;
+      window.framesShown += 1;
+    } catch (e) { /* a frame that does not decode: the next one will */ }
+  }
+}
 async function frames() {
-  let after = -1;
-  const img = $("camera");
+  drawLiveView();
   for (;;) {
     try {
-      const r = await fetch(after < 0 ? "/frame.jpg" : "/frame.jpg?after=" + after, { cache: "no-store" });
-      if (r.status !== 200) { await sleep(r.status === 204 ? 0 : 500); continue; }
-      const n = Number(r.headers.get("X-Frame"));
-      const url = URL.createObjectURL(await r.blob());
-      await new Promise((done) => { img.onload = img.onerror = done; img.src = url; });
-      img.dataset.frame = n;
-      URL.revokeObjectURL(url);
-      after = n;
+      const r = await fetch("/frames.mjpg", { cache: "no-store" });
+      if (r.status === 200) await readLiveView(r.body.getReader()); else await sleep(500);
     } catch (e) {
       await sleep(500);
     }

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <memory>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <thread>
@@ -19,6 +20,8 @@ const char* page_html();
 namespace {
 
 namespace vis = swimbench::vision;
+
+constexpr const char* kLiveViewBoundary = "swimbench-frame";
 
 // The newest frame as JPEG, with the tracked midline (green, head dot) when the calibration is
 // known and the body state is of a frame at most a few frames older; its frame number.
@@ -78,6 +81,54 @@ std::pair<std::int64_t, std::vector<unsigned char>> next_frame(RigState& s, Fram
   return {number, std::move(jpeg)};
 }
 
+// One part of the live view: a frame as multipart/x-mixed-replace carries it, with its number.
+std::string live_view_part(std::int64_t number, const std::vector<unsigned char>& jpeg) {
+  std::string part =
+      "--" + std::string(kLiveViewBoundary) +
+      "\r\nContent-Type: image/jpeg\r\nContent-Length: " + std::to_string(jpeg.size()) +
+      "\r\nX-Frame: " + std::to_string(number) + "\r\n\r\n";
+  part.append(jpeg.begin(), jpeg.end());
+  part += "\r\n";
+  return part;
+}
+
+// The live view: every next frame on one answer, for as long as the page reads it and frames
+// come (without a newer frame within `frame_wait` it ends, and the page asks again). A page that
+// reads slowly blocks its own writes, and each write is of the newest frame, so it sees fewer
+// frames, never a growing delay beyond what the socket holds.
+void serve_live_view(RigState& s, FrameCache& cache, const RouteOptions& o,
+                     httplib::Response& res) {
+  {
+    std::lock_guard<std::mutex> lock(cache.mutex);
+    if (cache.live_views >= o.max_live_views) {
+      res.status = 503;
+      res.set_content(
+          "refused: " + std::to_string(o.max_live_views) + " pages follow the live view already\n",
+          "text/plain");
+      return;
+    }
+    ++cache.live_views;
+  }
+  auto after = std::make_shared<std::int64_t>(-1);
+  res.set_header("Cache-Control", "no-store");
+  res.set_chunked_content_provider(
+      std::string("multipart/x-mixed-replace; boundary=") + kLiveViewBoundary,
+      [&s, &cache, o, after](std::size_t, httplib::DataSink& sink) {
+        const auto [number, jpeg] = next_frame(s, cache, *after, o);
+        if (jpeg.empty()) {
+          sink.done();
+          return true;
+        }
+        *after = number;
+        const std::string part = live_view_part(number, jpeg);
+        return sink.write(part.data(), part.size());
+      },
+      [&cache](bool) {
+        std::lock_guard<std::mutex> lock(cache.mutex);
+        --cache.live_views;
+      });
+}
+
 }  // namespace
 
 void add_routes(httplib::Server& http, RigState& s, FrameCache& cache, RigListener& ears,
@@ -109,6 +160,9 @@ void add_routes(httplib::Server& http, RigState& s, FrameCache& cache, RigListen
     res.set_header("X-Frame", std::to_string(number));
     res.set_content(reinterpret_cast<const char*>(jpeg.data()), jpeg.size(), "image/jpeg");
   });
+  http.Get("/frames.mjpg", [&s, &cache, o](const httplib::Request&, httplib::Response& res) {
+    serve_live_view(s, cache, o, res);
+  });
   http.Post("/estop", [&ears](const httplib::Request& req, httplib::Response& res) {
     const std::string source =
         "monitor (pid " + std::to_string(::getpid()) + "), operator at " + req.remote_addr;
@@ -123,7 +177,7 @@ void add_routes(httplib::Server& http, RigState& s, FrameCache& cache, RigListen
 void count_requests(httplib::Server& http, RigState& s) {
   http.set_logger([&s](const httplib::Request&, const httplib::Response& res) {
     std::lock_guard<std::mutex> lock(s.mutex);
-    if (res.status >= 400 && res.status < 500)
+    if (res.status >= 400)
       ++s.refused[res.status];
     else
       ++s.served;

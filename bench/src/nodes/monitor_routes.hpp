@@ -19,6 +19,9 @@ struct RouteOptions {
   std::chrono::nanoseconds min_interval{0};
   // How long a page's frame request waits for a frame newer than the one it has.
   std::chrono::milliseconds frame_wait{1000};
+  // Pages that may follow the live view at once: each holds one of the server's threads, so
+  // that the e-stop and the state always find one free.
+  int max_live_views = 4;
 };
 
 void add_routes(httplib::Server& http, RigState& s, FrameCache& cache, RigListener& ears,

@@ -60,6 +60,7 @@ struct FrameCache {
   std::int64_t frame = -1;
   std::vector<unsigned char> jpeg;
   std::chrono::steady_clock::time_point drawn_at{};
+  int live_views = 0;  // pages following /frames.mjpg now
 };
 
 // The state as the page's JSON (times as ages in seconds against `now_utime`).

@@ -28,12 +28,12 @@ try {
     new MutationObserver(() => window.runningSeen.push(el.textContent))
       .observe(el, { childList: true, characterData: true, subtree: true });
   });
-  // Frames that change: three different frame numbers shown in a loaded image.
+  // Frames that change: three different frame numbers drawn, at the camera's size.
   const frames = new Set();
   const until = Date.now() + 15000;
   while (frames.size < 3 && Date.now() < until) {
-    const shown = await page.$eval("#camera", (img) =>
-      img.complete && img.naturalWidth > 0 ? [img.dataset.frame, img.naturalWidth, img.naturalHeight] : null);
+    const shown = await page.$eval("#camera", (c) =>
+      c.dataset.frame !== undefined ? [c.dataset.frame, c.width, c.height] : null);
     if (shown) frames.add(shown.join("x"));
     await new Promise((r) => setTimeout(r, 150));
   }

@@ -11,12 +11,10 @@ const browser = await puppeteer.launch({
 });
 const page = await browser.newPage();
 await page.goto(url, { waitUntil: "load", timeout: 20000 });
-await page.evaluate(() => {
-  window.shown = 0;
-  document.getElementById("camera").addEventListener("load", () => { window.shown += 1; });
-});
-const start = await page.evaluate(() => window.shown);
+// The page counts each frame it has drawn (window.framesShown).
+const count = () => page.evaluate(() => window.framesShown || 0);
+const start = await count();
 await new Promise((r) => setTimeout(r, Number(seconds) * 1000));
-const end = await page.evaluate(() => window.shown);
+const end = await count();
 console.log(((end - start) / Number(seconds)).toFixed(1));
 await browser.close();
