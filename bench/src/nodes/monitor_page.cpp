@@ -182,13 +182,30 @@ async function readLiveView(reader) {
     }
   }
 }
-// WebCodecs decodes the bytes as they are (a page on localhost or https has it); elsewhere
-// through a Blob.
-async function decodeJpeg(jpeg) {
+// WebCodecs decodes the bytes as they are (a page on localhost or https has it), and no larger
+// than the page shows them: JPEG decodes to a fraction of its size for little of the cost.
+// Elsewhere through a Blob, at full size.
+async function decodeJpeg(jpeg, shownWidth, natural) {
   if (typeof ImageDecoder === "undefined")
     return createImageBitmap(new Blob([jpeg], { type: "image/jpeg" }));
-  const d = new ImageDecoder({ data: jpeg, type: "image/jpeg" });
+  const init = { data: jpeg, type: "image/jpeg" };
+  if (natural && shownWidth > 0 && shownWidth < natural.width) {
+    init.desiredWidth = shownWidth;
+    init.desiredHeight = Math.round((shownWidth * natural.height) / natural.width);
+  }
+  const d = new ImageDecoder(init);
   try { return (await d.decode()).image; } finally { d.close(); }
+}
+// The image's own size, from its frame header (SOFn), before any decoding.
+function jpegSize(b) {
+  for (let i = 2; i + 8 < b.length; ) {
+    if (b[i] !== 0xff) return null;
+    const m = b[i + 1], len = (b[i + 2] << 8) | b[i + 3];
+    if (m >= 0xc0 && m <= 0xcf && m !== 0xc4 && m !== 0xc8 && m !== 0xcc)
+      return { height: (b[i + 5] << 8) | b[i + 6], width: (b[i + 7] << 8) | b[i + 8] };
+    i += 2 + len;
+  }
+  return null;
 }
 async function drawLiveView() {
   const img = $("camera"), g = img.getContext("2d");
@@ -198,12 +215,14 @@ async function drawLiveView() {
     const { frame, jpeg } = live.newest;
     live.newest = null;
     try {
-      const bmp = await decodeJpeg(jpeg);
+      const natural = jpegSize(jpeg);
+      const bmp = await decodeJpeg(jpeg, Math.ceil(img.clientWidth * devicePixelRatio), natural);
       const w = bmp.displayWidth || bmp.width, h = bmp.displayHeight || bmp.height;
       if (img.width !== w || img.height !== h) { img.width = w; img.height = h; }
       g.drawImage(bmp, 0, 0);
       bmp.close();
       img.dataset.frame = frame;
+      img.dataset.camera = natural ? natural.width + "x" + natural.height : "";
       window.framesShown += 1;
     } catch (e) { /* a frame that does not decode: the next one will */ }
   }

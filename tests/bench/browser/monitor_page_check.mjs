@@ -28,12 +28,13 @@ try {
     new MutationObserver(() => window.runningSeen.push(el.textContent))
       .observe(el, { childList: true, characterData: true, subtree: true });
   });
-  // Frames that change: three different frame numbers drawn, at the camera's size.
+  // Frames that change: three different frame numbers drawn, each with the camera's size (the
+  // page decodes at the size it shows, here smaller).
   const frames = new Set();
   const until = Date.now() + 15000;
   while (frames.size < 3 && Date.now() < until) {
     const shown = await page.$eval("#camera", (c) =>
-      c.dataset.frame !== undefined ? [c.dataset.frame, c.width, c.height] : null);
+      c.dataset.frame !== undefined ? [c.dataset.frame, c.dataset.camera, c.width + "x" + c.height] : null);
     if (shown) frames.add(shown.join("x"));
     await new Promise((r) => setTimeout(r, 150));
   }
