@@ -53,7 +53,7 @@ def frames():
         c.request("GET", "/frames.mjpg")
         r = c.getresponse()
         if r.status != 200:
-            r.read()
+            c.close()
             time.sleep(0.5)
             continue
         for number, jpeg in parts(r):
