@@ -3,7 +3,10 @@
 //   build/release/benchmarks/bench_track [--frames 10000] [--size 640x480] [--seed 1]
 //   build/release/benchmarks/bench_track --artefacts [--frames 3000] [--only TEXT]   one row per
 //     tank artefact (--only: the rows whose name contains TEXT; --estimated-background: the
-//     tracker given no background frame, as `swimbench track` without --background)
+//     tracker given no background frame, as `swimbench track` without --background;
+//     --dump-wrong DIR: each valid but wrong frame as DIR/<row>-<frame>-<flip|off>.png, the true
+//     backbone in green and the tracked one in red, and a line on stderr per frame; --reasons:
+//     each invalid frame's reason on stderr)
 // A travelling-wave swimmer (the paper's serpenoid amplitude) circles in the tank; frames carry a
 // lighting gradient, vignetting, noise, blur, perspective and lens distortion. Reports the centre
 // error (fraction of body length), curvature RMS error (fraction of peak curvature) on the
@@ -22,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "swimbench/vision/body_tracker.hpp"
@@ -38,6 +42,34 @@ double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1,
                     static_cast<std::size_t>(p / 100.0 * static_cast<double>(v.size())))];
+}
+
+const char* g_dump_dir = nullptr;  // --dump-wrong DIR
+bool g_reasons = false;            // --reasons
+int g_row = 0;                     // the artefact table's row, for the dump's file names
+
+// A valid but wrong frame, for a look at why: the picture with both backbones drawn on it.
+void dump_wrong(const CameraCalibration& cal, const cv::Mat& img, const TrackedFrame& out,
+                const std::vector<cv::Point2d>& truth, int frame, const char* what, double off) {
+  std::fprintf(stderr, "row %d frame %d: %s, worst backbone point %.1f mm from its place\n", g_row,
+               frame, what, 1000 * off);
+  if (!g_dump_dir) return;
+  cv::Mat bgr;
+  if (img.channels() == 1)
+    cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
+  else
+    img.copyTo(bgr);
+  auto draw = [&](const std::vector<cv::Point2d>& tank, const cv::Scalar& colour) {
+    std::vector<cv::Point> px;
+    for (const auto& p : cal.tank_to_pixels(tank)) px.emplace_back(cvRound(p.x), cvRound(p.y));
+    cv::polylines(bgr, px, false, colour, 1, cv::LINE_AA);
+    cv::circle(bgr, px.back(), 3, colour, 1, cv::LINE_AA);  // the head
+  };
+  draw(truth, {0, 200, 0});
+  draw(out.backbone, {0, 0, 255});
+  char name[512];
+  std::snprintf(name, sizeof name, "%s/%02d-%05d-%s.png", g_dump_dir, g_row, frame, what);
+  cv::imwrite(name, bgr);
 }
 
 double rms(const std::vector<double>& v) {
@@ -87,6 +119,7 @@ Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAp
     st.latency_ms.push_back(std::chrono::duration<double, std::milli>(b - a).count());
     ++st.frames;
     if (!out.valid) {
+      if (g_reasons) std::fprintf(stderr, "row %d frame %d: %s\n", g_row, f, out.detail.c_str());
       ++st.invalid;
       ++st.why_invalid[out.failure];
       tracked.push_back(out);
@@ -110,11 +143,14 @@ Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAp
     st.kappa_interior.push_back(std::sqrt(se / n) / peak);
     st.kappa_ends.push_back(std::sqrt(se_end / n_end) / peak);
     // A flip: the tracked head nearer the true tail than the true head.
-    if (cv::norm(out.backbone.back() - tb.front()) < cv::norm(out.backbone.back() - tb.back()))
+    if (cv::norm(out.backbone.back() - tb.front()) < cv::norm(out.backbone.back() - tb.back())) {
       ++st.flips;
-    // Off the body: a backbone point further from its true place than the body is wide.
-    else if (off > 2 * body.max_half_width)
+      dump_wrong(cal, img, out, tb, f, "flip", off);
+    } else if (off > 2 * body.max_half_width) {
+      // Off the body: a backbone point further from its true place than the body is wide.
       ++st.off_body;
+      dump_wrong(cal, img, out, tb, f, "off", off);
+    }
     tracked.push_back(out);
   }
   const CycleDisplacement d = displacement_per_cycle(tracked, swimmer.period, 0.0, max_gap);
@@ -206,6 +242,7 @@ void print_artefacts(const CameraCalibration& cal, int frames, unsigned seed, co
       frames);
   const BodyAppearance body;
   auto row = [&](const char* name, const SceneEffects& scene) {
+    ++g_row;
     if (only && !std::strstr(name, only)) return;
     const Stats s = swim(cal, scene, body, frames, seed, 0.1, learned_background);
     char disp[48] = "-- (no whole cycle)";
@@ -246,11 +283,13 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--artefacts")) table = true;
     if (!std::strcmp(argv[i], "--estimated-background")) learned_background = false;
+    if (!std::strcmp(argv[i], "--reasons")) g_reasons = true;
     if (i + 1 >= argc) continue;
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &w, &h);
     if (!std::strcmp(argv[i], "--seed")) seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--dump-wrong")) g_dump_dir = argv[i + 1];
   }
   cv::setNumThreads(1);  // "one core": OpenCV would otherwise spread some calls over threads
   const CameraCalibration cal = tank_camera(w, h, w / 0.64);  // the view spans 0.64 m across

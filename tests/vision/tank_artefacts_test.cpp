@@ -611,5 +611,29 @@ TEST(TrackerUnder, AMidlineThatMissesPartOfTheBodyIsRefused) {
   EXPECT_GE(valid_frames_of_the_benchmark(2100, 2135, e, half_width), 29) << "of 36 (27 before)";
 }
 
+// A tether that crosses the body just short of a faint tail tip widens the body's end where it
+// crosses: the body's axis measured on the silhouette there points up the tether, so the
+// tether's stub above the crossing passed for the tip (and the tip itself did not), and the frame
+// was valid with the tail's end 25 mm off the body (seed 3, frame 1341). The tip's direction is
+// now checked against the midline a body width or two further in, clear of the crossing; there
+// the stub turns 50 degrees off it, and the frame is tried once more without it.
+TEST(TrackerUnder, ATetherStubCrossingTheTailTipIsNotTheTip) {
+  EXPECT_GE(valid_frames_of_the_benchmark(1325, 1345, the_benchmark_with_glare(), 0.024, 3), 17)
+      << "of 21 (18 now)";
+}
+
+// Not where the end lies in saturated light: the midline crosses the washed-out marker's bridged
+// gap there, whose straight fill bends it by 27 to 50 degrees, and the head's real tip beyond it
+// would turn "off the body's line" (the glare alone, frames 31 to 35, 1476 and 1477, 1649 and
+// 1650 were invalid so while the rule applied there).
+TEST(TrackerUnder, ATipBeyondABridgedMarkerIsNotTakenForAStub) {
+  SceneEffects glare;
+  glare.tank.glare = {Glare{{0.0, -0.12}, {0.2, 0.05}, 5.0, 0.05, 90}};
+  const int a = valid_frames_of_the_benchmark(1640, 1655, glare);
+  const int b = valid_frames_of_the_benchmark(1470, 1478, glare);
+  EXPECT_GE(a, 15) << "of 16";
+  EXPECT_GE(b, 8) << "of 9";
+}
+
 }  // namespace
 }  // namespace swimbench::vision

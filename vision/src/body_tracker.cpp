@@ -512,7 +512,7 @@ bool BodyTracker::follow_body(Silhouette& body, std::vector<cv::Point2f>& mid, T
       (!outline(body, contour, out) || !midline(contour, mid, out)))
     return false;
   return ends_in_view(body, mid, out) && midline_covers_body(body, mid, out, stub_end) &&
-         orient(body, mid, out, stub_end);
+         tips_follow_axis(body, mid, out, stub_end) && orient(body, mid, out, stub_end);
 }
 
 // Tail to head: the marker if seen at one end of the body, else the end nearest the last head.

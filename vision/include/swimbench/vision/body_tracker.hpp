@@ -131,6 +131,8 @@ class BodyTracker {
                     TrackedFrame& out) const;
   bool midline_covers_body(const Silhouette& body, const std::vector<cv::Point2f>& mid,
                            TrackedFrame& out, std::optional<cv::Point2f>& stub_end);
+  bool tips_follow_axis(const Silhouette& body, const std::vector<cv::Point2f>& mid,
+                        TrackedFrame& out, std::optional<cv::Point2f>& stub_end) const;
   bool is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept, const cv::Mat& dist,
               double r) const;
   bool in_saturated_light(const cv::Point2f& px) const;
