@@ -27,15 +27,14 @@ double turn_between(double a, double b) {
   return d;
 }
 
-// The index of the midline point `length` pixels of arclength from `from` towards `step`'s side
-// (the last one if the line is shorter).
-int along(const std::vector<cv::Point2f>& mid, int from, int step, double length) {
-  double s = 0;
+// The index of the first point at least `length` of arclength (cumulative lengths s) from point
+// `from` towards `step`'s side (the last one if the line is shorter).
+int along(const std::vector<double>& s, int from, int step, double length) {
+  const auto at = [&](int i) { return s[static_cast<std::size_t>(i)]; };
   int i = from;
-  while (i + step >= 0 && i + step < static_cast<int>(mid.size()) && s < length) {
-    s += cv::norm(mid[static_cast<std::size_t>(i + step)] - mid[static_cast<std::size_t>(i)]);
+  while (i + step >= 0 && i + step < static_cast<int>(s.size()) &&
+         std::abs(at(i) - at(from)) < length)
     i += step;
-  }
   return i;
 }
 
@@ -55,6 +54,8 @@ bool BodyTracker::tips_follow_axis(const Silhouette& body, const std::vector<cv:
     return inner.contains(q) && body.tips.at<std::uint8_t>(q) != 0;
   };
   const auto at = [&](int i) -> const cv::Point2f& { return mid[static_cast<std::size_t>(i)]; };
+  const std::vector<double> s =
+      detail::cumulative_arclength(std::vector<cv::Point2d>(mid.begin(), mid.end()));
   const int last = static_cast<int>(mid.size()) - 1;
   for (const int end : {0, last}) {
     // In the glare the midline near an end crosses a washed-out marker's bridged gap, whose
@@ -62,13 +63,13 @@ bool BodyTracker::tips_follow_axis(const Silhouette& body, const std::vector<cv:
     if (in_saturated_light(at(end))) continue;
     const int in = end == 0 ? 1 : -1;  // the step from this end into the body
     // The tip piece's root: the innermost point on it within the longest tip's reach.
-    const int reach = along(mid, end, in, options_.max_tip_fraction * length_px_);
+    const int reach = along(s, end, in, options_.max_tip_fraction * length_px_);
     int root = end;
     for (int i = end; i != reach + in; i += in)
       if (on_tip(at(i))) root = i;
     const double tip = cv::norm(at(root) - at(end));
     if (tip < 0.5 * width_px_) continue;  // too short to have a direction of its own
-    const int a = along(mid, root, in, width_px_), b = along(mid, a, in, width_px_);
+    const int a = along(s, root, in, width_px_), b = along(s, a, in, width_px_);
     if (a == root || b == a) continue;
     const double before = heading(at(a), at(root));
     const double further = heading(at(b), at(a));
