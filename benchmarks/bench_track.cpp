@@ -6,7 +6,8 @@
 //     tracker given no background frame, as `swimbench track` without --background;
 //     --dump-wrong DIR: each valid but wrong frame as DIR/<row>-<frame>-<flip|off>.png, the true
 //     backbone in green and the tracked one in red, and a line on stderr per frame; --reasons:
-//     each invalid frame's reason on stderr)
+//     each invalid frame's reason on stderr; --dump-invalid DIR: each invalid frame as
+//     DIR/<row>-<frame>-invalid.png with the true backbone drawn on it)
 // A travelling-wave swimmer (the paper's serpenoid amplitude) circles in the tank; frames carry a
 // lighting gradient, vignetting, noise, blur, perspective and lens distortion. Reports the centre
 // error (fraction of body length), curvature RMS error (fraction of peak curvature) on the
@@ -44,9 +45,10 @@ double percentile(std::vector<double> v, double p) {
                     static_cast<std::size_t>(p / 100.0 * static_cast<double>(v.size())))];
 }
 
-const char* g_dump_dir = nullptr;  // --dump-wrong DIR
-bool g_reasons = false;            // --reasons
-int g_row = 0;                     // the artefact table's row, for the dump's file names
+const char* g_dump_dir = nullptr;     // --dump-wrong DIR
+const char* g_invalid_dir = nullptr;  // --dump-invalid DIR
+bool g_reasons = false;               // --reasons
+int g_row = 0;                        // the artefact table's row, for the dump's file names
 
 // A valid but wrong frame, for a look at why: the picture with both backbones drawn on it.
 void dump_wrong(const CameraCalibration& cal, const cv::Mat& img, const TrackedFrame& out,
@@ -69,6 +71,23 @@ void dump_wrong(const CameraCalibration& cal, const cv::Mat& img, const TrackedF
   draw(out.backbone, {0, 0, 255});
   char name[512];
   std::snprintf(name, sizeof name, "%s/%02d-%05d-%s.png", g_dump_dir, g_row, frame, what);
+  cv::imwrite(name, bgr);
+}
+
+// An invalid frame, for a look at what the tracker refused: the picture with the true backbone.
+void dump_invalid(const CameraCalibration& cal, const cv::Mat& img,
+                  const std::vector<cv::Point2d>& truth, int frame) {
+  cv::Mat bgr;
+  if (img.channels() == 1)
+    cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
+  else
+    img.copyTo(bgr);
+  std::vector<cv::Point> px;
+  for (const auto& p : cal.tank_to_pixels(truth)) px.emplace_back(cvRound(p.x), cvRound(p.y));
+  cv::polylines(bgr, px, false, {0, 200, 0}, 1, cv::LINE_AA);
+  cv::circle(bgr, px.back(), 3, {0, 200, 0}, 1, cv::LINE_AA);  // the head
+  char name[512];
+  std::snprintf(name, sizeof name, "%s/%02d-%05d-invalid.png", g_invalid_dir, g_row, frame);
   cv::imwrite(name, bgr);
 }
 
@@ -120,6 +139,7 @@ Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAp
     ++st.frames;
     if (!out.valid) {
       if (g_reasons) std::fprintf(stderr, "row %d frame %d: %s\n", g_row, f, out.detail.c_str());
+      if (g_invalid_dir) dump_invalid(cal, img, truth, f);
       ++st.invalid;
       ++st.why_invalid[out.failure];
       tracked.push_back(out);
@@ -290,6 +310,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--seed")) seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
     if (!std::strcmp(argv[i], "--dump-wrong")) g_dump_dir = argv[i + 1];
+    if (!std::strcmp(argv[i], "--dump-invalid")) g_invalid_dir = argv[i + 1];
   }
   cv::setNumThreads(1);  // "one core": OpenCV would otherwise spread some calls over threads
   const CameraCalibration cal = tank_camera(w, h, w / 0.64);  // the view spans 0.64 m across

@@ -12,7 +12,7 @@ add_library(swimbench_vision STATIC
   src/silhouette_checks.cpp
   src/washed_out_marker.cpp
   src/split_body.cpp
-  src/midline_coverage.cpp src/tip_direction.cpp
+  src/midline_coverage.cpp src/tip_direction.cpp src/hidden_head.cpp src/backbone_shape.cpp
   src/synthetic_swimmer.cpp
   src/tank_artefacts.cpp
   src/track_input.cpp

@@ -635,5 +635,50 @@ TEST(TrackerUnder, ATipBeyondABridgedMarkerIsNotTakenForAStub) {
   EXPECT_GE(b, 8) << "of 9";
 }
 
+// The marker stands a known distance from the head's end, so where the silhouette stops short of
+// it the end is hidden: a glare that saturates the water over the head's last centimetres, with
+// the marker still seen, once made the frame "the marker N mm from the head end". Over light
+// that could hide the body the midline is carried on to where the marker puts the end; where
+// the head is cut off over open floor (an object of the floor's colour across it) it is not,
+// and the frame stays invalid.
+TEST(TrackerUnder, AHeadTipHiddenInTheGlareIsCarriedOnFromTheMarker) {
+  SceneEffects e;
+  // Still, beyond the head, bright enough to saturate its last 10 mm (not the marker).
+  e.tank.glare = {Glare{{0.17, 0.0}, {0.0, 0.0}, 5.0, 0.03, 250}};
+  const TrackedFrame glare = after_a_clear_frame(e);
+  ASSERT_TRUE(glare.valid) << describe(glare.failure) << " " << glare.detail;
+  EXPECT_TRUE(glare.head_from_marker);
+  EXPECT_NEAR(glare.backbone.back().x, 0.15, 0.004);
+  EXPECT_NEAR(glare.backbone.back().y, 0.0, 0.002);
+  EXPECT_NEAR(glare.length, 0.3, 0.006);
+  SceneEffects floor;
+  floor.occluders = {cv::Rect2d(0.14, -0.03, 0.04, 0.06)};  // the head's last 10 mm
+  const TrackedFrame cut = after_a_clear_frame(floor);
+  EXPECT_FALSE(cut.valid) << "valid, " << cut.length << " m long, head at "
+                          << cut.backbone.back().x;
+  EXPECT_NE(cut.detail.find("the marker"), std::string::npos) << cut.detail;
+}
+
+// The same in the tracking benchmark (seed 3, everything on but the pole): the head's pale tip
+// in the glare's bright rim (frames 100 to 105) or at a low contrast where the tether leaves it
+// (788 to 792) was lost, and the marker said so. Those frames are valid now, on the body (frame
+// 99, valid before with its head end 18 mm off in the tether, is refused by the run-back rule).
+TEST(TrackerUnder, AHeadTipLostAtTheGlaresRimOrTheTetherIsCarriedOn) {
+  const SceneEffects e = the_benchmark_with_glare();
+  EXPECT_GE(valid_frames_of_the_benchmark(98, 106, e, 0.024, 3), 5) << "of 9 (4 before)";
+  EXPECT_GE(valid_frames_of_the_benchmark(786, 793, e, 0.024, 3), 7) << "of 8 (4 before)";
+}
+
+// A tether that leaves the body a few millimetres short of an end (at the head where the glare
+// washes the marker out, or where it crosses the tail) can take the end's place: the midline
+// runs into its stub and hooks back, inside the length tolerance and, at the tips, outside the
+// smoothed curvature the bend check reads. Seed 5's frame 1412 was valid 25 mm off the body
+// so, seed 2's frame 2524 14 mm off. A backbone whose end runs back on itself is refused.
+TEST(TrackerUnder, ABackboneThatHooksBackAtAnEndIsRefused) {
+  const SceneEffects e = the_benchmark_with_glare();
+  EXPECT_GE(valid_frames_of_the_benchmark(1405, 1415, e, 0.024, 5), 10) << "of 11";
+  EXPECT_GE(valid_frames_of_the_benchmark(2518, 2528, e, 0.012, 2), 9) << "of 11";
+}
+
 }  // namespace
 }  // namespace swimbench::vision

@@ -542,18 +542,7 @@ bool BodyTracker::orient(const Silhouette& body, std::vector<cv::Point2f>& mid, 
         out, TrackFailure::kShape,
         "the marker " + std::to_string(static_cast<int>(off_axis)) + " px off the midline");
   }
-  // The head end lies where the marker says: nearer, it is hidden (glare, the frame's edge);
-  // further, something thin follows it (a tether's stub).
-  const double off = std::abs(from_end - options_.marker_offset);
-  const double tolerance = std::max({options_.marker_radius, 3 * metres_per_pixel_,
-                                     options_.marker_offset_tolerance * options_.body_length});
-  if (from_marker && off > tolerance) {
-    if (from_end > options_.marker_offset) stub_end = end == 1 ? mid.back() : mid.front();
-    char buf[112];
-    std::snprintf(buf, sizeof buf, "the marker %.0f mm from the head end, %.0f mm expected",
-                  1000 * from_end, 1000 * options_.marker_offset);
-    return reject(out, TrackFailure::kShape, buf);
-  }
+  if (from_marker && !head_end_at_marker(mid, end, from_end, out, stub_end)) return false;
   bool reversed = from_marker && end == 0;
   if (last_head_px_) {
     const cv::Point2f& h = *last_head_px_;
@@ -625,15 +614,7 @@ bool BodyTracker::measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out
   out.backbone = resample_by_arclength(tank, options_.points);
   const int untrusted = static_cast<int>(std::lround(options_.untrusted_tips * options_.points));
   out.curvature = signed_curvature(out.backbone, options_.curvature_smoothing, untrusted);
-  double sharpest = 0;
-  for (double k : out.curvature) sharpest = std::max(sharpest, std::abs(k));
-  const double tightest = options_.min_bend_radius * options_.max_half_width;
-  if (sharpest * tightest > 1) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "a bend of radius %.1f mm, the body's at least %.1f mm",
-                  1000 / sharpest, 1000 * tightest);
-    return reject(out, TrackFailure::kShape, buf);
-  }
+  if (!backbone_bends_like_a_body(out)) return false;
   out.body = body_frame(out.backbone);
   out.residual_px = midline_residual(mid);
   const double noise = options_.clean_residual_px > 0

@@ -136,6 +136,10 @@ class BodyTracker {
   bool is_tip(const cv::Mat& labels, int id, cv::Rect box, const cv::Mat& kept, const cv::Mat& dist,
               double r) const;
   bool in_saturated_light(const cv::Point2f& px) const;
+  bool could_hide_body(const cv::Point& p) const;
+  bool extend_hidden_head(std::vector<cv::Point2f>& mid, int end, double from_end) const;
+  bool head_end_at_marker(std::vector<cv::Point2f>& mid, int end, double from_end,
+                          TrackedFrame& out, std::optional<cv::Point2f>& stub_end) const;
   bool marker_end(const Silhouette& body, const std::vector<cv::Point2f>& mid, int& end,
                   double& from_end, double& off_axis) const;
   bool outline(const Silhouette& body, std::vector<cv::Point>& contour, TrackedFrame& out);
@@ -144,6 +148,7 @@ class BodyTracker {
   bool orient(const Silhouette& body, std::vector<cv::Point2f>& mid, TrackedFrame& out,
               std::optional<cv::Point2f>& stub_end);
   bool measure(const std::vector<cv::Point2f>& mid, TrackedFrame& out) const;
+  bool backbone_bends_like_a_body(TrackedFrame& out) const;
 
   CameraCalibration calibration_;
   TrackerOptions options_;
