@@ -24,6 +24,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -50,45 +51,38 @@ const char* g_invalid_dir = nullptr;  // --dump-invalid DIR
 bool g_reasons = false;               // --reasons
 int g_row = 0;                        // the artefact table's row, for the dump's file names
 
-// A valid but wrong frame, for a look at why: the picture with both backbones drawn on it.
+// A frame with backbones drawn on it (tank metres; a small circle at the head), written as
+// DIR/<row>-<frame>-<what>.png.
+void write_frame(const CameraCalibration& cal, const cv::Mat& img, const char* dir, int frame,
+                 const char* what,
+                 const std::vector<std::pair<std::vector<cv::Point2d>, cv::Scalar>>& backbones) {
+  cv::Mat bgr;
+  if (img.channels() == 1)
+    cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
+  else
+    img.copyTo(bgr);
+  for (const auto& [tank, colour] : backbones) {
+    std::vector<cv::Point> px;
+    for (const auto& p : cal.tank_to_pixels(tank)) px.emplace_back(cvRound(p.x), cvRound(p.y));
+    cv::polylines(bgr, px, false, colour, 1, cv::LINE_AA);
+    cv::circle(bgr, px.back(), 3, colour, 1, cv::LINE_AA);
+  }
+  char name[512];
+  std::snprintf(name, sizeof name, "%s/%02d-%05d-%s.png", dir, g_row, frame, what);
+  cv::imwrite(name, bgr);
+}
+
+const cv::Scalar kTruthColour{0, 200, 0}, kTrackedColour{0, 0, 255};
+
+// A valid but wrong frame, for a look at why: a line on stderr, and with --dump-wrong the
+// picture with the true backbone in green and the tracked one in red.
 void dump_wrong(const CameraCalibration& cal, const cv::Mat& img, const TrackedFrame& out,
                 const std::vector<cv::Point2d>& truth, int frame, const char* what, double off) {
   std::fprintf(stderr, "row %d frame %d: %s, worst backbone point %.1f mm from its place\n", g_row,
                frame, what, 1000 * off);
-  if (!g_dump_dir) return;
-  cv::Mat bgr;
-  if (img.channels() == 1)
-    cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
-  else
-    img.copyTo(bgr);
-  auto draw = [&](const std::vector<cv::Point2d>& tank, const cv::Scalar& colour) {
-    std::vector<cv::Point> px;
-    for (const auto& p : cal.tank_to_pixels(tank)) px.emplace_back(cvRound(p.x), cvRound(p.y));
-    cv::polylines(bgr, px, false, colour, 1, cv::LINE_AA);
-    cv::circle(bgr, px.back(), 3, colour, 1, cv::LINE_AA);  // the head
-  };
-  draw(truth, {0, 200, 0});
-  draw(out.backbone, {0, 0, 255});
-  char name[512];
-  std::snprintf(name, sizeof name, "%s/%02d-%05d-%s.png", g_dump_dir, g_row, frame, what);
-  cv::imwrite(name, bgr);
-}
-
-// An invalid frame, for a look at what the tracker refused: the picture with the true backbone.
-void dump_invalid(const CameraCalibration& cal, const cv::Mat& img,
-                  const std::vector<cv::Point2d>& truth, int frame) {
-  cv::Mat bgr;
-  if (img.channels() == 1)
-    cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
-  else
-    img.copyTo(bgr);
-  std::vector<cv::Point> px;
-  for (const auto& p : cal.tank_to_pixels(truth)) px.emplace_back(cvRound(p.x), cvRound(p.y));
-  cv::polylines(bgr, px, false, {0, 200, 0}, 1, cv::LINE_AA);
-  cv::circle(bgr, px.back(), 3, {0, 200, 0}, 1, cv::LINE_AA);  // the head
-  char name[512];
-  std::snprintf(name, sizeof name, "%s/%02d-%05d-invalid.png", g_invalid_dir, g_row, frame);
-  cv::imwrite(name, bgr);
+  if (g_dump_dir)
+    write_frame(cal, img, g_dump_dir, frame, what,
+                {{truth, kTruthColour}, {out.backbone, kTrackedColour}});
 }
 
 double rms(const std::vector<double>& v) {
@@ -139,7 +133,8 @@ Stats swim(const CameraCalibration& cal, const SceneEffects& scene, const BodyAp
     ++st.frames;
     if (!out.valid) {
       if (g_reasons) std::fprintf(stderr, "row %d frame %d: %s\n", g_row, f, out.detail.c_str());
-      if (g_invalid_dir) dump_invalid(cal, img, truth, f);
+      if (g_invalid_dir)
+        write_frame(cal, img, g_invalid_dir, f, "invalid", {{truth, kTruthColour}});
       ++st.invalid;
       ++st.why_invalid[out.failure];
       tracked.push_back(out);

@@ -101,6 +101,15 @@ std::vector<double> cumulative_arclength(const std::vector<cv::Point2d>& line) {
   return s;
 }
 
+int along(const std::vector<double>& s, int from, int step, double length) {
+  const auto at = [&](int i) { return s[static_cast<std::size_t>(i)]; };
+  int i = from;
+  while (i + step >= 0 && i + step < static_cast<int>(s.size()) &&
+         std::abs(at(i) - at(from)) < length)
+    i += step;
+  return i;
+}
+
 double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s,
                          cv::Point2d q, double* distance) {
   double best = 1e300, at = 0;

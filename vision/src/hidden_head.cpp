@@ -49,8 +49,7 @@ bool BodyTracker::extend_hidden_head(std::vector<cv::Point2f>& mid, int end,
   std::vector<cv::Point2d> line(mid.begin(), mid.end());
   if (end == 0) std::reverse(line.begin(), line.end());
   const std::vector<double> s = detail::cumulative_arclength(line);
-  int back = static_cast<int>(line.size()) - 1;
-  while (back > 0 && s.back() - s[static_cast<std::size_t>(back)] < width_px_) --back;
+  const int back = detail::along(s, static_cast<int>(line.size()) - 1, -1, width_px_);
   const cv::Point2d tip = line.back();
   cv::Point2d dir = tip - line[static_cast<std::size_t>(back)];
   const double norm = cv::norm(dir);

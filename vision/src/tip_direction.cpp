@@ -12,6 +12,8 @@
 #include "tracker_stages.hpp"
 
 namespace swimbench::vision {
+using detail::along;
+
 namespace {
 
 // Direction of travel from a to b, radians.
@@ -25,17 +27,6 @@ double turn_between(double a, double b) {
   if (d > CV_PI) d -= 2 * CV_PI;
   if (d <= -CV_PI) d += 2 * CV_PI;
   return d;
-}
-
-// The index of the first point at least `length` of arclength (cumulative lengths s) from point
-// `from` towards `step`'s side (the last one if the line is shorter).
-int along(const std::vector<double>& s, int from, int step, double length) {
-  const auto at = [&](int i) { return s[static_cast<std::size_t>(i)]; };
-  int i = from;
-  while (i + step >= 0 && i + step < static_cast<int>(s.size()) &&
-         std::abs(at(i) - at(from)) < length)
-    i += step;
-  return i;
 }
 
 }  // namespace

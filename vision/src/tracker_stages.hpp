@@ -71,6 +71,10 @@ inline bool reject(TrackedFrame& out, TrackFailure failure, std::string detail) 
 // The arclength at each point of a polyline, from 0 at its first.
 std::vector<double> cumulative_arclength(const std::vector<cv::Point2d>& line);
 
+// The index of the first point at least `length` of arclength (cumulative lengths s) from point
+// `from` towards `step`'s side (+1 or -1; the last one that way if the line is shorter).
+int along(const std::vector<double>& s, int from, int step, double length);
+
 // Arclength along the polyline (cumulative lengths s) of the point nearest to q, and if asked
 // that point's distance from q.
 double project_arclength(const std::vector<cv::Point2d>& line, const std::vector<double>& s,
