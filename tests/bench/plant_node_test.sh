@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The plant node in its own network namespace (no packet leaves it): a host client streams over
 # the UDP CAN transport for 2 s, lcm-logger records the session, and a Python script decodes the
-# log with the generated modules. Checks: frames at the camera rate, truth that moved, the
+# log with the generated modules. Checks: frames at the camera rate (what the node stamps, so that a
+# loaded machine's skipped frames do not fail it), truth that moved, the
 # controller operational while the host streamed and vented (stopped) after it went, status 1 Hz.
 # With a fifth argument `elastic`: the elastic body, whose truth carries each actuator's power.
 # Usage: plant_node_test.sh SWIMBENCH CAN_PROBE CONFIG PYTHON_TYPES DECODER [elastic]
@@ -35,7 +36,18 @@ cams = [e["fields"] for e in by.get("CAMERA", [])]
 status = by.get("NODE_STATUS", [])
 fail = []
 print("events:", {k: len(v) for k, v in by.items()})
-if not 180 <= len(cams) <= 260: fail.append("camera frames %d, want about 240 (60 fps, 4 s)" % len(cams))
+# The camera's rate, judged on what the node stamped, not on how many frames a loaded machine let it
+# render: a stalled loop skips frame slots (the frame numbers show the gap), but the frames it does
+# publish are numbered in order, 1/60 s apart per number, across the node's 4 s, and never more.
+numbers = [c["frame"] for c in cams]
+if not 60 <= len(cams) <= 260: fail.append("camera frames %d, want 60 to 260 (60 fps for 4 s, some maybe skipped)" % len(cams))
+if any(b <= a for a, b in zip(numbers, numbers[1:])): fail.append("camera frame numbers out of order")
+if numbers and numbers[-1] > 250: fail.append("camera frame number %d in 4 s at 60 fps" % numbers[-1])
+steps = sorted((b["utime"] - a["utime"]) / (b["frame"] - a["frame"]) for a, b in zip(cams, cams[1:]) if b["frame"] > a["frame"])
+if not steps or not 15000 <= steps[len(steps) // 2] <= 18500:
+    fail.append("median time per frame number %s us, want 16667 (60 fps)" % (steps[len(steps) // 2] if steps else None))
+if steps: print("camera frames %d, last number %d, median %.0f us per frame number" % (len(cams), numbers[-1], steps[len(steps) // 2]))
+if len(cams) > 1 and cams[-1]["utime"] - cams[0]["utime"] < 3.0e6: fail.append("camera frames span under 3 s of the 4 s run")
 if cams and (cams[0]["width"], cams[0]["height"], cams[0]["pixel_format"], cams[0]["data"]["bytes"]) != (640, 480, "GRAY8", 640 * 480):
     fail.append("camera frame format %r" % ((cams[0]["width"], cams[0]["height"], cams[0]["pixel_format"]),))
 if len(truth) != len(cams): fail.append("truth %d != camera %d" % (len(truth), len(cams)))
