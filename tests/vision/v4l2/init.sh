@@ -69,7 +69,13 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
   chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --jpeg 80 \
     --lcm-url "file:///mnt/unplugged.lcm?mode=w" > /unplugged.out 2>&1 &
   node=$!
-  sleep 4
+  # Unplug only once the node streams (about five JPEG frames logged): under load its start alone
+  # can take four seconds, and an unplug before its first frame is another case than this one.
+  waited=0
+  while [ "$(wc -c < /host/mnt/unplugged.lcm 2>/dev/null || echo 0)" -lt 100000 ] && [ $waited -lt 60 ]; do
+    sleep 0.5; waited=$((waited + 1))
+  done
+  sleep 1
   chroot /host v4l2-ctl -d /dev/video0 -c disconnect=1
   waited=0
   while kill -0 $node 2>/dev/null && [ $waited -lt 60 ]; do sleep 1; waited=$((waited + 1)); done
