@@ -44,9 +44,10 @@ if not 60 <= len(cams) <= 260: fail.append("camera frames %d, want 60 to 260 (60
 if any(b <= a for a, b in zip(numbers, numbers[1:])): fail.append("camera frame numbers out of order")
 if numbers and numbers[-1] > 250: fail.append("camera frame number %d in 4 s at 60 fps" % numbers[-1])
 steps = sorted((b["utime"] - a["utime"]) / (b["frame"] - a["frame"]) for a, b in zip(cams, cams[1:]) if b["frame"] > a["frame"])
-if not steps or not 15000 <= steps[len(steps) // 2] <= 18500:
-    fail.append("median time per frame number %s us, want 16667 (60 fps)" % (steps[len(steps) // 2] if steps else None))
-if steps: print("camera frames %d, last number %d, median %.0f us per frame number" % (len(cams), numbers[-1], steps[len(steps) // 2]))
+median_step = steps[len(steps) // 2] if steps else None
+if median_step is None or not 15000 <= median_step <= 18500:
+    fail.append("median time per frame number %s us, want 16667 (60 fps)" % median_step)
+else: print("camera frames %d, last number %d, median %.0f us per frame number" % (len(cams), numbers[-1], median_step))
 if len(cams) > 1 and cams[-1]["utime"] - cams[0]["utime"] < 3.0e6: fail.append("camera frames span under 3 s of the 4 s run")
 if cams and (cams[0]["width"], cams[0]["height"], cams[0]["pixel_format"], cams[0]["data"]["bytes"]) != (640, 480, "GRAY8", 640 * 480):
     fail.append("camera frame format %r" % ((cams[0]["width"], cams[0]["height"], cams[0]["pixel_format"]),))

@@ -72,7 +72,7 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
   # Unplug only once the node streams (about five JPEG frames logged): under load its start alone
   # can take four seconds, and an unplug before its first frame is another case than this one.
   waited=0
-  while [ "$(wc -c < /host/mnt/unplugged.lcm 2>/dev/null || echo 0)" -lt 100000 ] && [ $waited -lt 60 ]; do
+  while [ "$(wc -c 2>/dev/null < /host/mnt/unplugged.lcm || echo 0)" -lt 100000 ] && [ $waited -lt 60 ]; do
     sleep 0.5; waited=$((waited + 1))
   done
   sleep 1
