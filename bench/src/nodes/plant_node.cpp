@@ -329,10 +329,15 @@ int run_plant(const PlantNodeOptions& o) {
     drv::CanFrame f;
     while (plant.pop_frame(f)) transport->send(f);
     if (now >= next_frame) {
-      next_frame = next_tick(next_frame, now, frame_us, 5 * frame_us);
+      // A camera exposes at its own rate whatever the host does: the frame is numbered by its
+      // slot since the start, so a slot the loop reached late or not at all is a missing number
+      // to every receiver, as with the tank camera, and the loop never races to catch up.
+      const std::uint64_t slot = (now - start) / frame_us;
+      next_frame = start + (slot + 1) * frame_us;
       CameraJob job;
       job.utime = static_cast<std::int64_t>(drv::realtime_now_us());
-      job.frame = frames++;
+      job.frame = static_cast<long>(slot);
+      ++frames;
       job.backbone = plant.body().backbone(201);
       job.truth = truth_message(plant, setup, job.utime);
       camera.submit(std::move(job));
