@@ -19,7 +19,8 @@ trials: 5
 measure_cycles: 2
 grade: false
 YAML
-count() { sqlite3 "$dir/exp/trials.sqlite" "SELECT COUNT(*) FROM trials" 2>/dev/null || echo 0; }
+# Read-only: a read-write probe creates the file when it runs before the store exists.
+count() { sqlite3 "file:$dir/exp/trials.sqlite?mode=ro" "SELECT COUNT(*) FROM trials" 2>/dev/null || echo 0; }
 "$swimbench" run "$dir/exp.yaml" --out "$dir/exp" --lcm-url "$LCM_DEFAULT_URL" > "$dir/run.out" 2>&1 &
 run=$!
 for _ in $(seq 1 600); do [ "$(count)" -ge 1 ] && break; sleep 0.05; done

@@ -273,6 +273,25 @@ TEST(Experiment, ALockedExperimentIsRefusedWithItsHoldersPid) {
   EXPECT_EQ(run_experiment(cfg, tmp.path / "run", false).trials, 3);
 }
 
+// An operator's `sqlite3` probe of the store before the run created it leaves an empty file (it
+// once raced a starting run under load): that file is no experiment to refuse or to resume.
+TEST(Experiment, AnEmptyStoreFileIsNoExperiment) {
+  TempDir tmp("experiment");
+  const std::string cfg = write_config(tmp.path, 2, false);
+  fs::create_directories(tmp.path / "run");
+  std::ofstream(tmp.path / "run/trials.sqlite").flush();
+  ASSERT_EQ(fs::file_size(tmp.path / "run/trials.sqlite"), 0u);
+  try {
+    run_experiment(cfg, tmp.path / "run", true);
+    ADD_FAILURE() << "resumed an empty file";
+  } catch (const ExperimentError& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing to resume"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(run_experiment(cfg, tmp.path / "run", false).trials, 2);
+  EXPECT_EQ(TrialStore::read_only((tmp.path / "run/trials.sqlite").string()).trials().size(), 2u);
+  EXPECT_THROW(run_experiment(cfg, tmp.path / "run", false), ExperimentError);
+}
+
 // The experiment's own keys: an unknown objective, a missing actuate file, an actuate
 // configuration whose actuator count is not the robot's, and the energy objective on a plant
 // whose board reports no power are refused naming the key; the lab's model comes from the

@@ -24,7 +24,7 @@ RANDOM=7
 kills=0
 count() {
   if [ -f "$dir/killed/trials.sqlite" ]; then
-    sqlite3 "$dir/killed/trials.sqlite" "SELECT COUNT(*) FROM trials" 2>/dev/null || echo 0
+    sqlite3 "file:$dir/killed/trials.sqlite?mode=ro" "SELECT COUNT(*) FROM trials" 2>/dev/null || echo 0
   else
     echo 0
   fi

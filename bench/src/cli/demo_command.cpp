@@ -25,6 +25,7 @@
 #include "run_support.hpp"
 #include "swimbench/bench/commands.hpp"
 #include "swimbench/bench/imaging_commands.hpp"
+#include "swimbench/bench/trial/trial_store.hpp"
 
 namespace swimbench::bench {
 namespace {
@@ -105,7 +106,7 @@ int run_demo(DemoOptions o) {
   if (o.multiprocess && ::geteuid() == 0 && !std::getenv("SWIMBENCH_DEMO_NETNS"))
     enter_network_namespace(o);
   const fs::path dir(o.out);
-  if (fs::exists(dir / "trials.sqlite")) {
+  if (TrialStore::exists((dir / "trials.sqlite").string())) {
     std::cerr << "swimbench demo: " << o.out
               << " already holds an experiment (`swimbench run CONFIG --out DIR --resume` "
                  "continues one)\n";

@@ -638,9 +638,9 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
   const fs::path store_path = dir / "trials.sqlite";
   if (resume && !fs::exists(dir)) throw ExperimentError("nothing to resume in " + dir.string());
   const ExperimentLock lock(dir);  // before anything else of it is read: one commander at a time
-  if (!resume && fs::exists(store_path))
+  if (!resume && TrialStore::exists(store_path.string()))
     throw ExperimentError(dir.string() + " already holds an experiment; --resume continues it");
-  if (resume && !fs::exists(store_path))
+  if (resume && !TrialStore::exists(store_path.string()))
     throw ExperimentError("nothing to resume in " + dir.string());
   const PlantSetup plant = read_plant_config(cfg.plant.string());
   const PlantSetup host = host_view(cfg, plant);  // what the lab believes of the robot

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,12 @@ TrialStore::TrialStore(const std::string& path) : path_(path) {
     sqlite3_close(db_);
     throw;
   }
+}
+
+bool TrialStore::exists(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  return !ec && size > 0;
 }
 
 TrialStore TrialStore::read_only(const std::string& path) {

@@ -40,6 +40,9 @@ class TrialStore {
   // A finished experiment's store for reading only: it works on a read-only copy (an archive, a
   // read-only mount) and never changes the file.
   static TrialStore read_only(const std::string& path);
+  // Whether `path` holds a store: an empty file is none. Opening a path that does not exist yet
+  // (an operator's `sqlite3` probe while a run starts) leaves an empty file; it is no experiment.
+  static bool exists(const std::string& path);
   ~TrialStore();
   TrialStore(const TrialStore&) = delete;
   TrialStore& operator=(const TrialStore&) = delete;
