@@ -229,6 +229,21 @@ TEST(Cli, APathTooLongForTheFileSystemIsBadInput) {
   }
 }
 
+// An empty trials.sqlite is what a read-write sqlite3 probe of a starting run leaves: no store
+// to report on, said as such, and the file is left as it was.
+TEST(Cli, ReportOnAnEmptyStoreFileSaysThereIsNoStore) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("swimbench-empty-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "trials.sqlite").flush();
+  const auto r = run("report " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("no trial store"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(fs::file_size(dir / "trials.sqlite"), 0u);
+  fs::remove_all(dir);
+}
+
 TEST(Cli, ExamplesTableCoversEveryShippedSwimmer) {
   const auto r = run("examples --segments 200 --json");
   ASSERT_EQ(r.status, 0) << r.err;

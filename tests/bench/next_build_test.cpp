@@ -178,6 +178,14 @@ TEST_F(NextBuild, BadRequestsExitTwoNamingWhatIsWrong) {
   refused(dir + " --actuators 2 --footprint-min 0.05", "--footprint-min");
   refused(dir + " --actuators 0", "--actuators 0");
   refused((tmp_->path / "nowhere").string() + " --actuators 2", "holds no experiment");
+  // An empty trials.sqlite (what a read-write sqlite3 probe leaves) beside a config is no
+  // experiment either, and stays untouched.
+  const fs::path probed = tmp_->path / "probed";
+  fs::create_directories(probed);
+  fs::copy_file(built_ / "config.yaml", probed / "config.yaml");
+  std::ofstream(probed / "trials.sqlite").flush();
+  refused(probed.string() + " --actuators 2", "holds no experiment");
+  EXPECT_EQ(fs::file_size(probed / "trials.sqlite"), 0u);
   // Two trials: the open loop and one identification trial cannot identify three actuators.
   const fs::path few = run_on(tmp_->path, "few", kExamples + "/elastic-tapered.yaml",
                               kExamples + "/elastic-tapered-actuate.yaml", 2);

@@ -1,8 +1,10 @@
 #include "swimbench/vision/frame_source.hpp"
 
+#include <stdlib.h>
 #include <time.h>
-#include <algorithm>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -51,10 +53,21 @@ class FolderSource final : public FrameSource {
   std::string name_;
 };
 
+// A camera that has streamed and then gives nothing for this long is lost; one that has not
+// yet given its first frame gets longer (USB cameras take a second or two to start).
+constexpr double kLostAfterSeconds = 3.0;
+constexpr double kFirstFrameWithinSeconds = 10.0;
+// OpenCV's V4L2 backend waits this long for each frame (its default is 10 s), read once at its
+// first wait; an operator's own OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT stands.
+constexpr const char* kSelectTimeoutSeconds = "1";
+
 class CaptureSource final : public FrameSource {
  public:
   CaptureSource(cv::VideoCapture capture, std::string name, bool live)
-      : capture_(std::move(capture)), name_(std::move(name)), live_(live) {
+      : capture_(std::move(capture)),
+        name_(std::move(name)),
+        live_(live),
+        last_grab_(std::chrono::steady_clock::now()) {
     fps_ = capture_.get(cv::CAP_PROP_FPS);
     if (!(fps_ > 0)) fps_ = 30;
   }
@@ -66,10 +79,12 @@ class CaptureSource final : public FrameSource {
       // or the caller gives up.
       if (!live_) return std::nullopt;
       ++lost_;
-      if (++consecutive_lost_ > 30) return std::nullopt;
+      if (++consecutive_lost_ > 30 || silent_too_long()) return std::nullopt;
       return f;
     }
     consecutive_lost_ = 0;
+    delivered_ = true;
+    last_grab_ = std::chrono::steady_clock::now();
     cv::Mat img;
     if (!capture_.retrieve(img) || img.empty()) {
       ++lost_;
@@ -105,9 +120,18 @@ class CaptureSource final : public FrameSource {
     f.utime = static_cast<std::int64_t>(std::llround((real_s - (mono_s - captured)) * 1e6));
   }
 
+  // Failed grabs that each wait (a camera streaming nothing) are bounded in time, not only in
+  // count: longer before the first frame, which a camera may take a few seconds to start.
+  bool silent_too_long() const {
+    const double limit = delivered_ ? kLostAfterSeconds : kFirstFrameWithinSeconds;
+    return std::chrono::steady_clock::now() - last_grab_ > std::chrono::duration<double>(limit);
+  }
+
   cv::VideoCapture capture_;
   std::string name_;
   bool live_;
+  bool delivered_ = false;
+  std::chrono::steady_clock::time_point last_grab_;
   double fps_ = 30;
   long index_ = 0;
   int consecutive_lost_ = 0;
@@ -121,6 +145,7 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& source, const 
   const bool is_index =
       !source.empty() && source.find_first_not_of("0123456789") == std::string::npos;
   if (is_index || source.rfind("/dev/video", 0) == 0) {
+    setenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT", kSelectTimeoutSeconds, 0);
     cv::VideoCapture cap;
     const bool ok =
         is_index ? cap.open(std::stoi(source), cv::CAP_V4L2) : cap.open(source, cv::CAP_V4L2);

@@ -126,7 +126,8 @@ struct ReportData {
 // and the open-loop, best and grading trials as the summary picks them; an error line otherwise.
 std::string read_report_data(const fs::path& dir, ReportData& d) {
   const fs::path store_path = dir / "trials.sqlite";
-  if (!fs::exists(store_path)) return dir.string() + ": no trial store (trials.sqlite)";
+  if (!TrialStore::exists(store_path.string()))  // an empty file too: a probe's, not a store
+    return dir.string() + ": no trial store (trials.sqlite)";
   const TrialStore store = TrialStore::read_only(store_path.string());
   d.trials = store.trials();
   if (d.trials.empty()) return dir.string() + ": the experiment has no trial yet";

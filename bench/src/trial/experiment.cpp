@@ -638,10 +638,10 @@ ExperimentSummary run_experiment(const std::string& config_path, const fs::path&
   const fs::path store_path = dir / "trials.sqlite";
   if (resume && !fs::exists(dir)) throw ExperimentError("nothing to resume in " + dir.string());
   const ExperimentLock lock(dir);  // before anything else of it is read: one commander at a time
-  if (!resume && TrialStore::exists(store_path.string()))
+  const bool stored = TrialStore::exists(store_path.string());
+  if (!resume && stored)
     throw ExperimentError(dir.string() + " already holds an experiment; --resume continues it");
-  if (resume && !TrialStore::exists(store_path.string()))
-    throw ExperimentError("nothing to resume in " + dir.string());
+  if (resume && !stored) throw ExperimentError("nothing to resume in " + dir.string());
   const PlantSetup plant = read_plant_config(cfg.plant.string());
   const PlantSetup host = host_view(cfg, plant);  // what the lab believes of the robot
   const opt::GaitFile start = opt::read_gait_file(cfg.gait);

@@ -159,7 +159,7 @@ std::optional<ResponseModel> identified_model(const StoredExperiment& e, std::st
 }
 
 StoredExperiment read_stored_experiment(const fs::path& dir) {
-  if (!fs::exists(dir / "trials.sqlite") || !fs::exists(dir / "config.yaml"))
+  if (!TrialStore::exists((dir / "trials.sqlite").string()) || !fs::exists(dir / "config.yaml"))
     throw ExperimentError(dir.string() + " holds no experiment (no trials.sqlite and config.yaml)");
   StoredExperiment e;
   e.config = read_experiment_config((dir / "config.yaml").string(), dir);

@@ -59,7 +59,11 @@ TrialStore::TrialStore(const std::string& path) : path_(path) {
 bool TrialStore::exists(const std::string& path) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  return !ec && size > 0;
+  // Absent, as std::filesystem::exists has it; any other failure (a name too long, no
+  // permission) is the operator's to see, not a store quietly missing.
+  if (ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory) return false;
+  if (ec) throw std::filesystem::filesystem_error("trial store", path, ec);
+  return size > 0;
 }
 
 TrialStore TrialStore::read_only(const std::string& path) {

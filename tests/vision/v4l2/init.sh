@@ -63,6 +63,40 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
   # vivid's frames are colour: with --gray each raw frame is 640 x 480 bytes, not three times that.
   grep -q "mean 307200 bytes a frame" /dropping.out && echo "CHECK camera_gray PASS" \
     || echo "CHECK camera_gray FAIL"
+  # A camera that streams nothing from the start (vivid dropping every buffer): each grab waits
+  # for a frame that never comes, so the node must give up on time, not on a count of waits
+  # (OpenCV's own wait is 10 s a grab: 31 of them were over five minutes).
+  chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=100
+  chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --jpeg 80 \
+    --lcm-url "file:///mnt/silent.lcm?mode=w" > /silent.out 2>&1 &
+  node=$!
+  waited=0
+  while kill -0 $node 2>/dev/null && [ $waited -lt 40 ]; do sleep 1; waited=$((waited + 1)); done
+  kill -9 $node 2>/dev/null
+  wait $node; rc=$?
+  cat /silent.out
+  grep -q "stopped delivering frames after 0" /silent.out && [ $rc = 1 ] && [ $waited -le 30 ] \
+    && echo "CHECK camera_silent_from_start PASS exit $rc after ${waited} s" \
+    || echo "CHECK camera_silent_from_start FAIL exit $rc after ${waited} s"
+  # One that streams and then stops (every buffer dropped from then on): lost 3 s after its
+  # last frame, plus at most one wait.
+  chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=0
+  chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --jpeg 80 \
+    --lcm-url "file:///mnt/stalled.lcm?mode=w" > /stalled.out 2>&1 &
+  node=$!
+  waited=0
+  while [ "$(wc -c 2>/dev/null < /host/mnt/stalled.lcm || echo 0)" -lt 100000 ] && [ $waited -lt 60 ]; do
+    sleep 0.5; waited=$((waited + 1))
+  done
+  chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=100
+  waited=0
+  while kill -0 $node 2>/dev/null && [ $waited -lt 40 ]; do sleep 1; waited=$((waited + 1)); done
+  kill -9 $node 2>/dev/null
+  wait $node; rc=$?
+  cat /stalled.out
+  grep -q "stopped delivering frames after [1-9]" /stalled.out && [ $rc = 1 ] && [ $waited -le 10 ] \
+    && echo "CHECK camera_stalled PASS exit $rc after ${waited} s" \
+    || echo "CHECK camera_stalled FAIL exit $rc after ${waited} s"
   # Last, since it takes the device away: vivid's disconnect control unplugs the camera while
   # the node streams; the node must say so and exit 1 within seconds.
   chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=0

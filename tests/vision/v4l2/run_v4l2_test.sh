@@ -43,7 +43,8 @@ echo "VM ran $(( $(date +%s) - start )) s ($(cat "$kernel_dir/version" 2>/dev/nu
 tr -d '\r' < "$log" | grep -v '^\s*$' | grep -E -v '^\[ *[0-9.]+\]' || true
 expected=(vivid_device host_root v4l2_open v4l2_format v4l2_colour_bars v4l2_timing v4l2_resize
           v4l2_exposure_refusal_reported v4l2_missing_device track_camera camera_node
-          camera_jpeg_log camera_drops_counted camera_gray camera_unplugged)
+          camera_jpeg_log camera_drops_counted camera_gray camera_silent_from_start
+          camera_stalled camera_unplugged)
 status=0
 for name in "${expected[@]}"; do
   line=$(tr -d '\r' < "$log" | grep -o -m1 "CHECK $name .*" || true)

@@ -42,6 +42,7 @@ class TrialStore {
   static TrialStore read_only(const std::string& path);
   // Whether `path` holds a store: an empty file is none. Opening a path that does not exist yet
   // (an operator's `sqlite3` probe while a run starts) leaves an empty file; it is no experiment.
+  // Throws std::filesystem::filesystem_error where the path cannot be looked at.
   static bool exists(const std::string& path);
   ~TrialStore();
   TrialStore(const TrialStore&) = delete;
