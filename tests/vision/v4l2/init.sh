@@ -4,6 +4,14 @@
 # (chroot), so the real dynamically linked programs and their libraries are what is tested.
 /bin/busybox --install -s /bin
 export PATH=/bin:/sbin:/usr/bin:/usr/sbin
+# Waits up to $1 s for the node started in the background ($node) to exit, then kills it:
+# sets waited (seconds) and rc (its exit status).
+await_node() {
+  waited=0
+  while kill -0 $node 2>/dev/null && [ $waited -lt $1 ]; do sleep 1; waited=$((waited + 1)); done
+  kill -9 $node 2>/dev/null
+  wait $node; rc=$?
+}
 mount -t proc proc /proc
 mount -t sysfs sys /sys
 mount -t devtmpfs dev /dev
@@ -70,10 +78,7 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
   chroot /host "$swimbench" camera /dev/video0 --width 640 --height 480 --jpeg 80 \
     --lcm-url "file:///mnt/silent.lcm?mode=w" > /silent.out 2>&1 &
   node=$!
-  waited=0
-  while kill -0 $node 2>/dev/null && [ $waited -lt 40 ]; do sleep 1; waited=$((waited + 1)); done
-  kill -9 $node 2>/dev/null
-  wait $node; rc=$?
+  await_node 40
   cat /silent.out
   grep -q "stopped delivering frames after 0" /silent.out && [ $rc = 1 ] && [ $waited -le 30 ] \
     && echo "CHECK camera_silent_from_start PASS exit $rc after ${waited} s" \
@@ -89,10 +94,7 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
     sleep 0.5; waited=$((waited + 1))
   done
   chroot /host v4l2-ctl -d /dev/video0 -c percentage_of_dropped_buffers=100
-  waited=0
-  while kill -0 $node 2>/dev/null && [ $waited -lt 40 ]; do sleep 1; waited=$((waited + 1)); done
-  kill -9 $node 2>/dev/null
-  wait $node; rc=$?
+  await_node 40
   cat /stalled.out
   grep -q "stopped delivering frames after [1-9]" /stalled.out && [ $rc = 1 ] && [ $waited -le 10 ] \
     && echo "CHECK camera_stalled PASS exit $rc after ${waited} s" \
@@ -111,10 +113,7 @@ if mount -t 9p -o trans=virtio,version=9p2000.L,ro,cache=loose host /host; then
   done
   sleep 1
   chroot /host v4l2-ctl -d /dev/video0 -c disconnect=1
-  waited=0
-  while kill -0 $node 2>/dev/null && [ $waited -lt 60 ]; do sleep 1; waited=$((waited + 1)); done
-  kill -9 $node 2>/dev/null
-  wait $node; rc=$?
+  await_node 60
   cat /unplugged.out
   grep -q "stopped delivering frames" /unplugged.out && [ $rc = 1 ] \
     && echo "CHECK camera_unplugged PASS exit $rc after ${waited} s" \
