@@ -6,7 +6,7 @@
 # the final fraction, whether the grade held, and the wall time. Each plant's camera is first
 # calibrated the tank's way (`calibrate views`, then `calibrate intrinsics` and `calibrate tank`),
 # and the lab's model of the robot is the plant's -actuate.yaml, never the plant file.
-#   [REFINER=bobyqa|bayes|cobyla] [OBJECTIVES="geometric energy"] [KEEP=1]
+#   [REFINER=bobyqa|bayes|cobyla] [HARMONICS="3"] [OBJECTIVES="geometric energy"] [KEEP=1]
 #     scripts/bench-closed-loop.sh [BUILD_DIR=build/release] [TRIALS=20] [PLANTS...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +20,7 @@ plants=("$@")
 dir=$(mktemp -d)
 # KEEP=1 keeps every case's experiment directory (its trial store) for a look afterwards.
 if [ -n "${KEEP:-}" ]; then echo "experiments kept in $dir" >&2; else trap 'rm -rf "$dir"' EXIT; fi
-echo "measured steps: ${refiner:-the default for each objective}"
+echo "measured steps: ${refiner:-the default for each objective}${HARMONICS:+, harmonics $HARMONICS}"
 echo "| plant | objective | open loop / optimum | trials to 95 % | final / optimum | grade (tolerance) | valid trials | wall time |"
 echo "|---|---|---|---|---|---|---|---|"
 for plant in "${plants[@]}"; do
@@ -43,6 +43,8 @@ grade: true
 objective: $objective
 YAML
     [ -z "$refiner" ] || echo "refiner: $refiner" >> "$dir/$plant-$objective.yaml"
+    # HARMONICS: the harmonic orders the measured steps search too (refine_harmonics).
+    [ -z "${HARMONICS:-}" ] || echo "refine_harmonics: [${HARMONICS// /, }]" >> "$dir/$plant-$objective.yaml"
     start=$(date +%s.%N)
     "$build/swimbench" run "$dir/$plant-$objective.yaml" --out "$dir/$plant-$objective" > /dev/null 2>&1 || true
     end=$(date +%s.%N)

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -34,6 +35,17 @@ std::string write_config(const fs::path& dir, int trials, bool grade) {
                    << "period_s: 1.0\ntrials: " << trials << "\nmeasure_cycles: 3\n"
                    << "identify: true\ngrade: " << (grade ? "true" : "false") << "\n";
   return p.string();
+}
+
+// An experiment on the elastic plant with the lab's model of it, from the two-mode optimum.
+fs::path write_elastic_config(const fs::path& dir, const std::string& name,
+                              const std::string& rest) {
+  const std::string ex = SWIMBENCH_EXAMPLES_DIR;
+  const fs::path p = dir / name;
+  std::ofstream(p) << "plant: " << ex << "/elastic-plant.yaml\nactuate: " << ex
+                   << "/elastic-plant-actuate.yaml\ngait: " << ex << "/two_mode_low_re.json\n"
+                   << rest;
+  return p;
 }
 
 TEST(Experiment, ClosesTheGapToTheMismatchedPlantWithinAFewTrials) {
@@ -173,11 +185,8 @@ TEST(Experiment, AnIdentificationTrialThatReachedTheWallIsRunAgainSmaller) {
 // Without the key, the refiner is the table's choice for the objective.
 TEST(Experiment, TheConstrainedStepsResumeWhereTheyStopped) {
   TempDir tmp("experiment");
-  const std::string ex = SWIMBENCH_EXAMPLES_DIR;
-  const fs::path cfg = tmp.path / "energy.yaml";
-  std::ofstream(cfg) << "plant: " << ex << "/elastic-plant.yaml\nactuate: " << ex
-                     << "/elastic-plant-actuate.yaml\ngait: " << ex
-                     << "/two_mode_low_re.json\ntrials: 10\nobjective: energy\ngrade: false\n";
+  const fs::path cfg = write_elastic_config(tmp.path, "energy.yaml",
+                                            "trials: 10\nobjective: energy\ngrade: false\n");
   EXPECT_EQ(read_experiment_config(cfg.string()).refiner, Refiner::kBayes);
   std::ofstream(cfg, std::ios::app) << "refiner: cobyla\n";
   ASSERT_EQ(read_experiment_config(cfg.string()).refiner, Refiner::kCobyla);
@@ -334,6 +343,73 @@ TEST(Experiment, BadObjectiveAndActuateKeysAreRefusedByName) {
   // The lab's shapes, not the plant's footprints: the first actuator's reaches past s = 0.3.
   EXPECT_GT(std::abs(host.plant.actuator_shapes[0].curvature(0.3)), 0.1);
   EXPECT_NEAR(plant.plant.actuator_shapes[0].curvature(0.3), 0.0, 0.5);
+}
+
+// `refine_harmonics` lists the harmonic orders the measured steps search; anything but a list of
+// distinct whole orders 2 to 9 is refused by that key's name.
+TEST(Experiment, RefineHarmonicsAreReadAndBadOnesRefusedByName) {
+  TempDir tmp("experiment");
+  auto write = [&](const std::string& extra) {
+    return write_elastic_config(tmp.path, "h.yaml", extra).string();
+  };
+  EXPECT_TRUE(read_experiment_config(write("")).refine_harmonics.empty());
+  EXPECT_EQ(read_experiment_config(write("refine_harmonics: [3, 5]\n")).refine_harmonics,
+            (std::vector<int>{3, 5}));
+  for (const char* bad : {"3", "[1]", "[10]", "[3, 3]", "[2.5]", "[three]", "{h: 3}"}) {
+    try {
+      read_experiment_config(write("refine_harmonics: " + std::string(bad) + "\n"));
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "refine_harmonics") << bad << ": " << e.what();
+    }
+  }
+}
+
+// Actuator j's complex Fourier coefficient of harmonic h in a stored trial's command.
+std::complex<double> command_harmonic(const StoredTrial& t, std::size_t j, int h) {
+  const std::vector<double> w = json::parse(t.details)["command"]["gait"][j];
+  std::complex<double> z = 0.0;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    z += w[k] * std::polar(2.0 / static_cast<double>(w.size()),
+                           -2 * M_PI * h * static_cast<double>(k) / static_cast<double>(w.size()));
+  return z;
+}
+
+// With `refine_harmonics: [3]` the robot's commands carry what the steps ask for: a step in the
+// first actuator's in-phase coefficient c alone adds c times its fundamental's amplitude at
+// three times its frequency to that actuator's setpoints, measured against a step in its
+// amplitude alone (both as stored, the robot's commands).
+TEST(Experiment, TheMeasuredStepsBendTheWaveformByTheHarmonicsAsked) {
+  TempDir tmp("experiment");
+  const fs::path cfg = write_elastic_config(
+      tmp.path, "h.yaml",
+      "trials: 5\nidentify: false\ngrade: false\nrefiner: bobyqa\nrefine_harmonics: [3]\n");
+  run_experiment(cfg.string(), tmp.path / "run", false);
+  const auto trials = TrialStore((tmp.path / "run/trials.sqlite").string()).trials();
+  ASSERT_EQ(trials.size(), 5u);
+  const StoredTrial *scaled = nullptr, *bent = nullptr;
+  double s = 0.0, c = 0.0;
+  for (const auto& t : trials) {
+    if (t.kind != TrialKind::kRefine) continue;
+    const std::vector<double> p = json::parse(t.details)["subspace"];
+    ASSERT_EQ(p.size(), 7u) << "2 scales, 1 shift, 2 x 2 harmonic coefficients";
+    std::vector<double> rest = p;
+    rest[0] = rest[3] = 0.0;
+    if (rest != std::vector<double>{0, 1, 0, 0, 0, 0, 0}) continue;
+    if (p[3] == 0.0 && p[0] != 1.0) scaled = &t, s = p[0];
+    if (p[3] != 0.0 && p[0] == 1.0) bent = &t, c = p[3];
+  }
+  ASSERT_TRUE(scaled && bent) << "BOBYQA's first steps are one number at a time";
+  ASSERT_TRUE(scaled->valid && bent->valid);
+  const std::complex<double> fund = command_harmonic(*bent, 0, 1);
+  EXPECT_NEAR(std::abs(command_harmonic(*scaled, 0, 1) / s - fund), 0.0, 1e-3 * std::abs(fund));
+  const std::complex<double> added =
+      command_harmonic(*bent, 0, 3) - command_harmonic(*scaled, 0, 3) / s;
+  EXPECT_NEAR(std::abs(added), std::abs(c) * std::abs(fund), 2e-3 * std::abs(fund));
+  // In phase with the fundamental's third harmonic: arg(added) = 3 arg(fund) (+ pi if c < 0).
+  const std::complex<double> lock =
+      added / std::pow(fund / std::abs(fund), 3) * (c < 0 ? -1.0 : 1.0);
+  EXPECT_NEAR(std::arg(lock), 0.0, 0.05);
 }
 
 }  // namespace

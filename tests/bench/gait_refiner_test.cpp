@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 
 #include "swimbench/bench/trial/gait_refiner.hpp"
 
@@ -132,6 +133,71 @@ TEST(GaitRefiner, TheSubspaceScalesAndShiftsTheGait) {
     EXPECT_NEAR(g.gait[1][k], std::cos(2 * M_PI * (k / 10.0 - 0.5)), 2e-3);
   }
   EXPECT_THROW(gait_at(f, {1.0, 1.0}), std::invalid_argument);
+}
+
+// A harmonic's coefficients bend the waveform by that harmonic of its own fundamental: in phase
+// with it (c) and a quarter of the harmonic's period off (s), scaled and shifted with it.
+TEST(GaitRefiner, AHarmonicCoefficientAddsThatHarmonicLockedToTheFundamental) {
+  const optimizer::GaitFile f = two_variable_gait();  // cos(2 pi t), cos(2 pi t - pi / 2)
+  const std::vector<int> third = {3};
+  EXPECT_EQ(open_loop_point(f, third), (std::vector<double>{1, 1, 0, 0, 0, 0, 0}));
+  const auto [lo, hi] = refine_bounds(2, third);
+  EXPECT_EQ(lo, (std::vector<double>{0.5, 0.5, -0.15, -0.15, -0.15, -0.15, -0.15}));
+  EXPECT_EQ(hi, (std::vector<double>{1.5, 1.5, 0.15, 0.15, 0.15, 0.15, 0.15}));
+  const optimizer::GaitFile same = gait_at(f, open_loop_point(f, third), third);
+  const optimizer::GaitFile g = gait_at(f, {0.5, 1.0, 0.0, 0.1, 0.0, 0.0, 0.05}, third);
+  const optimizer::GaitFile shifted = gait_at(f, {1.0, 1.0, 0.1, 0.0, 0.0, 0.0, 0.05}, third);
+  const optimizer::GaitFile fifth = gait_at(f, {1, 1, 0, 0, 0, 0, 0, 0.1, 0, 0, 0}, {3, 5});
+  for (int k = 0; k < 10; ++k) {
+    const std::size_t j = static_cast<std::size_t>(k);
+    const double w = 2 * M_PI * k / 10.0, w1 = w - M_PI / 2, w1s = w - 0.2 * M_PI - M_PI / 2;
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(same.gait[i][j], f.gait[i][j], 1e-12);
+    EXPECT_NEAR(g.gait[0][j], 0.5 * (std::cos(w) + 0.1 * std::cos(3 * w)), 1e-12);
+    EXPECT_NEAR(g.gait[1][j], std::cos(w1) + 0.05 * std::sin(3 * w1), 1e-12);
+    EXPECT_NEAR(shifted.gait[1][j], std::cos(w1s) + 0.05 * std::sin(3 * w1s), 2e-3);
+    EXPECT_NEAR(fifth.gait[0][j], std::cos(w) + 0.1 * std::cos(5 * w), 1e-12);
+    EXPECT_NEAR(fifth.gait[1][j], f.gait[1][j], 1e-12);
+  }
+  EXPECT_THROW(gait_at(f, {1.0, 1.0, 0.0}, third), std::invalid_argument);
+}
+
+// Variable i's complex Fourier coefficient of harmonic h (the waveform's, whatever made it).
+std::complex<double> harmonic_of(const optimizer::GaitFile& g, std::size_t i, int h) {
+  std::complex<double> z = 0.0;
+  const std::size_t n = g.gait[i].size();
+  for (std::size_t k = 0; k < n; ++k)
+    z += g.gait[i][k] * std::polar(2.0 / static_cast<double>(n),
+                                   -2 * M_PI * h * static_cast<double>(k) / static_cast<double>(n));
+  return z;
+}
+
+// A swimmer whose best waveforms carry a third harmonic (set on the waveform, by its Fourier
+// coefficients, not on the subspace): with the harmonic's numbers the searches get to it; with
+// scales and phases alone no point has any third harmonic and they stay below its top.
+TEST(GaitRefiner, WithTheThirdHarmonicTheSearchesReachAWaveformThatNeedsIt) {
+  const optimizer::GaitFile f = two_variable_gait();
+  const std::complex<double> want[2] = {std::polar(0.08, 0.4), std::polar(0.06, -1.2)};
+  auto swimmer = [&](const std::vector<int>& harmonics) {
+    return [&f, &want, harmonics](const std::vector<double>& p) {
+      const optimizer::GaitFile g = gait_at(f, p, harmonics);
+      double d = 0.0;
+      for (std::size_t i = 0; i < 2; ++i)
+        d += 0.2 * std::norm(harmonic_of(g, i, 1) - harmonic_of(f, i, 1)) +
+             20.0 * std::norm(harmonic_of(g, i, 3) - want[i]);
+      return RefineStep{true, 0.3 - d, 0.0, 0.1};
+    };
+  };
+  const double top = 0.3, start = swimmer({})(open_loop_point(f)).efficiency;
+  const RefineResult without = refine_gait(f, 40, swimmer({}));
+  EXPECT_LT(without.best_efficiency, start + 0.005);  // (what resampling a shift adds)
+  const RefineResult a = refine_gait(f, 60, swimmer({3}), nullptr, {3});
+  EXPECT_GT(a.best_efficiency, top - 0.2 * (top - start)) << start;
+  const optimizer::GaitFile best = gait_at(f, a.best, {3});
+  for (std::size_t i = 0; i < 2; ++i)
+    EXPECT_LT(std::abs(harmonic_of(best, i, 3) - want[i]), 0.03) << i;
+  EXPECT_GT(refine_gait_bayes(f, 30, swimmer({3}), nullptr, {3}).best_efficiency, start + 0.02);
+  EXPECT_GT(refine_gait_constrained(f, 30, swimmer({3}), 0.0, nullptr, {3}).best_efficiency,
+            start + 0.02);
 }
 
 // Three variables sin(2 pi t), as a robot of three actuators.

@@ -110,8 +110,8 @@ Eigen::VectorXd next_point(const std::vector<Observation>& obs, const Eigen::Vec
 
 RefineResult refine_gait_bayes(const optimizer::GaitFile& start, int budget,
                                const std::function<RefineStep(const std::vector<double>&)>& trial,
-                               const RefineStep* known_start) {
-  const auto [lo, hi] = refine_bounds(start.gait.size());
+                               const RefineStep* known_start, const std::vector<int>& harmonics) {
+  const auto [lo, hi] = refine_bounds(start.gait.size(), harmonics);
   const std::size_t n = lo.size();
   auto to_point = [&](const Eigen::VectorXd& u) {
     std::vector<double> x(n);
@@ -119,7 +119,7 @@ RefineResult refine_gait_bayes(const optimizer::GaitFile& start, int budget,
       x[i] = lo[i] + u(static_cast<Eigen::Index>(i)) * (hi[i] - lo[i]);
     return x;
   };
-  const std::vector<double> x0 = open_loop_point(start);
+  const std::vector<double> x0 = open_loop_point(start, harmonics);
   Eigen::VectorXd u(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i)
     u(static_cast<Eigen::Index>(i)) = (x0[i] - lo[i]) / (hi[i] - lo[i]);

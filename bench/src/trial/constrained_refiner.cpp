@@ -86,14 +86,14 @@ double call_constraint(unsigned n, const double* x, double*, void* self) {
 RefineResult refine_gait_constrained(
     const optimizer::GaitFile& start, int budget,
     const std::function<RefineStep(const std::vector<double>& point)>& trial, double floor,
-    const RefineStep* known_start) {
-  const std::vector<double> x0 = open_loop_point(start);
+    const RefineStep* known_start, const std::vector<int>& harmonics) {
+  const std::vector<double> x0 = open_loop_point(start, harmonics);
   const unsigned n = static_cast<unsigned>(x0.size());
   const std::size_t m = start.gait.size();
   ConstrainedSearch search(trial, floor, known_start);
   search.out.best = x0;
   nlopt::opt opt(nlopt::LN_COBYLA, n);
-  const auto [lo, hi] = refine_bounds(m);
+  const auto [lo, hi] = refine_bounds(m, harmonics);
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   std::vector<double> step(n, 0.15);

@@ -511,18 +511,20 @@ void refine_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt
   const RefineStep known{true, constrained ? runner.best() : runner.best_score(), 0.0,
                          runner.best_displacement()};
   const auto step = [&](const std::vector<double>& p) {
-    const StoredTrial t = runner.run(TrialKind::kRefine, gait_at(around, p), {{"subspace", p}});
+    const StoredTrial t =
+        runner.run(TrialKind::kRefine, gait_at(around, p, cfg.refine_harmonics), {{"subspace", p}});
     if (runner.stopped()) throw RefineStop{};
     if (!t.valid) return RefineStep{false, 0.0, 0.0};
     const double v = constrained ? t.efficiency : runner.score(t);
     return RefineStep{true, v, relative_spread(t) * std::abs(v), t.displacement};
   };
+  const std::vector<int>& harmonics = cfg.refine_harmonics;
   if (cfg.refiner == Refiner::kBayes)
-    refine_gait_bayes(around, left, step, &known);
+    refine_gait_bayes(around, left, step, &known, harmonics);
   else if (constrained)
-    refine_gait_constrained(around, left, step, runner.floor(), &known);
+    refine_gait_constrained(around, left, step, runner.floor(), &known, harmonics);
   else
-    refine_gait(around, left, step, &known);
+    refine_gait(around, left, step, &known, harmonics);
 }
 
 // The grading trial: the plant's own optimum (searched, or from the store when resuming), run as

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+
 #include "../plant/yaml_reader.hpp"
 #include "swimbench/vision/camera_calibration.hpp"
 
@@ -15,6 +17,22 @@ namespace {
 bool is_there(const fs::path& p) {
   std::error_code ec;
   return fs::exists(p, ec) && !ec;
+}
+
+// `refine_harmonics`: a list of distinct whole harmonic orders, 2 to 9.
+std::vector<int> read_harmonics(const YamlReader& r, const YAML::Node& n) {
+  const char* want = "a list of distinct harmonic orders, whole numbers 2 to 9 (e.g. [3])";
+  std::vector<int> out;
+  if (!n) return out;
+  if (!n.IsSequence()) throw ConfigError(r.file, "refine_harmonics", want);
+  for (const auto& x : n) {
+    const double v = r.number(x, "refine_harmonics", 0, 2, 9);
+    const int h = static_cast<int>(v);
+    if (static_cast<double>(h) != v || std::find(out.begin(), out.end(), h) != out.end())
+      throw ConfigError(r.file, "refine_harmonics", want);
+    out.push_back(h);
+  }
+  return out;
 }
 
 }  // namespace
@@ -40,7 +58,8 @@ ExperimentConfig read_experiment_config(const std::string& path, const fs::path&
   const YAML::Node root = r.load();
   r.only(root, "",
          {"plant", "gait", "actuate", "period_s", "trials", "measure_cycles", "settle_cycles",
-          "identify", "grade", "objective", "calibration", "min_displacement", "refiner"});
+          "identify", "grade", "objective", "calibration", "min_displacement", "refiner",
+          "refine_harmonics"});
   ExperimentConfig c;
   c.objective =
       r.text(root["objective"], "objective", "geometric", {"geometric", "energy"}) == "energy"
@@ -91,6 +110,7 @@ ExperimentConfig read_experiment_config(const std::string& path, const fs::path&
              {describe(Refiner::kBobyqa), describe(Refiner::kBayes), describe(Refiner::kCobyla)});
   for (Refiner k : {Refiner::kBobyqa, Refiner::kBayes, Refiner::kCobyla})
     if (refiner == describe(k)) c.refiner = k;
+  c.refine_harmonics = read_harmonics(r, root["refine_harmonics"]);
   if (root["min_displacement"])
     c.min_displacement = r.number(root["min_displacement"], "min_displacement", 0.0, 0.0, 1.0);
   for (const char* key : {"identify", "grade"}) {

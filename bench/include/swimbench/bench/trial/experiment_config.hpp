@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "swimbench/bench/plant/config_error.hpp"
 #include "swimbench/bench/trial/objective.hpp"
@@ -38,6 +39,10 @@ struct ExperimentConfig {
   // `cobyla` (NLopt's, the displacement floor a constraint). The reader's default, by the
   // closed-loop table: `bayes` under `energy`, `bobyqa` under `geometric`.
   Refiner refiner = Refiner::kBobyqa;
+  // Harmonic orders (2 to 9) whose coefficients the measured steps search besides each
+  // actuator's amplitude and phase (`refine_harmonics: [3]`), so that a waveform's shape can
+  // change; each adds two numbers per actuator to the search. Absent: none.
+  std::vector<int> refine_harmonics;
   bool identify = true;  // identification and re-optimisation before the measured steps
   bool grade = true;     // also measure the plant's own optimum (simulation only, not counted)
 };
