@@ -16,6 +16,7 @@
 
 #include "swimbench/bench/trial/experiment.hpp"
 #include "swimbench/bench/trial/experiment_lock.hpp"
+#include "swimbench/bench/trial/frequency_response.hpp"
 #include "swimbench/bench/trial/trial_spec.hpp"
 #include "swimbench/bench/trial/trial_store.hpp"
 #include "temp_dir.hpp"
@@ -368,11 +369,8 @@ TEST(Experiment, RefineHarmonicsAreReadAndBadOnesRefusedByName) {
 // Actuator j's complex Fourier coefficient of harmonic h in a stored trial's command.
 std::complex<double> command_harmonic(const StoredTrial& t, std::size_t j, int h) {
   const std::vector<double> w = json::parse(t.details)["command"]["gait"][j];
-  std::complex<double> z = 0.0;
-  for (std::size_t k = 0; k < w.size(); ++k)
-    z += w[k] * std::polar(2.0 / static_cast<double>(w.size()),
-                           -2 * M_PI * h * static_cast<double>(k) / static_cast<double>(w.size()));
-  return z;
+  const Eigen::Map<const Eigen::VectorXd> u(w.data(), static_cast<Eigen::Index>(w.size()));
+  return setpoint_harmonics(u, h)(h - 1, 0);
 }
 
 // With `refine_harmonics: [3]` the robot's commands carry what the steps ask for: a step in the

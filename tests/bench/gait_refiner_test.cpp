@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 
+#include "swimbench/bench/trial/frequency_response.hpp"
 #include "swimbench/bench/trial/gait_refiner.hpp"
 
 namespace swimbench::bench {
@@ -163,12 +164,9 @@ TEST(GaitRefiner, AHarmonicCoefficientAddsThatHarmonicLockedToTheFundamental) {
 
 // Variable i's complex Fourier coefficient of harmonic h (the waveform's, whatever made it).
 std::complex<double> harmonic_of(const optimizer::GaitFile& g, std::size_t i, int h) {
-  std::complex<double> z = 0.0;
-  const std::size_t n = g.gait[i].size();
-  for (std::size_t k = 0; k < n; ++k)
-    z += g.gait[i][k] * std::polar(2.0 / static_cast<double>(n),
-                                   -2 * M_PI * h * static_cast<double>(k) / static_cast<double>(n));
-  return z;
+  const std::vector<double>& w = g.gait[i];
+  const Eigen::Map<const Eigen::VectorXd> u(w.data(), static_cast<Eigen::Index>(w.size()));
+  return setpoint_harmonics(u, h)(h - 1, 0);
 }
 
 // A swimmer whose best waveforms carry a third harmonic (set on the waveform, by its Fourier

@@ -510,15 +510,15 @@ void refine_stage(const ExperimentConfig& cfg, const PlantSetup& host, const opt
   const bool constrained = cfg.refiner == Refiner::kCobyla;
   const RefineStep known{true, constrained ? runner.best() : runner.best_score(), 0.0,
                          runner.best_displacement()};
+  const std::vector<int>& harmonics = cfg.refine_harmonics;
   const auto step = [&](const std::vector<double>& p) {
     const StoredTrial t =
-        runner.run(TrialKind::kRefine, gait_at(around, p, cfg.refine_harmonics), {{"subspace", p}});
+        runner.run(TrialKind::kRefine, gait_at(around, p, harmonics), {{"subspace", p}});
     if (runner.stopped()) throw RefineStop{};
     if (!t.valid) return RefineStep{false, 0.0, 0.0};
     const double v = constrained ? t.efficiency : runner.score(t);
     return RefineStep{true, v, relative_spread(t) * std::abs(v), t.displacement};
   };
-  const std::vector<int>& harmonics = cfg.refine_harmonics;
   if (cfg.refiner == Refiner::kBayes)
     refine_gait_bayes(around, left, step, &known, harmonics);
   else if (constrained)

@@ -1,9 +1,11 @@
 #include "swimbench/bench/trial/gait_refiner.hpp"
 
 #include "nlopt_trials.hpp"
+#include "swimbench/bench/trial/frequency_response.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <exception>
 #include <nlopt.hpp>
 #include <stdexcept>
@@ -18,28 +20,22 @@ std::size_t subspace_size(std::size_t m, const std::vector<int>& harmonics) {
   return (m > 1 ? 2 * m - 1 : m) + 2 * m * harmonics.size();
 }
 
-// A waveform's fundamental as amplitude A and phase phi of A cos(2 pi t + phi).
-std::pair<double, double> fundamental(const std::vector<double>& w) {
-  double c = 0.0, s = 0.0;
-  const double n = static_cast<double>(w.size());
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    const double a = 2 * M_PI * static_cast<double>(k) / n;
-    c += w[k] * std::cos(a);
-    s += w[k] * std::sin(a);
-  }
-  return {2 * std::hypot(c, s) / n, std::atan2(-s, c)};
+// A waveform's fundamental, A exp(i phi) of A cos(2 pi t + phi).
+std::complex<double> fundamental(const std::vector<double>& w) {
+  const Eigen::Map<const Eigen::VectorXd> u(w.data(), static_cast<Eigen::Index>(w.size()));
+  return setpoint_harmonics(u, 1)(0, 0);
 }
 
 // The harmonics' part of variable i at time t of the start's cycle (shifted with it), locked to the
 // variable's fundamental (amplitude, phase): a coefficient means the same bend of the waveform
 // whatever the actuator's phase, and scales with its amplitude.
 double harmonic_part(const std::vector<double>& p, std::size_t m, std::size_t i,
-                     const std::vector<int>& harmonics, std::pair<double, double> fund, double t) {
+                     const std::vector<int>& harmonics, std::complex<double> fund, double t) {
   double h = 0.0;
   for (std::size_t j = 0; j < harmonics.size(); ++j) {
-    const double a = harmonics[j] * (2 * M_PI * t + fund.second);
+    const double a = harmonics[j] * (2 * M_PI * t + std::arg(fund));
     const std::size_t at = subspace_size(m, {}) + 2 * (j * m + i);
-    h += fund.first * (p[at] * std::cos(a) + p[at + 1] * std::sin(a));
+    h += std::abs(fund) * (p[at] * std::cos(a) + p[at + 1] * std::sin(a));
   }
   return h;
 }
